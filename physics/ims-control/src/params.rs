@@ -1,0 +1,347 @@
+//! Controller parameters, their defaults and their validation.
+//!
+//! Equation numbers refer to the paper "Constrained Motion Control of an Independent Metering System
+//! with Uncertain Loads". Units are SI throughout.
+
+use nalgebra::SVector;
+use serde::{Deserialize, Serialize};
+
+/// Which comparative controller of the paper's Section 4 is run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    /// C1: constrained trajectory planner + adaptive robust control.
+    C1,
+    /// C2: planner, adaptation off (the estimates stay at `theta_hat_0`, `theta_p_hat_0`).
+    C2,
+    /// C3: adaptive robust control without planner (x_r = x_d with differenced derivatives).
+    C3,
+}
+
+/// Which structure of the motion and pressure loops is used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Structure {
+    /// The paper as printed, with only its misprints fixed: flow compensation on the measured
+    /// velocity, the model-predicted acceleration inside dF_Ld/dt, tau3 = tau2 + w3*phi3*z3.
+    /// Stable only when the output is computed from same-instant measurements (Gauss-Seidel master).
+    Printed,
+    /// The delay-robust variant: flow compensation on blended/planned velocities with a lead of
+    /// `lead*T*xr_ddot`, no predicted acceleration in dF_Ld/dt, adaptation on tau2 alone.
+    /// Stable with one sample of computation/communication delay (Jacobi master) as well.
+    DelayRobust,
+}
+
+/// Everything the control law needs that is not a measurement.
+///
+/// Field names follow the paper's symbols. `Default` is the delay-robust C1 controller tuned for the
+/// project's default plant (bore 90 mm, rod 64.8 mm, 400 kg, 20 MPa supply).
+#[allow(non_snake_case)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ControllerParams {
+    /// Sampling time T [s] of the planner (7) and of the discrete adaptation (19).
+    pub T_s: f64,
+    /// Lower velocity constraint x_dot^- [m/s], eq. (6)/(37); must be < 0.
+    pub v_min: f64,
+    /// Upper velocity constraint x_dot^+ [m/s], eq. (6)/(37); must be > 0.
+    pub v_max: f64,
+    /// Lower acceleration constraint x_ddot^- [m/s^2], eq. (6)/(37); must be < 0.
+    pub a_min: f64,
+    /// Upper acceleration constraint x_ddot^+ [m/s^2], eq. (6)/(37); must be > 0.
+    pub a_max: f64,
+    /// Planner feedforward guard g [-]: the reference acceleration fed forward, eq. (18), is clamped
+    /// into [(1-g)*a_min, (1-g)*a_max] so that the margins Ap, Am of the filter stay > 0.
+    pub ff_guard: f64,
+    /// Head-side piston area A1 [m^2], eq. (1)/(21).
+    pub A1: f64,
+    /// Rod-side annulus area A2 [m^2], eq. (1)/(21); must be < A1.
+    pub A2: f64,
+    /// Dead volume of chamber 1 V01 [m^3], V1 = V01 + A1*x1 (eq. 2).
+    pub V01: f64,
+    /// Dead volume of chamber 2 V02 [m^3], V2 = V02 + A2*(x_max - x1) (eq. 2).
+    pub V02: f64,
+    /// Stroke x_Lmax [m] (eq. 2).
+    pub x_max: f64,
+    /// Supply pressure P_s [Pa], eq. (4).
+    pub Ps: f64,
+    /// Tank pressure P_t [Pa], eq. (4); must be < Ps.
+    pub Pt: f64,
+    /// Lumped valve flow gain k_v [m^3/(s*sqrt(Pa))], eq. (3)/(36).
+    pub kv: f64,
+    /// Minimum working pressure P_eps [Pa] kept in chamber 1 by the pressure loop, eq. (31).
+    pub P_eps: f64,
+    /// Pressure-drop floor dP_min [Pa] under the square root of the valve inversion (36).
+    pub dP_min: f64,
+    /// Position-error gain k1 [1/s], eq. (20).
+    pub k1: f64,
+    /// Velocity-error gain k2 [1/s], eq. (23); F_Lds1 = -k2*z2/theta1_min.
+    pub k2: f64,
+    /// Linear robust gain ks2 [N*s/m] of F_Lds2 = -ks2*z2, eq. (24) (conditions (i), (ii) hold for
+    /// ks2 >= h2^2/(4*eps2*theta1_min)).
+    pub ks2: f64,
+    /// Force-error gain k3 [1/s], eq. (27); Q_v1ds1 = -V1/(A1*theta4_min)*k3*z3.
+    pub k3: f64,
+    /// Linear robust gain ks3 [m^3/(s*N)] of Q_v1ds2 = -ks3*z3, eq. (28).
+    pub ks3: f64,
+    /// Pressure-error gain k_p2 [1/s], eq. (33); Q_v2ds1 = k_p2*V2/theta_beta_min*e_p2.
+    pub kp2: f64,
+    /// Linear robust gain ksp2 [m^3/(s*Pa)] of Q_v2ds2 = ksp2*e_p2 (flow out of chamber 2), eq. (34).
+    pub ksp2: f64,
+    /// Weight w3 [(m/s)/N per unit of phi3] of the force-step part in tau3 = tau2 + w3*phi3*z3,
+    /// eq. (29). The paper's unweighted sum lets the z3 part dominate by ~1e4 (Printed only).
+    pub w3: f64,
+    /// DelayRobust only: share of the measured velocity in valve 1's flow compensation [-];
+    /// the rest is the planned velocity xr_dot.
+    pub blend_x2: f64,
+    /// DelayRobust only: position feedback in valve 1's flow-compensation velocity [1/s]
+    /// (v_comp1 = blend*x2 + (1-blend)*xr_dot - kz1_comp*z1 + lead*T*xr_ddot).
+    pub kz1_comp: f64,
+    /// DelayRobust only: lead of the compensated velocity, in samples [-] (lead*T*xr_ddot).
+    pub lead: f64,
+    /// Adaptation rates Gamma = diag(...) of theta, eq. (19) [units of theta_i^2 per unit of tau_i].
+    pub gamma: SVector<f64, 6>,
+    /// Adaptation rates Gamma_p = diag(...) of theta_p, eq. (19) applied to (35).
+    pub gamma_p: SVector<f64, 2>,
+    /// Lower bounds theta_min of theta = [1/m, b/m, F_n/m, beta_e, beta_e*Q1~, beta_e*Q2~],
+    /// units [1/kg, 1/s, m/s^2, Pa, Pa*m^3/s, Pa*m^3/s].
+    pub theta_min: SVector<f64, 6>,
+    /// Upper bounds theta_max of theta, same units as `theta_min`.
+    pub theta_max: SVector<f64, 6>,
+    /// Initial estimate theta_hat(0), same units as `theta_min`.
+    pub theta_hat_0: SVector<f64, 6>,
+    /// Lower bounds of theta_p = [beta_e, beta_e*Q~_v2n] [Pa, Pa*m^3/s], eq. (32).
+    pub theta_p_min: SVector<f64, 2>,
+    /// Upper bounds of theta_p [Pa, Pa*m^3/s].
+    pub theta_p_max: SVector<f64, 2>,
+    /// Initial estimate theta_p_hat(0) [Pa, Pa*m^3/s].
+    pub theta_p_hat_0: SVector<f64, 2>,
+    /// Comparative controller C1/C2/C3.
+    pub mode: Mode,
+    /// Loop structure (paper as printed or delay-robust).
+    pub structure: Structure,
+}
+
+/// Head-side area of the default cylinder (bore 90 mm) [m^2].
+pub const A1_DEFAULT: f64 = core::f64::consts::FRAC_PI_4 * 0.090 * 0.090;
+/// Rod-side area of the default cylinder (rod 64.8 mm) [m^2].
+pub const A2_DEFAULT: f64 = A1_DEFAULT - core::f64::consts::FRAC_PI_4 * 0.0648 * 0.0648;
+
+impl Default for ControllerParams {
+    /// The delay-robust C1 controller (meets every closed-loop target under both master schemes).
+    fn default() -> Self {
+        ControllerParams {
+            T_s: 5e-3,
+            v_min: -0.5,
+            v_max: 0.5,
+            a_min: -1.0,
+            a_max: 1.0,
+            ff_guard: 0.03,
+            A1: A1_DEFAULT,
+            A2: A2_DEFAULT,
+            V01: 5e-4,
+            V02: 5e-4,
+            x_max: 0.6,
+            Ps: 20e6,
+            Pt: 0.3e6,
+            kv: 1.78e-6,
+            P_eps: 1.5e6,
+            dP_min: 2e5,
+            k1: 25.0,
+            k2: 20.0,
+            ks2: 0.0,
+            k3: 14.0,
+            ks3: 0.0,
+            kp2: 20.0,
+            ksp2: 0.0,
+            w3: 0.0,
+            blend_x2: 0.3,
+            kz1_comp: 16.0,
+            lead: 0.82,
+            gamma: SVector::<f64, 6>::from([0.0, 0.0, 4500.0, 0.0, 0.0, 0.0]),
+            gamma_p: SVector::<f64, 2>::from([0.0, 0.0]),
+            theta_min: SVector::<f64, 6>::from([1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6]),
+            theta_max: SVector::<f64, 6>::from([1.0 / 250.0, 20.0, 250.0, 1.5e9, 2e6, 2e6]),
+            theta_hat_0: SVector::<f64, 6>::from([1.0 / 400.0, 2000.0 / 400.0, 0.0, 0.8e9, 0.0, 0.0]),
+            theta_p_min: SVector::<f64, 2>::from([0.5e9, -2e6]),
+            theta_p_max: SVector::<f64, 2>::from([1.5e9, 2e6]),
+            theta_p_hat_0: SVector::<f64, 2>::from([0.8e9, 0.0]),
+            mode: Mode::C1,
+            structure: Structure::DelayRobust,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// The paper's structure as printed (misprints fixed), with gains tuned for a Gauss-Seidel master
+    /// (no computation delay). Unstable with one sample of delay; see the crate README.
+    pub fn printed() -> Self {
+        ControllerParams {
+            structure: Structure::Printed,
+            k1: 13.7,
+            k2: 56.9,
+            k3: 51.8,
+            kp2: 20.3,
+            w3: 2e-9,
+            gamma: SVector::<f64, 6>::from([0.0, 0.0, 4500.0, 0.0, 0.0, 0.0]),
+            ..ControllerParams::default()
+        }
+    }
+
+    /// The same parameters with another comparative mode.
+    pub fn with_mode(self, mode: Mode) -> Self {
+        ControllerParams { mode, ..self }
+    }
+}
+
+/// A parameter that failed validation: its name and the rule it broke.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ParamError {
+    /// Name of the offending field (as in [`ControllerParams`]), with the index for vectors.
+    pub name: &'static str,
+    /// Index into a vector parameter, if any.
+    pub index: Option<usize>,
+    /// The value that broke the rule.
+    pub value: f64,
+    /// The rule, in words.
+    pub rule: &'static str,
+}
+
+impl core::fmt::Display for ParamError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self.index {
+            Some(i) => write!(f, "parameter {}[{}] = {}: {}", self.name, i, self.value, self.rule),
+            None => write!(f, "parameter {} = {}: {}", self.name, self.value, self.rule),
+        }
+    }
+}
+
+fn err(name: &'static str, value: f64, rule: &'static str) -> ParamError {
+    ParamError { name, index: None, value, rule }
+}
+
+fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result<(), ParamError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else if !value.is_finite() {
+        Err(err(name, value, "must be finite"))
+    } else {
+        Err(err(name, value, rule))
+    }
+}
+
+fn check_vec<const N: usize>(
+    name: &'static str,
+    v: &SVector<f64, N>,
+    pred: impl Fn(usize, f64) -> bool,
+    rule: &'static str,
+) -> Result<(), ParamError> {
+    for i in 0..N {
+        let x = v[i];
+        if !x.is_finite() {
+            return Err(ParamError { name, index: Some(i), value: x, rule: "must be finite" });
+        }
+        if !pred(i, x) {
+            return Err(ParamError { name, index: Some(i), value: x, rule });
+        }
+    }
+    Ok(())
+}
+
+impl ControllerParams {
+    /// Checks every field; the error names the first offending parameter.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let p = self;
+        check(p.T_s > 0.0, "T_s", p.T_s, "must be > 0")?;
+        check(p.v_min < 0.0, "v_min", p.v_min, "must be < 0")?;
+        check(p.v_max > 0.0, "v_max", p.v_max, "must be > 0")?;
+        check(p.a_min < 0.0, "a_min", p.a_min, "must be < 0")?;
+        check(p.a_max > 0.0, "a_max", p.a_max, "must be > 0")?;
+        check((0.0..1.0).contains(&p.ff_guard), "ff_guard", p.ff_guard, "must be in [0, 1)")?;
+        check(p.A1 > 0.0, "A1", p.A1, "must be > 0")?;
+        check(p.A2 > 0.0, "A2", p.A2, "must be > 0")?;
+        check(p.A2 < p.A1, "A2", p.A2, "must be < A1")?;
+        check(p.V01 > 0.0, "V01", p.V01, "must be > 0")?;
+        check(p.V02 > 0.0, "V02", p.V02, "must be > 0")?;
+        check(p.x_max > 0.0, "x_max", p.x_max, "must be > 0")?;
+        check(p.Pt >= 0.0, "Pt", p.Pt, "must be >= 0")?;
+        check(p.Ps > p.Pt, "Ps", p.Ps, "must be > Pt")?;
+        check(p.kv > 0.0, "kv", p.kv, "must be > 0")?;
+        check(p.P_eps > p.Pt && p.P_eps < p.Ps, "P_eps", p.P_eps, "must be in (Pt, Ps)")?;
+        check(p.dP_min > 0.0, "dP_min", p.dP_min, "must be > 0")?;
+        check(p.k1 > 0.0, "k1", p.k1, "must be > 0")?;
+        check(p.k2 > 0.0, "k2", p.k2, "must be > 0")?;
+        check(p.ks2 >= 0.0, "ks2", p.ks2, "must be >= 0")?;
+        check(p.k3 > 0.0, "k3", p.k3, "must be > 0")?;
+        check(p.ks3 >= 0.0, "ks3", p.ks3, "must be >= 0")?;
+        check(p.kp2 > 0.0, "kp2", p.kp2, "must be > 0")?;
+        check(p.ksp2 >= 0.0, "ksp2", p.ksp2, "must be >= 0")?;
+        check(p.w3 >= 0.0, "w3", p.w3, "must be >= 0")?;
+        check((0.0..=1.0).contains(&p.blend_x2), "blend_x2", p.blend_x2, "must be in [0, 1]")?;
+        check(p.kz1_comp >= 0.0, "kz1_comp", p.kz1_comp, "must be >= 0")?;
+        check(p.lead >= 0.0, "lead", p.lead, "must be >= 0")?;
+        check_vec("gamma", &p.gamma, |_, g| g >= 0.0, "must be >= 0")?;
+        check_vec("gamma_p", &p.gamma_p, |_, g| g >= 0.0, "must be >= 0")?;
+        check_vec("theta_max", &p.theta_max, |i, x| x >= p.theta_min[i], "must be >= theta_min")?;
+        // The model divides by theta1 and theta4: their lower bounds must be positive.
+        check_vec("theta_min", &p.theta_min, |i, x| i != 0 && i != 3 || x > 0.0, "theta1, theta4 bounds must be > 0")?;
+        check_vec(
+            "theta_hat_0",
+            &p.theta_hat_0,
+            |i, x| x >= p.theta_min[i] && x <= p.theta_max[i],
+            "must lie in [theta_min, theta_max]",
+        )?;
+        check_vec("theta_p_max", &p.theta_p_max, |i, x| x >= p.theta_p_min[i], "must be >= theta_p_min")?;
+        check_vec("theta_p_min", &p.theta_p_min, |i, x| i != 0 || x > 0.0, "theta_beta bound must be > 0")?;
+        check_vec(
+            "theta_p_hat_0",
+            &p.theta_p_hat_0,
+            |i, x| x >= p.theta_p_min[i] && x <= p.theta_p_max[i],
+            "must lie in [theta_p_min, theta_p_max]",
+        )?;
+        Ok(())
+    }
+}
+
+/// Static description of one scalar parameter, for user interfaces such as the FMU's model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamInfo {
+    /// Field name in [`ControllerParams`].
+    pub name: &'static str,
+    /// SI unit.
+    pub unit: &'static str,
+    /// Suggested lower limit of a meaningful value.
+    pub min: f64,
+    /// Suggested upper limit of a meaningful value.
+    pub max: f64,
+    /// Meaning and equation number.
+    pub description: &'static str,
+}
+
+/// Scalar parameters with units and suggested ranges (vector parameters and enums excluded).
+pub const PARAM_INFO: &[ParamInfo] = &[
+    ParamInfo { name: "T_s", unit: "s", min: 1e-4, max: 0.1, description: "sampling time T, eq. (7)" },
+    ParamInfo { name: "v_min", unit: "m/s", min: -10.0, max: -1e-6, description: "lower velocity bound, eq. (37)" },
+    ParamInfo { name: "v_max", unit: "m/s", min: 1e-6, max: 10.0, description: "upper velocity bound, eq. (37)" },
+    ParamInfo { name: "a_min", unit: "m/s2", min: -100.0, max: -1e-6, description: "lower acceleration bound, eq. (37)" },
+    ParamInfo { name: "a_max", unit: "m/s2", min: 1e-6, max: 100.0, description: "upper acceleration bound, eq. (37)" },
+    ParamInfo { name: "ff_guard", unit: "1", min: 0.0, max: 0.5, description: "planner feedforward guard" },
+    ParamInfo { name: "A1", unit: "m2", min: 1e-5, max: 1.0, description: "head-side area, eq. (21)" },
+    ParamInfo { name: "A2", unit: "m2", min: 1e-5, max: 1.0, description: "rod-side area, eq. (21)" },
+    ParamInfo { name: "V01", unit: "m3", min: 1e-6, max: 1.0, description: "dead volume 1, eq. (2)" },
+    ParamInfo { name: "V02", unit: "m3", min: 1e-6, max: 1.0, description: "dead volume 2, eq. (2)" },
+    ParamInfo { name: "x_max", unit: "m", min: 1e-3, max: 10.0, description: "stroke, eq. (2)" },
+    ParamInfo { name: "Ps", unit: "Pa", min: 1e5, max: 1e8, description: "supply pressure, eq. (4)" },
+    ParamInfo { name: "Pt", unit: "Pa", min: 0.0, max: 1e7, description: "tank pressure, eq. (4)" },
+    ParamInfo { name: "kv", unit: "m3/(s.Pa0.5)", min: 1e-9, max: 1e-3, description: "valve gain, eq. (3)" },
+    ParamInfo { name: "P_eps", unit: "Pa", min: 1e5, max: 1e8, description: "minimum working pressure, eq. (31)" },
+    ParamInfo { name: "dP_min", unit: "Pa", min: 1e3, max: 1e7, description: "pressure-drop floor of eq. (36)" },
+    ParamInfo { name: "k1", unit: "1/s", min: 0.0, max: 1e3, description: "position gain, eq. (20)" },
+    ParamInfo { name: "k2", unit: "1/s", min: 0.0, max: 1e3, description: "velocity gain, eq. (23)" },
+    ParamInfo { name: "ks2", unit: "N.s/m", min: 0.0, max: 1e6, description: "robust force gain, eq. (24)" },
+    ParamInfo { name: "k3", unit: "1/s", min: 0.0, max: 1e3, description: "force gain, eq. (27)" },
+    ParamInfo { name: "ks3", unit: "m3/(s.N)", min: 0.0, max: 1e-3, description: "robust flow gain, eq. (28)" },
+    ParamInfo { name: "kp2", unit: "1/s", min: 0.0, max: 1e3, description: "pressure gain, eq. (33)" },
+    ParamInfo { name: "ksp2", unit: "m3/(s.Pa)", min: 0.0, max: 1e-6, description: "robust pressure gain, eq. (34)" },
+    ParamInfo { name: "w3", unit: "m/(s.N)", min: 0.0, max: 1.0, description: "weight of phi3*z3 in tau3, eq. (29)" },
+    ParamInfo { name: "blend_x2", unit: "1", min: 0.0, max: 1.0, description: "measured-velocity share, DelayRobust" },
+    ParamInfo { name: "kz1_comp", unit: "1/s", min: 0.0, max: 1e3, description: "z1 term in flow compensation, DelayRobust" },
+    ParamInfo { name: "lead", unit: "1", min: 0.0, max: 5.0, description: "velocity lead in samples, DelayRobust" },
+];

@@ -1,0 +1,114 @@
+//! Constrained trajectory planner, paper Section 3.1, eqs. (7)-(18).
+//!
+//! A discrete-time nonlinear filter (two integrators, eq. (7)) whose input is chosen by a sliding-mode
+//! law so that the planned trajectory x_r reaches the reference x_d in minimum time while
+//! `a_min <= xr_ddot <= a_max` and `v_min <= xr_dot <= v_max` (eq. (6)).
+//!
+//! The paper omits the law for delta in eq. (17). We use the discrete time-optimal filter of Zanasi,
+//! Guarino Lo Bianco and Tonielli (Automatica 2000), extended to asymmetric bounds with the
+//! reference acceleration fed forward (eq. (18)); the velocity clip includes that fed-forward
+//! acceleration, otherwise xr_dot would overshoot v_max by T*xd_ddot for one sample.
+
+use nalgebra::{Matrix2, Vector2};
+
+/// Planner bounds and sample time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Limits {
+    /// Sample time T [s].
+    pub t_s: f64,
+    /// Velocity bounds [m/s] (v_min < 0 < v_max).
+    pub v_min: f64,
+    /// Upper velocity bound [m/s].
+    pub v_max: f64,
+    /// Acceleration bounds [m/s^2] (a_min < 0 < a_max).
+    pub a_min: f64,
+    /// Upper acceleration bound [m/s^2].
+    pub a_max: f64,
+    /// Feedforward guard g [-]: xd_ddot is clamped into [(1-g)*a_min, (1-g)*a_max].
+    pub ff_guard: f64,
+}
+
+/// One planner step: the acceleration chosen at sample j and the state at sample j+1.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanStep {
+    /// xr_ddot(j) = v(j) + xd_ddot(j) [m/s^2], eq. (18); applied over [jT, (j+1)T].
+    pub xr_ddot: f64,
+    /// v(j) [m/s^2], eq. (17).
+    pub v: f64,
+    /// The filter state [x_r, xr_dot] at sample j+1 [m, m/s], eq. (8).
+    pub next: Vector2<f64>,
+}
+
+/// A_c of eq. (9).
+pub fn a_c(t: f64) -> Matrix2<f64> {
+    Matrix2::new(1.0, t, 0.0, 1.0)
+}
+
+/// B_c of eq. (9) (trapezoidal position update of eq. (7)).
+pub fn b_c(t: f64) -> Vector2<f64> {
+    Vector2::new(0.5 * t * t, t)
+}
+
+/// W^-1 of eqs. (13)-(14), written out: W = [[T^2, -T^2/2], [0, T]].
+pub fn w_inv(t: f64) -> Matrix2<f64> {
+    Matrix2::new(1.0 / (t * t), 0.5 / t, 0.0, 1.0 / t)
+}
+
+fn sat(x: f64) -> f64 {
+    x.clamp(-1.0, 1.0)
+}
+
+fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// Sliding variable delta of eq. (17) for the transformed error eta = W^-1 y (eq. (14)).
+///
+/// `ap`, `am` > 0 are the acceleration margins left above and below the fed-forward reference
+/// acceleration; `dv_lo`, `dv_hi` bound v so that the next planned velocity stays within limits.
+fn delta(eta: Vector2<f64>, ap: f64, am: f64, d1: f64, d2: f64) -> f64 {
+    let (eta1, eta2) = (eta[0], eta[1]);
+    // y ahead of the reference: the final (braking) phase accelerates positively, bounded by ap.
+    let a = if eta1 >= 0.0 { ap } else { am };
+    // Number of samples of the braking phase (Zanasi et al. 2000, eq. for m).
+    let m = libm::floor((1.0 + libm::sqrt(1.0 + 8.0 * libm::fabs(eta1) / a)) / 2.0);
+    let d_mt = eta2 + eta1 / m + a * (m - 1.0) / 2.0 * sgn(eta1);
+    // Velocity clip: v must not take xr_dot beyond [v_min, v_max] at the next sample.
+    d1.max(d_mt.min(d2))
+}
+
+/// One step of the constrained filter from state `xr = [x_r(j), xr_dot(j)]` towards the reference
+/// `(x_d(j), xd_dot(j), xd_ddot(j))`.
+///
+/// Returns `None` only if an intermediate value is not finite.
+pub fn step(lim: &Limits, xr: Vector2<f64>, x_d: f64, xd_dot: f64, xd_ddot: f64) -> Option<PlanStep> {
+    let t = lim.t_s;
+    let g = 1.0 - lim.ff_guard;
+    // Infeasible reference accelerations (e.g. a jump seen through differences) are clamped so the
+    // margins ap, am stay strictly positive; the filter absorbs the rest.
+    let xd_ddot = xd_ddot.clamp(g * lim.a_min, g * lim.a_max);
+    let ap = lim.a_max - xd_ddot;
+    let am = xd_ddot - lim.a_min;
+    // Error of eq. (10) and its transform, eq. (14).
+    let y = xr - Vector2::new(x_d, xd_dot);
+    let eta = w_inv(t) * y;
+    let d1 = eta[1] - (lim.v_max - xd_dot - t * xd_ddot) / t;
+    let d2 = eta[1] - (lim.v_min - xd_dot - t * xd_ddot) / t;
+    let dl = delta(eta, ap, am, d1, d2);
+    // Eq. (17) with signed bounds: v in [-am, ap], so xr_ddot in [a_min, a_max].
+    let v = if dl >= 0.0 { -am * sat(dl / am) } else { -ap * sat(dl / ap) };
+    let xr_ddot = xd_ddot + v;
+    // Eq. (8) with eq. (7)'s trapezoidal position update.
+    let next = a_c(t) * xr + b_c(t) * xr_ddot;
+    if xr_ddot.is_finite() && next[0].is_finite() && next[1].is_finite() {
+        Some(PlanStep { xr_ddot, v, next })
+    } else {
+        None
+    }
+}
