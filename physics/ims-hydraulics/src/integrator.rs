@@ -278,3 +278,33 @@ where
     let h = (100.0 * h0).min(h1).min(span);
     (if h.is_finite() && h > 0.0 { h } else { span * 1e-3 }, 1)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Order conditions of the 5th-order weights and consistency of the tableau rows.
+    #[test]
+    fn tableau_satisfies_order_conditions() {
+        let c = [0.0, C2, C3, C4, C5, 1.0];
+        let rows: [&[f64]; 6] = [
+            &[],
+            &[A21],
+            &[A31, A32],
+            &[A41, A42, A43],
+            &[A51, A52, A53, A54],
+            &[A61, A62, A63, A64, A65],
+        ];
+        for (i, r) in rows.iter().enumerate() {
+            assert!((r.iter().sum::<f64>() - c[i]).abs() < 1e-14, "row {i}");
+        }
+        let b = [B1, 0.0, B3, B4, B5, B6];
+        let sum = |k: i32| -> f64 { b.iter().zip(c.iter()).map(|(b, c)| b * c.powi(k)).sum() };
+        for k in 0..5 {
+            assert!((sum(k) - 1.0 / f64::from(k + 1)).abs() < 1e-14, "sum b c^{k}");
+        }
+        // Embedded weights differ from b by e and also sum to one.
+        let e = [E1, 0.0, E3, E4, E5, E6, E7];
+        assert!(e.iter().sum::<f64>().abs() < 1e-15);
+    }
+}

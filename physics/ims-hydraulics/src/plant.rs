@@ -7,9 +7,10 @@ use crate::params::PlantParams;
 use crate::state::{Aux, PlantInputs, PlantState, N_STATES};
 use serde::{Deserialize, Serialize};
 
-/// Default scalar tolerance (see README.md: meets 1e-6 relative error against a 1e-10
-/// reference on the test profiles with margin).
-pub const DEFAULT_TOLERANCE: f64 = 1e-9;
+/// Default scalar tolerance. README.md: at 1e-11 the worst relative error in x, P1, P2 over
+/// the test profiles is ~3e-7 against a 1e-10 DOP853 reference (1e-10 would give ~2e-6),
+/// at ~1900x real time for the Case-1 profile.
+pub const DEFAULT_TOLERANCE: f64 = 1e-11;
 
 /// Mixed error tolerance of the integrator: scale_i = atol_i + rtol*|y_i| over
 /// [x, v, P1, P2, s1, s2].
