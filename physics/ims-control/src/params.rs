@@ -179,7 +179,7 @@ impl ControllerParams {
             k2: 56.9,
             k3: 51.8,
             kp2: 20.3,
-            w3: 2e-9,
+            w3: 1e-10,
             gamma: SVector::<f64, 6>::from([0.0, 0.0, 4500.0, 0.0, 0.0, 0.0]),
             ..ControllerParams::default()
         }
