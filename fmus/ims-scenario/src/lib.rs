@@ -1,1 +1,7 @@
-//! placeholder
+//! ImsScenario.fmu: the reference trajectory x_d and the external load F_ext of the paper's three cases.
+
+mod model;
+
+pub use model::Scenario;
+
+ims_fmu::export_fmi2!(crate::Scenario);

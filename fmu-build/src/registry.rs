@@ -1,0 +1,40 @@
+//! The FMUs of the workspace: one line each. Adding an FMU means adding it here.
+
+use ims_fmu::description::{documentation_html, guid, model_description_xml, parameters_markdown};
+use ims_fmu::Model;
+
+/// What fmu-build needs to know about one FMU.
+pub struct FmuSpec {
+    /// modelIdentifier: name of the archive and of the shared library inside it.
+    pub identifier: &'static str,
+    /// Cargo package of the FMU's cdylib.
+    pub package: &'static str,
+    pub model_description: fn() -> Result<String, String>,
+    pub guid: fn() -> Result<String, String>,
+    pub documentation: fn(&str) -> String,
+    pub parameters: fn() -> String,
+}
+
+impl FmuSpec {
+    const fn of<M: Model>(identifier: &'static str, package: &'static str) -> Self {
+        FmuSpec {
+            identifier,
+            package,
+            model_description: model_description_xml::<M>,
+            guid: guid::<M>,
+            documentation: documentation_html::<M>,
+            parameters: parameters_markdown::<M>,
+        }
+    }
+
+    /// File name cargo gives the package's cdylib on Linux.
+    pub fn library_file(&self) -> String {
+        format!("lib{}.so", self.package.replace('-', "_"))
+    }
+}
+
+pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<ims_scenario_fmu::Scenario>("ImsScenario", "ims-scenario-fmu")];
+
+pub fn find(name: &str) -> Option<&'static FmuSpec> {
+    FMUS.iter().find(|f| f.identifier == name)
+}

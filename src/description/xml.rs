@@ -1,0 +1,373 @@
+//! modelDescription.xml from serde structs with quick-xml.
+
+use serde::Serialize;
+use sha2::{Digest, Sha256};
+
+use super::units;
+use crate::model::{Model, COMMON_LOG_CATEGORIES};
+use crate::variables::{Causality, Dependencies, Start, Variable};
+
+fn num(x: f64) -> String {
+    format!("{x}")
+}
+
+#[derive(Serialize)]
+struct FmiModelDescription {
+    #[serde(rename = "@fmiVersion")]
+    fmi_version: &'static str,
+    #[serde(rename = "@modelName")]
+    model_name: &'static str,
+    #[serde(rename = "@guid")]
+    guid: String,
+    #[serde(rename = "@description")]
+    description: &'static str,
+    #[serde(rename = "@version")]
+    version: &'static str,
+    #[serde(rename = "@generationTool")]
+    generation_tool: &'static str,
+    #[serde(rename = "@variableNamingConvention")]
+    naming: &'static str,
+    #[serde(rename = "@numberOfEventIndicators")]
+    event_indicators: u32,
+    #[serde(rename = "CoSimulation")]
+    co_simulation: CoSimulation,
+    #[serde(rename = "UnitDefinitions")]
+    unit_definitions: UnitDefinitions,
+    #[serde(rename = "LogCategories")]
+    log_categories: LogCategories,
+    #[serde(rename = "DefaultExperiment")]
+    default_experiment: DefaultExperiment,
+    #[serde(rename = "ModelVariables")]
+    model_variables: ModelVariables,
+    #[serde(rename = "ModelStructure")]
+    model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct CoSimulation {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@canHandleVariableCommunicationStepSize")]
+    variable_step: bool,
+    #[serde(rename = "@canInterpolateInputs")]
+    interpolate_inputs: bool,
+    #[serde(rename = "@maxOutputDerivativeOrder")]
+    max_output_derivative_order: u32,
+    #[serde(rename = "@canRunAsynchronuously")]
+    asynchronous: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    only_once: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional_derivative: bool,
+}
+
+#[derive(Serialize)]
+struct UnitDefinitions {
+    #[serde(rename = "Unit")]
+    units: Vec<UnitXml>,
+}
+
+#[derive(Serialize)]
+struct UnitXml {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "BaseUnit", skip_serializing_if = "Option::is_none")]
+    base: Option<BaseUnit>,
+    #[serde(rename = "DisplayUnit")]
+    display: Vec<DisplayUnit>,
+}
+
+#[derive(Serialize)]
+struct BaseUnit {
+    #[serde(rename = "@kg", skip_serializing_if = "is_zero")]
+    kg: i32,
+    #[serde(rename = "@m", skip_serializing_if = "is_zero")]
+    m: i32,
+    #[serde(rename = "@s", skip_serializing_if = "is_zero")]
+    s: i32,
+}
+
+fn is_zero(x: &i32) -> bool {
+    *x == 0
+}
+
+#[derive(Serialize)]
+struct DisplayUnit {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@factor")]
+    factor: String,
+}
+
+#[derive(Serialize)]
+struct LogCategories {
+    #[serde(rename = "Category")]
+    categories: Vec<Category>,
+}
+
+#[derive(Serialize)]
+struct Category {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@description")]
+    description: &'static str,
+}
+
+#[derive(Serialize)]
+struct DefaultExperiment {
+    #[serde(rename = "@startTime")]
+    start_time: String,
+    #[serde(rename = "@stopTime")]
+    stop_time: String,
+    #[serde(rename = "@stepSize")]
+    step_size: String,
+    #[serde(rename = "@tolerance", skip_serializing_if = "Option::is_none")]
+    tolerance: Option<String>,
+}
+
+#[derive(Serialize)]
+struct ModelVariables {
+    #[serde(rename = "ScalarVariable")]
+    variables: Vec<ScalarVariable>,
+}
+
+#[derive(Serialize)]
+struct ScalarVariable {
+    #[serde(rename = "@name")]
+    name: &'static str,
+    #[serde(rename = "@valueReference")]
+    value_reference: u32,
+    #[serde(rename = "@description", skip_serializing_if = "str::is_empty")]
+    description: &'static str,
+    #[serde(rename = "@causality")]
+    causality: &'static str,
+    #[serde(rename = "@variability")]
+    variability: &'static str,
+    #[serde(rename = "@initial", skip_serializing_if = "Option::is_none")]
+    initial: Option<&'static str>,
+    #[serde(rename = "$value")]
+    typed: Typed,
+}
+
+#[derive(Serialize)]
+enum Typed {
+    Real(RealAttrs),
+    Integer(IntegerAttrs),
+    Boolean(BooleanAttrs),
+    String(StringAttrs),
+}
+
+#[derive(Serialize)]
+struct RealAttrs {
+    #[serde(rename = "@unit", skip_serializing_if = "Option::is_none")]
+    unit: Option<&'static str>,
+    #[serde(rename = "@displayUnit", skip_serializing_if = "Option::is_none")]
+    display_unit: Option<&'static str>,
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<String>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<String>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
+}
+
+#[derive(Serialize)]
+struct IntegerAttrs {
+    #[serde(rename = "@min", skip_serializing_if = "Option::is_none")]
+    min: Option<i64>,
+    #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
+    max: Option<i64>,
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<i32>,
+}
+
+#[derive(Serialize)]
+struct BooleanAttrs {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<bool>,
+}
+
+#[derive(Serialize)]
+struct StringAttrs {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<&'static str>,
+}
+
+#[derive(Serialize)]
+struct ModelStructure {
+    #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none")]
+    outputs: Option<Unknowns>,
+    #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none")]
+    initial_unknowns: Option<Unknowns>,
+}
+
+#[derive(Serialize)]
+struct Unknowns {
+    #[serde(rename = "Unknown")]
+    unknowns: Vec<Unknown>,
+}
+
+#[derive(Serialize)]
+struct Unknown {
+    #[serde(rename = "@index")]
+    index: usize,
+    #[serde(rename = "@dependencies", skip_serializing_if = "Option::is_none")]
+    dependencies: Option<String>,
+}
+
+fn typed(v: &Variable) -> Typed {
+    match v.start {
+        Start::Real(_) | Start::NoneReal => Typed::Real(RealAttrs {
+            unit: v.unit,
+            display_unit: v.display_unit,
+            min: v.min.map(num),
+            max: v.max.map(num),
+            start: if let Start::Real(x) = v.start { Some(num(x)) } else { None },
+        }),
+        Start::Integer(_) | Start::NoneInteger => Typed::Integer(IntegerAttrs {
+            min: v.min.map(|x| x as i64),
+            max: v.max.map(|x| x as i64),
+            start: if let Start::Integer(n) = v.start { Some(n) } else { None },
+        }),
+        Start::Boolean(_) | Start::NoneBoolean => {
+            Typed::Boolean(BooleanAttrs { start: if let Start::Boolean(b) = v.start { Some(b) } else { None } })
+        }
+        Start::String(s) => Typed::String(StringAttrs { start: Some(s) }),
+    }
+}
+
+fn describe<M: Model>(guid: String) -> FmiModelDescription {
+    let info = M::info();
+    let vars = info.variables;
+    let mut used: Vec<&'static units::UnitDef> = Vec::new();
+    for v in vars {
+        if let Some(unit) = v.unit.and_then(units::find) {
+            if !used.iter().any(|u| u.name == unit.name) {
+                used.push(unit);
+            }
+        }
+    }
+    let unit_definitions = UnitDefinitions {
+        units: used
+            .iter()
+            .map(|u| UnitXml {
+                name: u.name,
+                base: u.has_base.then_some(BaseUnit { kg: u.kg, m: u.m, s: u.s }),
+                display: u.display.iter().map(|(n, f)| DisplayUnit { name: n, factor: num(*f) }).collect(),
+            })
+            .collect(),
+    };
+    let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let outputs: Vec<Unknown> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| Unknown {
+            index: i + 1,
+            dependencies: Some(match v.dependencies {
+                Dependencies::None => String::new(),
+                Dependencies::On(names) => {
+                    let mut idx: Vec<usize> = names.iter().filter_map(|n| index_of(n)).collect();
+                    idx.sort_unstable();
+                    idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+                }
+            }),
+        })
+        .collect();
+    // Required initial unknowns in co-simulation: outputs and calculated parameters whose initial is
+    // approx or calculated. Their dependencies are left to the default (all knowns).
+    let initial: Vec<Unknown> = vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| {
+            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+                && v.initial().is_some_and(|i| i != crate::variables::Initial::Exact)
+        })
+        .map(|(i, _)| Unknown { index: i + 1, dependencies: None })
+        .collect();
+    FmiModelDescription {
+        fmi_version: "2.0",
+        model_name: info.identifier,
+        guid,
+        description: info.description,
+        version: info.version,
+        generation_tool: "ims-fmu fmu-build",
+        naming: "flat",
+        event_indicators: 0,
+        co_simulation: CoSimulation {
+            model_identifier: info.identifier,
+            needs_execution_tool: false,
+            variable_step: info.variable_step_size,
+            interpolate_inputs: false,
+            max_output_derivative_order: 0,
+            asynchronous: false,
+            only_once: false,
+            no_memory_functions: true,
+            get_set_state: true,
+            serialize_state: true,
+            directional_derivative: false,
+        },
+        unit_definitions,
+        log_categories: LogCategories {
+            categories: COMMON_LOG_CATEGORIES
+                .iter()
+                .chain(M::log_categories().iter())
+                .map(|(name, description)| Category { name, description })
+                .collect(),
+        },
+        default_experiment: DefaultExperiment {
+            start_time: num(info.start_time),
+            stop_time: num(info.stop_time),
+            step_size: num(info.step_size),
+            tolerance: info.tolerance.map(num),
+        },
+        model_variables: ModelVariables {
+            variables: vars
+                .iter()
+                .map(|v| ScalarVariable {
+                    name: v.name,
+                    value_reference: v.vr,
+                    description: v.description,
+                    causality: v.causality.name(),
+                    variability: v.variability.name(),
+                    initial: v.initial().filter(|_| v.causality != Causality::Input).map(|i| i.name()),
+                    typed: typed(v),
+                })
+                .collect(),
+        },
+        model_structure: ModelStructure {
+            outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
+            initial_unknowns: (!initial.is_empty()).then_some(Unknowns { unknowns: initial }),
+        },
+    }
+}
+
+fn render<M: Model>(guid: String) -> Result<String, String> {
+    let mut body = String::new();
+    let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
+        .map_err(|e| format!("XML serializer: {e}"))?;
+    ser.indent(' ', 2);
+    describe::<M>(guid).serialize(ser).map_err(|e| format!("cannot write modelDescription.xml: {e}"))?;
+    Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
+}
+
+/// The GUID: derived from the description's content (the XML with an empty GUID), so any change of the
+/// interface gives a new one and two different FMUs never share one.
+pub fn guid<M: Model>() -> Result<String, String> {
+    let digest = Sha256::digest(render::<M>(String::new())?.as_bytes());
+    let h: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
+    Ok(format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32]))
+}
+
+/// The complete modelDescription.xml of model `M`.
+pub fn model_description_xml<M: Model>() -> Result<String, String> {
+    render::<M>(guid::<M>()?)
+}

@@ -1,0 +1,668 @@
+//! The C ABI: every FMI 2.0 common and co-simulation function, generic over the model, plus the
+//! `export_fmi2!` macro that instantiates them with unmangled names in an FMU's cdylib.
+//!
+//! Each entry point checks its pointers, catches panics (a panic never unwinds into the importer: it
+//! becomes fmi2Fatal with a log message) and hands the work to [`Instance`].
+
+pub mod logger;
+pub mod types;
+
+use std::ffi::{c_char, CStr};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use crate::instance::{Call, Core, Incoming, Instance, Phase};
+use crate::model::{Model, Status, LOG_ERROR, LOG_FATAL};
+use crate::variables::VarType;
+use logger::{c_string, status_code, CLogger};
+use types::*;
+
+/// Marks a live instance of this layer; guards against freed or foreign component pointers.
+const MAGIC: u64 = 0x494d_535f_464d_5532; // "IMS_FMU2"
+
+/// What the component pointer points to.
+pub struct Slot<M: Model> {
+    magic: u64,
+    guid: String,
+    inst: Instance<M>,
+    /// FMU states handed out and not yet freed (freed with the instance).
+    states: Vec<*mut Core<M>>,
+    /// Keeps strings returned by fmi2GetString alive until the next call.
+    strings: Vec<std::ffi::CString>,
+}
+
+fn status_of(s: Status) -> fmi2Status {
+    status_code(s)
+}
+
+/// Runs `f` on the instance behind `c`, turning a NULL/foreign pointer into fmi2Error and a panic into
+/// fmi2Fatal.
+unsafe fn guard<M: Model>(c: fmi2Component, f: impl FnOnce(&mut Slot<M>) -> fmi2Status) -> fmi2Status {
+    if c.is_null() {
+        return FMI2_ERROR;
+    }
+    let slot = c as *mut Slot<M>;
+    // SAFETY: a non-NULL component comes from fmi2Instantiate of this library; the magic check
+    // catches most freed or foreign pointers before anything else is touched.
+    if unsafe { (*slot).magic } != MAGIC {
+        return FMI2_ERROR;
+    }
+    let r = catch_unwind(AssertUnwindSafe(|| f(unsafe { &mut *slot })));
+    match r {
+        Ok(s) => s,
+        Err(_) => {
+            let slot = unsafe { &mut *slot };
+            slot.inst.core.phase = Phase::Fatal;
+            let _ = catch_unwind(AssertUnwindSafe(|| {
+                slot.inst.log(Status::Fatal, LOG_FATAL, "internal error: the FMU panicked; the instance is unusable now")
+            }));
+            FMI2_FATAL
+        }
+    }
+}
+
+unsafe fn opt_str<'a>(s: fmi2String) -> Option<&'a str> {
+    if s.is_null() {
+        None
+    } else {
+        unsafe { CStr::from_ptr(s) }.to_str().ok()
+    }
+}
+
+unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+fn null_arg<M: Model>(slot: &mut Slot<M>, func: &str, arg: &str) -> fmi2Status {
+    status_of(slot.inst.fail(&format!("{func}: argument '{arg}' is NULL")))
+}
+
+// ---------------------------------------------------------------- instance life cycle
+
+pub fn get_types_platform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    VERSION.as_ptr()
+}
+
+/// fmi2Instantiate: NULL (after logging why, where a logger exists) for a wrong fmuType or GUID, NULL
+/// callbacks or logger, or a NULL instance name.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    fmu_guid: fmi2String,
+    _resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| unsafe {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        let functions = &*functions;
+        let Some(logger) = functions.logger else { return std::ptr::null_mut() };
+        let name = opt_str(instance_name).unwrap_or("");
+        let clog = CLogger { logger, env: functions.component_environment, name: c_string(name) };
+        let refuse = |msg: &str| {
+            clog.call(Status::Error, LOG_ERROR, &format!("fmi2Instantiate: {msg}"));
+            std::ptr::null_mut()
+        };
+        if instance_name.is_null() {
+            return refuse("instanceName is NULL");
+        }
+        if fmu_type != FMI2_CO_SIMULATION {
+            return refuse(&format!(
+                "{} is a co-simulation FMU; fmuType {fmu_type} (model exchange) is not supported",
+                M::info().identifier
+            ));
+        }
+        let guid = match crate::description::guid::<M>() {
+            Ok(g) => g,
+            Err(e) => return refuse(&e),
+        };
+        match opt_str(fmu_guid) {
+            Some(g) if g == guid => {}
+            Some(g) => return refuse(&format!("GUID {g} does not match this FMU's GUID {guid}")),
+            None => return refuse("fmuGUID is NULL"),
+        }
+        let inst = Instance::<M>::new(name, Box::new(clog), logging_on != 0);
+        let slot = Box::new(Slot { magic: MAGIC, guid, inst, states: Vec::new(), strings: Vec::new() });
+        Box::into_raw(slot) as fmi2Component
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+        let slot = c as *mut Slot<M>;
+        if (*slot).magic != MAGIC {
+            return;
+        }
+        (*slot).magic = 0;
+        let slot = Box::from_raw(slot);
+        for s in &slot.states {
+            drop(Box::from_raw(*s));
+        }
+    }));
+}
+
+pub unsafe fn set_debug_logging<M: Model>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |slot| {
+            let Some(cats) = slice(categories, n) else { return null_arg(slot, "fmi2SetDebugLogging", "categories") };
+            let mut names = Vec::with_capacity(n);
+            for &p in cats {
+                match opt_str(p) {
+                    Some(s) => names.push(s),
+                    None => return null_arg(slot, "fmi2SetDebugLogging", "categories[i]"),
+                }
+            }
+            status_of(slot.inst.set_debug_logging(logging_on != 0, &names))
+        })
+    }
+}
+
+pub unsafe fn setup_experiment<M: Model>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            status_of(s.inst.setup_experiment(
+                (tolerance_defined != 0).then_some(tolerance),
+                start,
+                (stop_defined != 0).then_some(stop),
+            ))
+        })
+    }
+}
+
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.enter_initialization_mode())) }
+}
+
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.exit_initialization_mode())) }
+}
+
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.terminate())) }
+}
+
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.reset())) }
+}
+
+// ---------------------------------------------------------------- get / set
+
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetReal", "vr") };
+            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetReal", "value") };
+            status_of(s.inst.get_real(vr, out))
+        })
+    }
+}
+
+pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetInteger", "vr") };
+            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetInteger", "value") };
+            status_of(s.inst.get_integer(vr, out))
+        })
+    }
+}
+
+pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetBoolean", "vr") };
+            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetBoolean", "value") };
+            let mut tmp = vec![false; n];
+            let st = s.inst.get_boolean(vr, &mut tmp);
+            for (o, b) in out.iter_mut().zip(tmp) {
+                *o = b as fmi2Boolean;
+            }
+            status_of(st)
+        })
+    }
+}
+
+pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetString", "vr") };
+            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetString", "value") };
+            let mut tmp = Vec::new();
+            let st = s.inst.get_string(vr, &mut tmp);
+            s.strings = tmp.iter().map(|t| c_string(t)).collect();
+            for (o, cs) in out.iter_mut().zip(&s.strings) {
+                *o = cs.as_ptr();
+            }
+            status_of(st)
+        })
+    }
+}
+
+unsafe fn set_typed<M: Model, T: Copy>(
+    c: fmi2Component,
+    vt: VarType,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const T,
+    conv: impl Fn(T) -> Option<Incoming<'static>>,
+) -> fmi2Status {
+    let func = match vt {
+        VarType::Real => "fmi2SetReal",
+        VarType::Integer => "fmi2SetInteger",
+        VarType::Boolean => "fmi2SetBoolean",
+        VarType::String => "fmi2SetString",
+    };
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(vr) = slice(vr, n) else { return null_arg(s, func, "vr") };
+            let Some(vals) = slice(v, n) else { return null_arg(s, func, "value") };
+            let mut incoming = Vec::with_capacity(n);
+            for &x in vals {
+                match conv(x) {
+                    Some(i) => incoming.push(i),
+                    None => return null_arg(s, func, "value[i]"),
+                }
+            }
+            status_of(s.inst.set(vt, vr, &incoming))
+        })
+    }
+}
+
+pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+    unsafe { set_typed::<M, f64>(c, VarType::Real, vr, n, v, |x| Some(Incoming::Real(x))) }
+}
+
+pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+    unsafe { set_typed::<M, i32>(c, VarType::Integer, vr, n, v, |x| Some(Incoming::Integer(x))) }
+}
+
+pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+    unsafe { set_typed::<M, i32>(c, VarType::Boolean, vr, n, v, |x| Some(Incoming::Boolean(x != 0))) }
+}
+
+pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+    // SAFETY of the 'static: the strings are copied by `Instance::set` before this call returns.
+    unsafe { set_typed::<M, fmi2String>(c, VarType::String, vr, n, v, |p| opt_str(p).map(Incoming::String)) }
+}
+
+// ---------------------------------------------------------------- FMU state
+
+fn known<M: Model>(slot: &Slot<M>, p: fmi2FMUstate) -> Option<usize> {
+    slot.states.iter().position(|&s| s as fmi2FMUstate == p)
+}
+
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if state.is_null() {
+                return null_arg(s, "fmi2GetFMUstate", "FMUstate");
+            }
+            let core = match s.inst.get_state() {
+                Ok(core) => core,
+                Err(st) => return status_of(st),
+            };
+            let old = *state;
+            if old.is_null() {
+                let p = Box::into_raw(Box::new(core));
+                s.states.push(p);
+                *state = p as fmi2FMUstate;
+            } else if let Some(i) = known(s, old) {
+                *s.states[i] = core;
+            } else {
+                return status_of(s.inst.fail("fmi2GetFMUstate: *FMUstate is neither NULL nor a state of this instance"));
+            }
+            FMI2_OK
+        })
+    }
+}
+
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(i) = known(s, state) else {
+                return status_of(s.inst.fail("fmi2SetFMUstate: FMUstate is not a state of this instance"));
+            };
+            let core = &*s.states[i];
+            status_of(s.inst.set_state(core))
+        })
+    }
+}
+
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if state.is_null() {
+                return null_arg(s, "fmi2FreeFMUstate", "FMUstate");
+            }
+            if (*state).is_null() {
+                return FMI2_OK;
+            }
+            let Some(i) = known(s, *state) else {
+                return status_of(s.inst.fail("fmi2FreeFMUstate: FMUstate is not a state of this instance"));
+            };
+            drop(Box::from_raw(s.states.swap_remove(i)));
+            *state = std::ptr::null_mut();
+            FMI2_OK
+        })
+    }
+}
+
+fn serialized<M: Model>(s: &mut Slot<M>, state: fmi2FMUstate, func: &str) -> Result<Vec<u8>, fmi2Status> {
+    if !s.inst.allow(Call::FmuState) {
+        return Err(FMI2_ERROR);
+    }
+    let Some(i) = known(s, state) else {
+        return Err(status_of(s.inst.fail(&format!("{func}: FMUstate is not a state of this instance"))));
+    };
+    // SAFETY: pointers in `states` are live boxes owned by this slot.
+    let core = unsafe { &*s.states[i] };
+    crate::state::serialize(core, &s.guid).map_err(|e| status_of(s.inst.fail(&format!("{func}: {e}"))))
+}
+
+pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if size.is_null() {
+                return null_arg(s, "fmi2SerializedFMUstateSize", "size");
+            }
+            match serialized(s, state, "fmi2SerializedFMUstateSize") {
+                Ok(bytes) => {
+                    *size = bytes.len();
+                    FMI2_OK
+                }
+                Err(st) => st,
+            }
+        })
+    }
+}
+
+pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let bytes = match serialized(s, state, "fmi2SerializeFMUstate") {
+                Ok(b) => b,
+                Err(st) => return st,
+            };
+            if size < bytes.len() {
+                return status_of(s.inst.fail(&format!(
+                    "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} bytes needed",
+                    bytes.len()
+                )));
+            }
+            let Some(dst) = slice_mut(out as *mut u8, bytes.len()) else {
+                return null_arg(s, "fmi2SerializeFMUstate", "serializedState");
+            };
+            dst.copy_from_slice(&bytes);
+            FMI2_OK
+        })
+    }
+}
+
+pub unsafe fn deserialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if !s.inst.allow(Call::FmuState) {
+                return FMI2_ERROR;
+            }
+            if state.is_null() {
+                return null_arg(s, "fmi2DeSerializeFMUstate", "FMUstate");
+            }
+            let Some(src) = slice(bytes as *const u8, size) else {
+                return null_arg(s, "fmi2DeSerializeFMUstate", "serializedState");
+            };
+            let core = match crate::state::deserialize::<M>(src, &s.guid) {
+                Ok(core) => core,
+                Err(e) => return status_of(s.inst.fail(&format!("fmi2DeSerializeFMUstate: {e}"))),
+            };
+            let old = *state;
+            if old.is_null() {
+                let p = Box::into_raw(Box::new(core));
+                s.states.push(p);
+                *state = p as fmi2FMUstate;
+            } else if let Some(i) = known(s, old) {
+                *s.states[i] = core;
+            } else {
+                return status_of(s.inst.fail("fmi2DeSerializeFMUstate: *FMUstate is neither NULL nor a state of this instance"));
+            }
+            FMI2_OK
+        })
+    }
+}
+
+// ---------------------------------------------------------------- unsupported capabilities
+
+/// Functions whose capability flag is false: fmi2Error with a message (or the state machine's error).
+pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, why: &str) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if !s.inst.allow(call) {
+                return FMI2_ERROR;
+            }
+            status_of(s.inst.fail(&format!("{}: not supported by this FMU ({why})", call.fmi_name())))
+        })
+    }
+}
+
+// ---------------------------------------------------------------- stepping and status
+
+pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.do_step(t, h))) }
+}
+
+pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if value.is_null() {
+                return null_arg(s, "fmi2GetStatus", "value");
+            }
+            if let Err(st) = s.inst.last_successful_time() {
+                return status_of(st);
+            }
+            match kind {
+                // Steps are never asynchronous, so the last step's status is all there is to report.
+                FMI2_DO_STEP_STATUS => {
+                    *value = if s.inst.phase() == Phase::StepFailed { FMI2_DISCARD } else { FMI2_OK };
+                    FMI2_OK
+                }
+                _ => status_of(s.inst.fail(&format!("fmi2GetStatus: status kind {kind} is not available (steps are never pending)"))),
+            }
+        })
+    }
+}
+
+pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if value.is_null() {
+                return null_arg(s, "fmi2GetRealStatus", "value");
+            }
+            match s.inst.last_successful_time() {
+                Err(st) => status_of(st),
+                Ok(t) if kind == FMI2_LAST_SUCCESSFUL_TIME => {
+                    *value = t;
+                    FMI2_OK
+                }
+                Ok(_) => status_of(s.inst.fail(&format!("fmi2GetRealStatus: status kind {kind} is not a Real status"))),
+            }
+        })
+    }
+}
+
+pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if value.is_null() {
+                return null_arg(s, "fmi2GetIntegerStatus", "value");
+            }
+            if let Err(st) = s.inst.last_successful_time() {
+                return status_of(st);
+            }
+            status_of(s.inst.fail(&format!("fmi2GetIntegerStatus: status kind {kind} is not an Integer status")))
+        })
+    }
+}
+
+pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if value.is_null() {
+                return null_arg(s, "fmi2GetBooleanStatus", "value");
+            }
+            match s.inst.terminated() {
+                Err(st) => status_of(st),
+                Ok(b) if kind == FMI2_TERMINATED => {
+                    *value = b as fmi2Boolean;
+                    FMI2_OK
+                }
+                Ok(_) => status_of(s.inst.fail(&format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status"))),
+            }
+        })
+    }
+}
+
+pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if value.is_null() {
+                return null_arg(s, "fmi2GetStringStatus", "value");
+            }
+            if let Err(st) = s.inst.last_successful_time() {
+                return status_of(st);
+            }
+            if kind == FMI2_PENDING_STATUS {
+                *value = c"no step is pending: steps are never asynchronous".as_ptr();
+                return FMI2_OK;
+            }
+            status_of(s.inst.fail(&format!("fmi2GetStringStatus: status kind {kind} is not a String status")))
+        })
+    }
+}
+
+/// Exports every FMI 2.0 common and co-simulation function for model type `$model` from the cdylib
+/// this macro is expanded in.
+#[macro_export]
+macro_rules! export_fmi2 {
+    ($model:ty) => {
+        mod __fmi2_exports {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::ffi as f;
+            use $crate::ffi::types::*;
+            use $crate::instance::Call;
+            use std::ffi::c_char;
+            type M = $model;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { f::get_types_platform() }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const c_char { f::get_version() }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status { f::set_debug_logging::<M>(c, on, n, cats) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, cb: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component { f::instantiate::<M>(name, ty, guid, res, cb, visible, logging) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { f::free_instance::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { f::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { f::enter_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { f::exit_initialization_mode::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { f::terminate::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { f::reset::<M>(c) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status { f::get_real::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status { f::get_integer::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status { f::get_boolean::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status { f::get_string::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status { f::set_real::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status { f::set_integer::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status { f::set_boolean::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status { f::set_string::<M>(c, vr, n, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { f::get_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status { f::set_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { f::free_fmu_state::<M>(c, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status { f::serialized_fmu_state_size::<M>(c, s, size) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status { f::serialize_fmu_state::<M>(c, s, b, size) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status { f::deserialize_fmu_state::<M>(c, b, size, s) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::DirectionalDerivative, "providesDirectionalDerivative is false") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::SetRealInputDerivatives, "canInterpolateInputs is false") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, nsp: fmi2Boolean) -> fmi2Status { f::do_step::<M>(c, t, h, nsp) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { f::unsupported::<M>(c, Call::CancelStep, "steps are never asynchronous") }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status { f::get_status::<M>(c, k, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status { f::get_real_status::<M>(c, k, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status { f::get_integer_status::<M>(c, k, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { f::get_boolean_status::<M>(c, k, v) }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status { f::get_string_status::<M>(c, k, v) }
+        }
+    };
+}

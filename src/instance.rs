@@ -1,0 +1,606 @@
+//! One FMU instance in safe Rust: the FMI 2.0 co-simulation state machine, get/set by value reference
+//! with the causality and variability rules, stepping and FMU state. `ffi` only translates C to this.
+
+use serde::{Deserialize, Serialize};
+
+use crate::model::{Context, Log, Model, ModelError, Status, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
+use crate::values::Values;
+use crate::variables::{Causality, Start, VarType, Variability, Variable};
+
+/// The states of the FMI 2.0 co-simulation state machine (spec section 4.2.4) an instance can be in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+/// The FMI functions, for the state machine's table and for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Call {
+    SetDebugLogging,
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    Get,
+    Set,
+    FmuState,
+    DoStep,
+    Status,
+    DirectionalDerivative,
+    SetRealInputDerivatives,
+    GetRealOutputDerivatives,
+    CancelStep,
+}
+
+impl Call {
+    /// Whether the standard allows this call in `phase`. `Get` is allowed in every phase after
+    /// instantiation but Fatal: some masters read every variable right after fmi2Instantiate.
+    pub fn allowed_in(self, phase: Phase) -> bool {
+        use Phase::*;
+        if phase == Fatal {
+            return false;
+        }
+        match self {
+            Call::SetDebugLogging | Call::Reset | Call::FmuState | Call::Get => true,
+            Call::SetupExperiment | Call::EnterInitializationMode => phase == Instantiated,
+            Call::ExitInitializationMode => phase == InitializationMode,
+            Call::Terminate => matches!(phase, StepComplete | StepFailed),
+            Call::Set | Call::SetRealInputDerivatives => matches!(phase, Instantiated | InitializationMode | StepComplete),
+            Call::DoStep => phase == StepComplete,
+            Call::Status => matches!(phase, StepComplete | StepFailed | Terminated),
+            Call::DirectionalDerivative | Call::GetRealOutputDerivatives => {
+                !matches!(phase, Instantiated)
+            }
+            Call::CancelStep => false,
+        }
+    }
+
+    pub fn fmi_name(self) -> &'static str {
+        match self {
+            Call::SetDebugLogging => "fmi2SetDebugLogging",
+            Call::SetupExperiment => "fmi2SetupExperiment",
+            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
+            Call::Terminate => "fmi2Terminate",
+            Call::Reset => "fmi2Reset",
+            Call::Get => "fmi2Get*",
+            Call::Set => "fmi2Set*",
+            Call::FmuState => "fmi2*FMUstate",
+            Call::DoStep => "fmi2DoStep",
+            Call::Status => "fmi2Get*Status",
+            Call::DirectionalDerivative => "fmi2GetDirectionalDerivative",
+            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
+            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
+            Call::CancelStep => "fmi2CancelStep",
+        }
+    }
+}
+
+/// Receives every message of an instance; the C glue forwards to the importer's logger callback.
+pub trait LogSink: Send {
+    fn emit(&mut self, status: Status, category: &str, message: &str);
+}
+
+/// Everything that determines an instance's future: what fmi2GetFMUstate captures.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+#[serde(bound = "M: Model")]
+pub struct Core<M: Model> {
+    pub phase: Phase,
+    pub time: f64,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+    pub values: Values,
+    pub model: M,
+    /// Values were set since calculated values were last brought up to date.
+    pub dirty: bool,
+    /// Set by the model when it asks the master to stop (fmi2Terminated status).
+    pub terminate_requested: bool,
+}
+
+impl<M: Model> Core<M> {
+    fn fresh() -> Self {
+        Core {
+            phase: Phase::Instantiated,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+            values: Values::from_table(M::info().variables),
+            model: M::new(),
+            dirty: true,
+            terminate_requested: false,
+        }
+    }
+}
+
+/// A value set through one of the typed setters.
+#[derive(Clone, Copy, Debug)]
+pub enum Incoming<'a> {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'a str),
+}
+
+/// Relative tolerance on currentCommunicationPoint: masters that accumulate `t += h` or convert through
+/// integer nanoseconds land a few ulps away from the FMU's own time.
+pub const TIME_TOLERANCE: f64 = 1e-9;
+
+/// One FMU instance.
+pub struct Instance<M: Model> {
+    name: String,
+    sink: Box<dyn LogSink>,
+    logging_on: bool,
+    /// Debug categories enabled, parallel to [`Instance::categories`].
+    enabled: Vec<bool>,
+    pub(crate) core: Core<M>,
+}
+
+/// Adapter handing the model a [`Log`] that respects the instance's debug-logging settings.
+struct ModelLog<'a> {
+    sink: &'a mut dyn LogSink,
+    logging_on: bool,
+    enabled: &'a [bool],
+}
+
+fn category_index<M: Model>(category: &str) -> Option<usize> {
+    COMMON_LOG_CATEGORIES
+        .iter()
+        .map(|c| c.0)
+        .chain(M::log_categories().iter().map(|c| c.0))
+        .position(|c| c == category)
+}
+
+impl ModelLog<'_> {
+    fn emit<M: Model>(&mut self, status: Status, category: &str, message: &str) {
+        // Warnings and errors always reach the importer; debug messages only when asked for.
+        let wanted = status >= Status::Warning
+            || (self.logging_on && category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true)));
+        if wanted {
+            self.sink.emit(status, category, message);
+        }
+    }
+}
+
+struct TypedLog<'a, M> {
+    inner: ModelLog<'a>,
+    _m: std::marker::PhantomData<M>,
+}
+
+impl<M: Model> Log for TypedLog<'_, M> {
+    fn log(&mut self, status: Status, category: &'static str, message: &str) {
+        self.inner.emit::<M>(status, category, message);
+    }
+}
+
+impl<M: Model> Instance<M> {
+    pub fn new(name: &str, sink: Box<dyn LogSink>, logging_on: bool) -> Self {
+        let n = Self::categories().len();
+        Instance { name: name.to_owned(), sink, logging_on, enabled: vec![true; n], core: Core::fresh() }
+    }
+
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    pub fn phase(&self) -> Phase {
+        self.core.phase
+    }
+
+    pub fn time(&self) -> f64 {
+        self.core.time
+    }
+
+    /// All declared log categories: the common ones, then the model's.
+    pub fn categories() -> Vec<&'static str> {
+        COMMON_LOG_CATEGORIES.iter().map(|c| c.0).chain(M::log_categories().iter().map(|c| c.0)).collect()
+    }
+
+    fn split_log(&mut self) -> (TypedLog<'_, M>, &mut Core<M>) {
+        let log = TypedLog {
+            inner: ModelLog { sink: self.sink.as_mut(), logging_on: self.logging_on, enabled: &self.enabled },
+            _m: std::marker::PhantomData,
+        };
+        (log, &mut self.core)
+    }
+
+    /// Logs with the instance's filtering rules.
+    pub fn log(&mut self, status: Status, category: &'static str, message: &str) {
+        let (mut log, _) = self.split_log();
+        log.log(status, category, message);
+    }
+
+    /// Logs an error and returns `Status::Error`.
+    pub fn fail(&mut self, message: &str) -> Status {
+        self.log(Status::Error, LOG_ERROR, message);
+        Status::Error
+    }
+
+    /// Checks the state machine; logs "illegal call sequence" when the call is not allowed now.
+    pub fn allow(&mut self, call: Call) -> bool {
+        if call.allowed_in(self.core.phase) {
+            self.log(Status::Ok, LOG_CALLS, call.fmi_name());
+            return true;
+        }
+        let msg = format!("{}: illegal call sequence (the instance is in state {:?})", call.fmi_name(), self.core.phase);
+        self.log(Status::Error, LOG_ERROR, &msg);
+        false
+    }
+
+    fn report(&mut self, result: Result<Status, ModelError>) -> Status {
+        match result {
+            Ok(s) => s,
+            Err(e) => {
+                let cat = if e.status <= Status::Warning { LOG_WARNING } else { LOG_ERROR };
+                let s = e.status;
+                self.log(s, cat, &e.message);
+                s
+            }
+        }
+    }
+
+    // ----- logging -----
+
+    pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
+        if !self.allow(Call::SetDebugLogging) {
+            return Status::Error;
+        }
+        let mut idx = Vec::with_capacity(categories.len());
+        for c in categories {
+            match category_index::<M>(c) {
+                Some(i) => idx.push(i),
+                None => {
+                    let known = Self::categories().join(", ");
+                    return self.fail(&format!("fmi2SetDebugLogging: unknown log category '{c}' (declared: {known})"));
+                }
+            }
+        }
+        if idx.is_empty() {
+            self.logging_on = on;
+            self.enabled.iter_mut().for_each(|e| *e = on);
+        } else {
+            for i in idx {
+                self.enabled[i] = on;
+            }
+            self.logging_on = self.enabled.iter().any(|e| *e);
+        }
+        Status::Ok
+    }
+
+    // ----- life cycle -----
+
+    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+        if !self.allow(Call::SetupExperiment) {
+            return Status::Error;
+        }
+        if !start.is_finite() {
+            return self.fail(&format!("fmi2SetupExperiment: startTime {start} is not a finite number"));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return self.fail(&format!("fmi2SetupExperiment: stopTime {stop} lies before startTime {start}"));
+            }
+        }
+        if let Some(tol) = tolerance {
+            if !(tol > 0.0 && tol.is_finite()) {
+                return self.fail(&format!("fmi2SetupExperiment: tolerance {tol} must be a positive number"));
+            }
+        }
+        self.core.start_time = start;
+        self.core.time = start;
+        self.core.stop_time = stop;
+        self.core.tolerance = tolerance;
+        Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        if !self.allow(Call::EnterInitializationMode) {
+            return Status::Error;
+        }
+        self.core.phase = Phase::InitializationMode;
+        self.core.dirty = true;
+        Status::Ok
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> Status {
+        if !self.allow(Call::ExitInitializationMode) {
+            return Status::Error;
+        }
+        if let Err(msg) = check_parameter_ranges(M::info().variables, &self.core.values, |_| true) {
+            return self.fail(&format!("fmi2ExitInitializationMode: {msg}"));
+        }
+        let (mut log, core) = self.split_log();
+        let mut ctx = Context { time: core.time, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let mut model = core.model.clone();
+        let mut values = core.values.clone();
+        let result = model.exit_initialization(&mut values, &mut ctx);
+        if matches!(result, Ok(_)) {
+            core.model = model;
+            core.values = values;
+            core.dirty = false;
+            core.phase = Phase::StepComplete;
+        }
+        // A parameter problem leaves the instance in initialization mode so the master can fix it.
+        self.report(result.map(|_| Status::Ok))
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        if !self.allow(Call::Terminate) {
+            return Status::Error;
+        }
+        self.core.phase = Phase::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        if !self.allow(Call::Reset) {
+            return Status::Error;
+        }
+        self.core = Core::fresh();
+        Status::Ok
+    }
+
+    // ----- get / set -----
+
+    fn variable(vt: VarType, vr: u32) -> Option<&'static Variable> {
+        // Value references are dense per type in table order (checked by `check_table`).
+        M::info().variables.iter().filter(|v| v.var_type() == vt).nth(vr as usize)
+    }
+
+    /// Brings calculated values up to date before a read.
+    fn refresh(&mut self) -> Status {
+        if !self.core.dirty {
+            return Status::Ok;
+        }
+        let (mut log, core) = self.split_log();
+        let mut ctx = Context { time: core.time, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let r = core.model.calculate(&mut core.values, &mut ctx);
+        if r.is_ok() {
+            core.dirty = false;
+        }
+        self.report(r.map(|_| Status::Ok))
+    }
+
+    fn check_vrs(&mut self, vt: VarType, vrs: &[u32], what: &str) -> Result<(), Status> {
+        for &vr in vrs {
+            if Self::variable(vt, vr).is_none() {
+                return Err(self.fail(&format!("{what}: unknown {} value reference {vr}", vt.name())));
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2GetReal/Integer/Boolean: values in the order of `vrs`.
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        self.get_with(VarType::Real, vrs, out.len(), "fmi2GetReal", |v, i, vr| out[i] = v.r(vr))
+    }
+
+    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
+        self.get_with(VarType::Integer, vrs, out.len(), "fmi2GetInteger", |v, i, vr| out[i] = v.i(vr))
+    }
+
+    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
+        self.get_with(VarType::Boolean, vrs, out.len(), "fmi2GetBoolean", |v, i, vr| out[i] = v.b(vr))
+    }
+
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut Vec<String>) -> Status {
+        out.clear();
+        let mut tmp = Vec::with_capacity(vrs.len());
+        let s = self.get_with(VarType::String, vrs, vrs.len(), "fmi2GetString", |v, _, vr| {
+            tmp.push(v.string.get(vr as usize).cloned().unwrap_or_default())
+        });
+        *out = tmp;
+        s
+    }
+
+    fn get_with(
+        &mut self,
+        vt: VarType,
+        vrs: &[u32],
+        n_out: usize,
+        what: &str,
+        mut put: impl FnMut(&Values, usize, u32),
+    ) -> Status {
+        if !self.allow(Call::Get) {
+            return Status::Error;
+        }
+        if n_out < vrs.len() {
+            return self.fail(&format!("{what}: output array shorter than the list of value references"));
+        }
+        if let Err(s) = self.check_vrs(vt, vrs, what) {
+            return s;
+        }
+        let status = if vrs.is_empty() { Status::Ok } else { self.refresh() };
+        for (i, &vr) in vrs.iter().enumerate() {
+            put(&self.core.values, i, vr);
+        }
+        status
+    }
+
+    /// fmi2Set*: checks every value reference and rule first, so a rejected call changes nothing.
+    pub fn set(&mut self, vt: VarType, vrs: &[u32], values: &[Incoming]) -> Status {
+        let what = match vt {
+            VarType::Real => "fmi2SetReal",
+            VarType::Integer => "fmi2SetInteger",
+            VarType::Boolean => "fmi2SetBoolean",
+            VarType::String => "fmi2SetString",
+        };
+        if !self.allow(Call::Set) {
+            return Status::Error;
+        }
+        if values.len() != vrs.len() {
+            return self.fail(&format!("{what}: as many values as value references are needed"));
+        }
+        if let Err(s) = self.check_vrs(vt, vrs, what) {
+            return s;
+        }
+        let phase = self.core.phase;
+        for &vr in vrs {
+            let Some(var) = Self::variable(vt, vr) else { continue };
+            if let Err(why) = settable(var, phase) {
+                return self.fail(&format!("{what}: '{}' {why}", var.name));
+            }
+        }
+        let before = self.core.values.clone();
+        for (&vr, val) in vrs.iter().zip(values) {
+            let v = &mut self.core.values;
+            match *val {
+                Incoming::Real(x) => v.set_r(vr, x),
+                Incoming::Integer(n) => v.set_i(vr, n),
+                Incoming::Boolean(b) => v.set_b(vr, b),
+                Incoming::String(s) => {
+                    if let Some(slot) = v.string.get_mut(vr as usize) {
+                        *slot = s.to_owned();
+                    }
+                }
+            }
+        }
+        // Tunable parameters changed while stepping are checked now: there is no later point.
+        if phase == Phase::StepComplete {
+            let changed = |var: &Variable| vrs.iter().any(|&vr| var.vr == vr && var.var_type() == vt);
+            let checked = check_parameter_ranges(M::info().variables, &self.core.values, changed)
+                .and_then(|_| M::validate_tunable(&self.core.values));
+            if let Err(msg) = checked {
+                self.core.values = before;
+                return self.fail(&format!("{what}: {msg}"));
+            }
+        }
+        self.core.dirty = true;
+        Status::Ok
+    }
+
+    // ----- stepping -----
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if !self.allow(Call::DoStep) {
+            return Status::Error;
+        }
+        if !(h > 0.0 && h.is_finite()) {
+            return self.fail(&format!("fmi2DoStep: communicationStepSize {h} must be a positive number"));
+        }
+        let now = self.core.time;
+        if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint {t} does not match the instance's time {now}"
+            ));
+        }
+        if let Some(stop) = self.core.stop_time {
+            if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) + 1e-6 * h {
+                return self.fail(&format!("fmi2DoStep: a step to {} would pass stopTime {stop}", t + h));
+            }
+        }
+        let (mut log, core) = self.split_log();
+        let mut ctx = Context { time: t, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let r = core.model.do_step(&mut core.values, &mut ctx, h);
+        match &r {
+            Ok(_) => {
+                core.time = t + h;
+                core.dirty = false;
+            }
+            Err(e) => {
+                core.phase = match e.status {
+                    Status::Ok | Status::Warning => core.phase,
+                    Status::Discard => Phase::StepFailed,
+                    Status::Error => Phase::Error,
+                    Status::Fatal => Phase::Fatal,
+                };
+            }
+        }
+        self.report(r)
+    }
+
+    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    pub fn last_successful_time(&mut self) -> Result<f64, Status> {
+        if !self.allow(Call::Status) {
+            return Err(Status::Error);
+        }
+        Ok(self.core.time)
+    }
+
+    /// fmi2GetBooleanStatus(fmi2Terminated).
+    pub fn terminated(&mut self) -> Result<bool, Status> {
+        if !self.allow(Call::Status) {
+            return Err(Status::Error);
+        }
+        Ok(self.core.terminate_requested)
+    }
+
+    // ----- FMU state -----
+
+    pub fn get_state(&mut self) -> Result<Core<M>, Status> {
+        if !self.allow(Call::FmuState) {
+            return Err(Status::Error);
+        }
+        Ok(self.core.clone())
+    }
+
+    pub fn set_state(&mut self, state: &Core<M>) -> Status {
+        if !self.allow(Call::FmuState) {
+            return Status::Error;
+        }
+        self.core = state.clone();
+        Status::Ok
+    }
+}
+
+/// Whether the standard lets `var` be set in `phase`; the reason when not.
+fn settable(var: &Variable, phase: Phase) -> Result<(), &'static str> {
+    match (var.causality, var.variability) {
+        (_, Variability::Constant) => Err("is a constant and cannot be set"),
+        (Causality::Input, _) => Ok(()),
+        (Causality::Parameter, Variability::Tunable) => Ok(()),
+        (Causality::Parameter, _) => {
+            if phase == Phase::StepComplete {
+                Err("is a fixed parameter: it can be set only before fmi2ExitInitializationMode")
+            } else {
+                Ok(())
+            }
+        }
+        (Causality::Output, _) => Err("is an output and cannot be set"),
+        (Causality::CalculatedParameter, _) => Err("is a calculated parameter and cannot be set"),
+        (Causality::Local, _) => Err("is a local variable and cannot be set"),
+    }
+}
+
+/// Every parameter selected by `which` is finite and within its [min, max]; the message names the first
+/// one that is not.
+pub fn check_parameter_ranges(
+    vars: &[Variable],
+    values: &Values,
+    which: impl Fn(&Variable) -> bool,
+) -> Result<(), String> {
+    for var in vars.iter().filter(|v| v.causality == Causality::Parameter && which(v)) {
+        let x = match var.start {
+            Start::Real(_) => values.r(var.vr),
+            Start::Integer(_) => values.i(var.vr) as f64,
+            _ => continue,
+        };
+        let unit = var.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        if !x.is_finite() {
+            return Err(format!("parameter '{}' = {x} is not a finite number", var.name));
+        }
+        let lo = var.min.unwrap_or(f64::NEG_INFINITY);
+        let hi = var.max.unwrap_or(f64::INFINITY);
+        if x < lo || x > hi {
+            return Err(format!(
+                "parameter '{}' = {x}{unit} lies outside its range [{}, {}]",
+                var.name,
+                fmt_bound(var.min),
+                fmt_bound(var.max)
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn fmt_bound(b: Option<f64>) -> String {
+    b.map(|x| format!("{x}")).unwrap_or_else(|| "-".into())
+}

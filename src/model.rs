@@ -1,0 +1,123 @@
+//! What a model provides to the generic FMI layer: its table, its equations and its state.
+//! No C types here: the glue in `ffi` translates.
+
+use serde::{de::DeserializeOwned, Deserialize, Serialize};
+
+use crate::values::Values;
+use crate::variables::Variable;
+
+/// Severity of a model message or error, mapped 1:1 onto fmi2Status by the glue.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+}
+
+/// A failure reported by a model: its severity and a message for the importer's log.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub status: Status,
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn error(message: impl Into<String>) -> Self {
+        ModelError { status: Status::Error, message: message.into() }
+    }
+
+    pub fn discard(message: impl Into<String>) -> Self {
+        ModelError { status: Status::Discard, message: message.into() }
+    }
+}
+
+/// Where models write messages. `category` must be one of the FMU's declared log categories.
+pub trait Log {
+    fn log(&mut self, status: Status, category: &'static str, message: &str);
+}
+
+/// Log categories every FMU of the project declares.
+pub const LOG_WARNING: &str = "logStatusWarning";
+pub const LOG_ERROR: &str = "logStatusError";
+pub const LOG_FATAL: &str = "logStatusFatal";
+/// Trace of every FMI call (debug).
+pub const LOG_CALLS: &str = "logCalls";
+/// Model events: samples, solver statistics, parameter summaries (debug).
+pub const LOG_EVENTS: &str = "logEvents";
+
+/// The common categories with their descriptions, in the order they are declared.
+pub const COMMON_LOG_CATEGORIES: &[(&str, &str)] = &[
+    (LOG_WARNING, "Warnings: the simulation continues, but something needs attention"),
+    (LOG_ERROR, "Errors: a call failed and says why"),
+    (LOG_FATAL, "Fatal errors: an internal failure; the instance cannot be used any more"),
+    (LOG_CALLS, "Debug trace of every FMI function call"),
+    (LOG_EVENTS, "Debug messages of the model: samples, solver statistics, parameter summaries"),
+];
+
+/// Static facts about one FMU.
+#[derive(Debug)]
+pub struct ModelInfo {
+    /// modelIdentifier and modelName: the archive's and the shared library's name.
+    pub identifier: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub variables: &'static [Variable],
+    /// DefaultExperiment.
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+    /// DefaultExperiment tolerance, where the model has an integrator.
+    pub tolerance: Option<f64>,
+    /// canHandleVariableCommunicationStepSize.
+    pub variable_step_size: bool,
+    /// A longer text for the generated documentation (HTML-escaped by the generator; blank lines separate
+    /// paragraphs).
+    pub documentation: &'static str,
+}
+
+/// Data passed to every model callback.
+pub struct Context<'a> {
+    /// Current communication point [s].
+    pub time: f64,
+    /// Start time given by fmi2SetupExperiment [s].
+    pub start_time: f64,
+    /// Tolerance given by fmi2SetupExperiment, if any.
+    pub tolerance: Option<f64>,
+    pub log: &'a mut dyn Log,
+}
+
+/// A model plugged into the generic FMI layer.
+///
+/// Values of all variables live in [`Values`], indexed by value reference; the model struct holds the
+/// rest of the state that determines the future (integrator, filters, counters). Both are captured by
+/// fmi2GetFMUstate and serialized by fmi2SerializeFMUstate.
+pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
+    fn info() -> &'static ModelInfo;
+
+    /// The model right after instantiation (and after fmi2Reset).
+    fn new() -> Self;
+
+    /// Brings calculated values (outputs) up to date after inputs or parameters were set. Called lazily
+    /// before a get that follows a set, and before a step. Must not advance time.
+    fn calculate(&mut self, values: &mut Values, ctx: &mut Context) -> Result<(), ModelError>;
+
+    /// fmi2ExitInitializationMode: validate parameters (naming the offending one) and set the initial
+    /// state and outputs. On error nothing may have changed.
+    fn exit_initialization(&mut self, values: &mut Values, ctx: &mut Context) -> Result<Status, ModelError>;
+
+    /// One communication step from `ctx.time` to `ctx.time + h` with the inputs in `values` held.
+    /// On error the model and `values` must be as before the call.
+    fn do_step(&mut self, values: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError>;
+
+    /// Cross-parameter checks of tunable parameters changed while stepping (message names the parameter).
+    fn validate_tunable(_values: &Values) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Extra log categories of this model (name, description), declared after the common ones.
+    fn log_categories() -> &'static [(&'static str, &'static str)] {
+        &[]
+    }
+}

@@ -1,0 +1,89 @@
+//! Serialized FMU state: a versioned, self-checking byte format with no pointers in it.
+//!
+//! Layout: magic `IMSFMU2S` | format version (u16 LE) | GUID length (u8) | GUID | payload length (u32 LE)
+//! | payload (postcard encoding of [`Core`]) | first 8 bytes of the SHA-256 of everything before.
+//! A state from another FMU, another format version, or a truncated or altered array is rejected.
+
+use sha2::{Digest, Sha256};
+
+use crate::instance::{Core, Phase};
+use crate::model::Model;
+
+const MAGIC: &[u8; 8] = b"IMSFMU2S";
+/// Bumped whenever the layout of any model's state changes.
+pub const FORMAT_VERSION: u16 = 1;
+const CHECK_LEN: usize = 8;
+
+fn checksum(bytes: &[u8]) -> [u8; CHECK_LEN] {
+    let digest = Sha256::digest(bytes);
+    let mut out = [0u8; CHECK_LEN];
+    out.copy_from_slice(&digest[..CHECK_LEN]);
+    out
+}
+
+/// Encodes `core` for the FMU with `guid`.
+pub fn serialize<M: Model>(core: &Core<M>, guid: &str) -> Result<Vec<u8>, String> {
+    let payload = postcard::to_allocvec(core).map_err(|e| format!("cannot encode the FMU state: {e}"))?;
+    let guid = guid.as_bytes();
+    let guid_len = u8::try_from(guid.len()).map_err(|_| "GUID too long".to_string())?;
+    let payload_len = u32::try_from(payload.len()).map_err(|_| "FMU state too large".to_string())?;
+    let mut out = Vec::with_capacity(8 + 2 + 1 + guid.len() + 4 + payload.len() + CHECK_LEN);
+    out.extend_from_slice(MAGIC);
+    out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.push(guid_len);
+    out.extend_from_slice(guid);
+    out.extend_from_slice(&payload_len.to_le_bytes());
+    out.extend_from_slice(&payload);
+    let sum = checksum(&out);
+    out.extend_from_slice(&sum);
+    Ok(out)
+}
+
+/// Reads bytes from `pos`, failing with a message when the array ends too early.
+fn take<'a>(bytes: &'a [u8], pos: &mut usize, n: usize) -> Result<&'a [u8], String> {
+    let end = pos.checked_add(n).filter(|&e| e <= bytes.len()).ok_or_else(|| {
+        format!("serialized FMU state is truncated ({} bytes, more expected)", bytes.len())
+    })?;
+    let s = &bytes[*pos..end];
+    *pos = end;
+    Ok(s)
+}
+
+/// Decodes and validates a serialized state for the FMU with `guid`.
+pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String> {
+    let mut pos = 0;
+    if take(bytes, &mut pos, MAGIC.len())? != MAGIC {
+        return Err("serialized FMU state does not start with this project's marker".into());
+    }
+    let version = u16::from_le_bytes([take(bytes, &mut pos, 1)?[0], take(bytes, &mut pos, 1)?[0]]);
+    if version != FORMAT_VERSION {
+        return Err(format!("serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"));
+    }
+    let guid_len = take(bytes, &mut pos, 1)?[0] as usize;
+    let stored = take(bytes, &mut pos, guid_len)?;
+    let len_bytes = take(bytes, &mut pos, 4)?;
+    let payload_len = u32::from_le_bytes([len_bytes[0], len_bytes[1], len_bytes[2], len_bytes[3]]) as usize;
+    let payload = take(bytes, &mut pos, payload_len)?;
+    let body_end = pos;
+    let sum = take(bytes, &mut pos, CHECK_LEN)?;
+    if pos != bytes.len() {
+        return Err(format!("serialized FMU state has {} unexpected trailing bytes", bytes.len() - pos));
+    }
+    if sum != checksum(&bytes[..body_end]) {
+        return Err("serialized FMU state is corrupted (checksum mismatch)".into());
+    }
+    if stored != guid.as_bytes() {
+        return Err(format!(
+            "serialized FMU state belongs to another FMU (GUID {}), not {guid}",
+            String::from_utf8_lossy(stored)
+        ));
+    }
+    let core: Core<M> = postcard::from_bytes(payload).map_err(|e| format!("serialized FMU state cannot be decoded: {e}"))?;
+    if !core.values.matches_table(M::info().variables) {
+        return Err("serialized FMU state does not match this FMU's variables".into());
+    }
+    if core.phase == Phase::Fatal {
+        return Err("serialized FMU state was taken in the fatal state".into());
+    }
+    Ok(core)
+}

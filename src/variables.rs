@@ -1,0 +1,402 @@
+//! The variable table: the one source of truth of an FMU's interface.
+//!
+//! The same table generates `modelDescription.xml` and the documentation, fills the start values and
+//! dispatches fmi2Get*/fmi2Set* by value reference, so the three can never disagree.
+
+use serde::{Deserialize, Serialize};
+
+/// FMI 2.0 base types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl VarType {
+    /// The element name used in modelDescription.xml and in log messages.
+    pub fn name(self) -> &'static str {
+        match self {
+            VarType::Real => "Real",
+            VarType::Integer => "Integer",
+            VarType::Boolean => "Boolean",
+            VarType::String => "String",
+        }
+    }
+}
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+}
+
+impl Causality {
+    pub fn name(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+        }
+    }
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+impl Variability {
+    pub fn name(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Initial {
+    pub fn name(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// A start value; its kind is the variable's type.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Start {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'static str),
+    /// No start value (calculated outputs and locals).
+    NoneReal,
+    NoneInteger,
+    NoneBoolean,
+}
+
+impl Start {
+    pub fn var_type(self) -> VarType {
+        match self {
+            Start::Real(_) | Start::NoneReal => VarType::Real,
+            Start::Integer(_) | Start::NoneInteger => VarType::Integer,
+            Start::Boolean(_) | Start::NoneBoolean => VarType::Boolean,
+            Start::String(_) => VarType::String,
+        }
+    }
+
+    pub fn is_some(self) -> bool {
+        !matches!(self, Start::NoneReal | Start::NoneInteger | Start::NoneBoolean)
+    }
+}
+
+/// Which inputs an output depends on directly (ModelStructure `dependencies`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub enum Dependencies {
+    /// Depends on no input directly (`dependencies=""`).
+    None,
+    /// Depends directly on these inputs, named.
+    On(&'static [&'static str]),
+}
+
+/// One scalar variable of an FMU.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Variable {
+    pub name: &'static str,
+    /// Value reference; dense per type: 0, 1, 2, ... in table order.
+    pub vr: u32,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub start: Start,
+    pub unit: Option<&'static str>,
+    pub display_unit: Option<&'static str>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub description: &'static str,
+    /// For outputs: direct dependencies on inputs.
+    pub dependencies: Dependencies,
+}
+
+impl Variable {
+    pub fn var_type(&self) -> VarType {
+        self.start.var_type()
+    }
+
+    /// The `initial` attribute this variable carries (None where FMI forbids one, as for inputs).
+    pub fn initial(&self) -> Option<Initial> {
+        match self.causality {
+            Causality::Input => None,
+            Causality::Parameter => Some(Initial::Exact),
+            Causality::CalculatedParameter | Causality::Output | Causality::Local => {
+                if self.start.is_some() {
+                    Some(Initial::Exact)
+                } else {
+                    Some(Initial::Calculated)
+                }
+            }
+        }
+    }
+
+    /// A Real parameter (`tunable` when it may change during the simulation).
+    pub const fn real_parameter(name: &'static str, vr: u32, tunable: bool, start: f64) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Parameter,
+            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
+            start: Start::Real(start),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    /// An Integer parameter.
+    pub const fn integer_parameter(name: &'static str, vr: u32, tunable: bool, start: i32) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Parameter,
+            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
+            start: Start::Integer(start),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    /// A Boolean parameter.
+    pub const fn boolean_parameter(name: &'static str, vr: u32, tunable: bool, start: bool) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Parameter,
+            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
+            start: Start::Boolean(start),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    /// A continuous Real input with its start value.
+    pub const fn real_input(name: &'static str, vr: u32, start: f64) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Input,
+            variability: Variability::Continuous,
+            start: Start::Real(start),
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    /// A calculated Real output (`discrete` for sampled outputs that change only at sample instants).
+    pub const fn real_output(name: &'static str, vr: u32, discrete: bool) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Output,
+            variability: if discrete { Variability::Discrete } else { Variability::Continuous },
+            start: Start::NoneReal,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    /// A calculated Integer output.
+    pub const fn integer_output(name: &'static str, vr: u32) -> Self {
+        Variable {
+            name,
+            vr,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            start: Start::NoneInteger,
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            description: "",
+            dependencies: Dependencies::None,
+        }
+    }
+
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+
+    pub const fn display(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    pub const fn range(mut self, min: f64, max: f64) -> Self {
+        self.min = Some(min);
+        self.max = Some(max);
+        self
+    }
+
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+
+    pub const fn describe(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+
+    pub const fn depends_on(mut self, inputs: &'static [&'static str]) -> Self {
+        self.dependencies = Dependencies::On(inputs);
+        self
+    }
+}
+
+/// A table error found by [`check_table`].
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TableError(pub String);
+
+impl std::fmt::Display for TableError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for TableError {}
+
+/// Checks the rules the glue relies on: unique names, dense value references per type in table order,
+/// FMI-legal causality/variability/start combinations, dependencies naming inputs, ranges holding the
+/// start value.
+pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
+    let err = |m: String| Err(TableError(m));
+    let mut next = [0u32; 4];
+    for (i, v) in vars.iter().enumerate() {
+        if vars[..i].iter().any(|w| w.name == v.name) {
+            return err(format!("variable name '{}' is used twice", v.name));
+        }
+        if v.name.is_empty() || v.name.chars().any(|c| !(c.is_ascii_alphanumeric() || c == '_')) {
+            return err(format!("variable name '{}' is not a plain identifier", v.name));
+        }
+        let t = v.var_type() as usize;
+        if v.vr != next[t] {
+            return err(format!(
+                "'{}': {} value references must be dense in table order (expected {}, found {})",
+                v.name,
+                v.var_type().name(),
+                next[t],
+                v.vr
+            ));
+        }
+        next[t] += 1;
+        match v.causality {
+            Causality::Parameter => {
+                if !matches!(v.variability, Variability::Fixed | Variability::Tunable) {
+                    return err(format!("parameter '{}' must be fixed or tunable", v.name));
+                }
+                if !v.start.is_some() {
+                    return err(format!("parameter '{}' needs a start value", v.name));
+                }
+            }
+            Causality::Input => {
+                if !v.start.is_some() {
+                    return err(format!("input '{}' needs a start value", v.name));
+                }
+                if matches!(v.variability, Variability::Constant | Variability::Fixed | Variability::Tunable) {
+                    return err(format!("input '{}' must be discrete or continuous", v.name));
+                }
+            }
+            Causality::Output => {
+                if matches!(v.variability, Variability::Fixed | Variability::Tunable) {
+                    return err(format!("output '{}' must be constant, discrete or continuous", v.name));
+                }
+            }
+            Causality::CalculatedParameter => {
+                if !matches!(v.variability, Variability::Fixed | Variability::Tunable) {
+                    return err(format!("calculated parameter '{}' must be fixed or tunable", v.name));
+                }
+            }
+            Causality::Local => {}
+        }
+        if matches!(v.var_type(), VarType::Integer | VarType::Boolean | VarType::String)
+            && v.variability == Variability::Continuous
+        {
+            return err(format!("'{}': only Real variables can be continuous", v.name));
+        }
+        if let (Some(lo), Some(hi)) = (v.min, v.max) {
+            if !(lo <= hi) {
+                return err(format!("'{}': min {} exceeds max {}", v.name, lo, hi));
+            }
+        }
+        let start = match v.start {
+            Start::Real(x) => Some(x),
+            Start::Integer(n) => Some(n as f64),
+            _ => None,
+        };
+        if let Some(s) = start {
+            if v.min.is_some_and(|lo| s < lo) || v.max.is_some_and(|hi| s > hi) {
+                return err(format!("'{}': start value {} lies outside [min, max]", v.name, s));
+            }
+        }
+        if let Dependencies::On(deps) = v.dependencies {
+            if v.causality != Causality::Output {
+                return err(format!("'{}': only outputs carry dependencies", v.name));
+            }
+            for d in deps {
+                if !vars.iter().any(|w| w.name == *d && w.causality == Causality::Input) {
+                    return err(format!("'{}' depends on '{}', which is not an input", v.name, d));
+                }
+            }
+        }
+    }
+    Ok(())
+}
