@@ -28,6 +28,11 @@ pub struct Limits {
     pub ff_guard: f64,
 }
 
+/// Position error below which the filter counts as on the reference [m] (rounding level).
+pub const SNAP_X: f64 = 1e-12;
+/// Velocity error below which the filter counts as on the reference [m/s] (rounding level).
+pub const SNAP_V: f64 = 1e-12;
+
 /// One planner step: the acceleration chosen at sample j and the state at sample j+1.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PlanStep {
@@ -96,7 +101,14 @@ pub fn step(lim: &Limits, xr: Vector2<f64>, x_d: f64, xd_dot: f64, xd_ddot: f64)
     let ap = lim.a_max - xd_ddot;
     let am = xd_ddot - lim.a_min;
     // Error of eq. (10) and its transform, eq. (14).
-    let y = xr - Vector2::new(x_d, xd_dot);
+    let r = Vector2::new(x_d, xd_dot);
+    let y = xr - r;
+    if libm::fabs(y[0]) <= SNAP_X && libm::fabs(y[1]) <= SNAP_V {
+        // On the reference up to rounding: follow it exactly. Without this the sliding law keeps
+        // correcting rounding residues (|v| ~ 1e-80) instead of resting at v = 0.
+        let next = a_c(t) * r + b_c(t) * xd_ddot;
+        return finite(PlanStep { xr_ddot: xd_ddot, v: 0.0, next });
+    }
     let eta = w_inv(t) * y;
     let d1 = eta[1] - (lim.v_max - xd_dot - t * xd_ddot) / t;
     let d2 = eta[1] - (lim.v_min - xd_dot - t * xd_ddot) / t;
@@ -106,8 +118,12 @@ pub fn step(lim: &Limits, xr: Vector2<f64>, x_d: f64, xd_dot: f64, xd_ddot: f64)
     let xr_ddot = xd_ddot + v;
     // Eq. (8) with eq. (7)'s trapezoidal position update.
     let next = a_c(t) * xr + b_c(t) * xr_ddot;
-    if xr_ddot.is_finite() && next[0].is_finite() && next[1].is_finite() {
-        Some(PlanStep { xr_ddot, v, next })
+    finite(PlanStep { xr_ddot, v, next })
+}
+
+fn finite(s: PlanStep) -> Option<PlanStep> {
+    if s.xr_ddot.is_finite() && s.next[0].is_finite() && s.next[1].is_finite() {
+        Some(s)
     } else {
         None
     }
