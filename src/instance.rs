@@ -184,7 +184,7 @@ impl<M: Model> Log for TypedLog<'_, M> {
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, sink: Box<dyn LogSink>, logging_on: bool) -> Self {
         let n = Self::categories().len();
-        Instance { name: name.to_owned(), sink, logging_on, enabled: vec![true; n], core: Core::fresh() }
+        Instance { name: name.to_owned(), sink, logging_on, enabled: vec![logging_on; n], core: Core::fresh() }
     }
 
     pub fn name(&self) -> &str {

@@ -1,0 +1,655 @@
+//! Tests of the generic FMI layer through its C ABI, with a small test model: the state machine in every
+//! state, instantiation checks, logging, get/set rules, FMU state round trips and corrupt states, reset,
+//! panics, many instances and threads.
+
+use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::sync::Mutex;
+
+use ims_fmu::ffi::{self as f, types::*};
+use ims_fmu::variables::Variable;
+use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
+use serde::{Deserialize, Serialize};
+
+// ---------------------------------------------------------------- the test model
+
+const U: u32 = 0; // Real input
+const Y: u32 = 1; // Real output: integral of gain*u
+const GAIN: u32 = 2; // Real tunable parameter
+const OFFSET: u32 = 3; // Real fixed parameter
+const COUNT: u32 = 0; // Integer output: steps taken
+const LEVEL: u32 = 1; // Integer fixed parameter in [0, 5]
+const PANIC: u32 = 0; // Boolean tunable parameter: make the next step panic
+const LABEL: u32 = 0; // String parameter
+
+static VARS: [Variable; 8] = [
+    Variable::real_input("u", U, 0.0).unit("m").describe("input"),
+    Variable::real_output("y", Y, false).unit("m").describe("offset + integral of gain*u"),
+    Variable::real_parameter("gain", GAIN, true, 1.0).range(-10.0, 10.0).describe("tunable gain"),
+    Variable::real_parameter("offset", OFFSET, false, 0.0).describe("initial value of y"),
+    Variable::integer_output("count", COUNT).describe("steps taken"),
+    Variable::integer_parameter("level", LEVEL, false, 1).range(0.0, 5.0),
+    Variable::boolean_parameter("panic", PANIC, true, false),
+    Variable {
+        name: "label",
+        vr: LABEL,
+        causality: ims_fmu::variables::Causality::Parameter,
+        variability: ims_fmu::variables::Variability::Fixed,
+        start: ims_fmu::variables::Start::String("hello"),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description: "a string",
+        dependencies: ims_fmu::variables::Dependencies::None,
+    },
+];
+
+static INFO: ModelInfo = ModelInfo {
+    identifier: "LayerTest",
+    description: "test model",
+    version: "1",
+    variables: &VARS,
+    start_time: 0.0,
+    stop_time: 1.0,
+    step_size: 0.01,
+    tolerance: None,
+    variable_step_size: true,
+    documentation: "",
+};
+
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+struct Integrator {
+    acc: f64,
+    steps: i32,
+}
+
+impl Model for Integrator {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+    fn new() -> Self {
+        Integrator { acc: 0.0, steps: 0 }
+    }
+    fn calculate(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<(), ModelError> {
+        v.set_r(Y, v.r(OFFSET) + self.acc);
+        v.set_i(COUNT, self.steps);
+        Ok(())
+    }
+    fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
+        if v.r(OFFSET) < -100.0 {
+            return Err(ModelError::error("parameter 'offset' must not be below -100"));
+        }
+        ctx.log.log(Status::Ok, ims_fmu::model::LOG_EVENTS, "initialized with 100% of the % signs");
+        self.calculate(v, ctx)?;
+        Ok(Status::Ok)
+    }
+    fn do_step(&mut self, v: &mut Values, _ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
+        if v.b(PANIC) {
+            panic!("requested panic");
+        }
+        let u = v.r(U);
+        if !u.is_finite() {
+            return Err(ModelError::error(format!("input 'u' = {u} is not finite")));
+        }
+        self.acc += v.r(GAIN) * u * h;
+        self.steps += 1;
+        v.set_r(Y, v.r(OFFSET) + self.acc);
+        v.set_i(COUNT, self.steps);
+        Ok(Status::Ok)
+    }
+}
+
+type M = Integrator;
+
+// ---------------------------------------------------------------- a logger that records
+
+#[derive(Debug, Clone)]
+struct Entry {
+    status: c_int,
+    category: String,
+    format: String,
+    message: String,
+    instance: String,
+}
+
+struct Env {
+    log: Mutex<Vec<Entry>>,
+}
+
+unsafe fn s(p: *const c_char) -> String {
+    if p.is_null() {
+        "<NULL>".into()
+    } else {
+        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+    }
+}
+
+// Stable Rust cannot define a C-variadic function. The layer always calls the logger with exactly one
+// variadic argument, a pointer, which the x86_64 System V ABI passes in the same register as a sixth
+// fixed pointer argument, so this fixed-arity function receives it faithfully.
+unsafe extern "C" fn record(
+    env: *mut c_void,
+    name: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    format: *const c_char,
+    message: *const c_char,
+) {
+    let env = unsafe { &*(env as *const Env) };
+    let e = unsafe {
+        Entry { status, category: s(category), format: s(format), message: s(message), instance: s(name) }
+    };
+    env.log.lock().unwrap().push(e);
+}
+
+fn callbacks(env: &Env) -> fmi2CallbackFunctions {
+    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
+    let logger: fmi2CallbackLogger = unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(record) };
+    fmi2CallbackFunctions {
+        logger: Some(logger),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: env as *const Env as *mut c_void,
+    }
+}
+
+fn guid() -> CString {
+    CString::new(ims_fmu::description::guid::<M>().unwrap()).unwrap()
+}
+
+struct Fmu {
+    c: fmi2Component,
+    env: Box<Env>,
+    _cb: Box<fmi2CallbackFunctions>,
+}
+
+impl Fmu {
+    fn new() -> Fmu {
+        Self::with_logging(false)
+    }
+
+    fn with_logging(on: bool) -> Fmu {
+        let env = Box::new(Env { log: Mutex::new(Vec::new()) });
+        let cb = Box::new(callbacks(&env));
+        let c = unsafe {
+            f::instantiate::<M>(c"inst".as_ptr(), FMI2_CO_SIMULATION, guid().as_ptr(), c"file:///tmp".as_ptr(), &*cb, 0, on as c_int)
+        };
+        assert!(!c.is_null());
+        Fmu { c, env, _cb: cb }
+    }
+
+    fn log(&self) -> Vec<Entry> {
+        self.env.log.lock().unwrap().clone()
+    }
+
+    fn clear(&self) {
+        self.env.log.lock().unwrap().clear();
+    }
+
+    fn last_error(&self) -> String {
+        self.log().iter().rev().find(|e| e.status >= FMI2_WARNING).map(|e| e.message.clone()).unwrap_or_default()
+    }
+
+    fn setup(&self) -> fmi2Status {
+        unsafe { f::setup_experiment::<M>(self.c, 0, 0.0, 0.0, 0, 0.0) }
+    }
+    fn enter(&self) -> fmi2Status {
+        unsafe { f::enter_initialization_mode::<M>(self.c) }
+    }
+    fn exit(&self) -> fmi2Status {
+        unsafe { f::exit_initialization_mode::<M>(self.c) }
+    }
+    fn init(&self) {
+        assert_eq!(self.setup(), FMI2_OK);
+        assert_eq!(self.enter(), FMI2_OK);
+        assert_eq!(self.exit(), FMI2_OK);
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { f::do_step::<M>(self.c, t, h, 1) }
+    }
+    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
+        unsafe { f::set_real::<M>(self.c, &vr, 1, &x) }
+    }
+    fn get_real(&self, vr: u32) -> (fmi2Status, f64) {
+        let mut x = f64::NAN;
+        let st = unsafe { f::get_real::<M>(self.c, &vr, 1, &mut x) };
+        (st, x)
+    }
+    fn set_int(&self, vr: u32, n: i32) -> fmi2Status {
+        unsafe { f::set_integer::<M>(self.c, &vr, 1, &n) }
+    }
+    fn get_int(&self, vr: u32) -> (fmi2Status, i32) {
+        let mut n = -1;
+        let st = unsafe { f::get_integer::<M>(self.c, &vr, 1, &mut n) };
+        (st, n)
+    }
+    fn get_state(&self) -> fmi2FMUstate {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(unsafe { f::get_fmu_state::<M>(self.c, &mut s) }, FMI2_OK);
+        s
+    }
+    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut n = 0usize;
+        assert_eq!(unsafe { f::serialized_fmu_state_size::<M>(self.c, s, &mut n) }, FMI2_OK);
+        let mut buf = vec![0u8; n];
+        assert_eq!(unsafe { f::serialize_fmu_state::<M>(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) }, FMI2_OK);
+        buf
+    }
+    fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        let st = unsafe { f::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        (st, s)
+    }
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { f::free_instance::<M>(self.c) }
+    }
+}
+
+// ---------------------------------------------------------------- instantiation
+
+#[test]
+fn instantiate_rejects_wrong_guid_type_and_null_callbacks() {
+    let env = Env { log: Mutex::new(Vec::new()) };
+    let cb = callbacks(&env);
+    let g = guid();
+    unsafe {
+        let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, c"{not-the-guid}".as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(c.is_null());
+        assert!(env.log.lock().unwrap().last().unwrap().message.contains("does not match"));
+        let c = f::instantiate::<M>(c"a".as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(c.is_null());
+        assert!(env.log.lock().unwrap().last().unwrap().message.contains("model exchange"));
+        let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, std::ptr::null(), std::ptr::null(), &cb, 0, 0);
+        assert!(c.is_null());
+        let c = f::instantiate::<M>(std::ptr::null(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(c.is_null());
+        assert!(f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
+        let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks(&env) };
+        assert!(f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
+        // Any resource location form is accepted.
+        for loc in [c"file:///tmp/x".as_ptr(), c"file:/tmp/x".as_ptr(), c"file:////tmp/x".as_ptr(), std::ptr::null()] {
+            let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), loc, &cb, 0, 0);
+            assert!(!c.is_null());
+            f::free_instance::<M>(c);
+        }
+        // NULL components are errors, not crashes.
+        assert_eq!(f::do_step::<M>(std::ptr::null_mut(), 0.0, 0.1, 0), FMI2_ERROR);
+        f::free_instance::<M>(std::ptr::null_mut());
+    }
+}
+
+#[test]
+fn thousand_instantiate_free_cycles() {
+    for i in 0..1000 {
+        let fmu = Fmu::new();
+        if i % 100 == 0 {
+            fmu.init();
+            assert_eq!(fmu.set_real(U, 1.0), FMI2_OK);
+            assert_eq!(fmu.step(0.0, 0.5), FMI2_OK);
+            assert_eq!(fmu.get_real(Y).1, 0.5);
+            let _ = fmu.get_state(); // freed with the instance
+        }
+    }
+}
+
+// ---------------------------------------------------------------- state machine
+
+/// Drives a fresh instance into `phase` (by name) and returns it.
+fn in_phase(phase: &str) -> Fmu {
+    let fmu = Fmu::new();
+    match phase {
+        "instantiated" => {}
+        "initializationMode" => {
+            fmu.setup();
+            fmu.enter();
+        }
+        "stepComplete" => fmu.init(),
+        "terminated" => {
+            fmu.init();
+            assert_eq!(unsafe { f::terminate::<M>(fmu.c) }, FMI2_OK);
+        }
+        "error" => {
+            fmu.init();
+            fmu.set_real(U, f64::NAN);
+            assert_eq!(fmu.step(0.0, 0.1), FMI2_ERROR);
+        }
+        _ => unreachable!(),
+    }
+    fmu.clear();
+    fmu
+}
+
+/// Calls FMI function `name` on `fmu` with harmless arguments.
+fn call(fmu: &Fmu, name: &str) -> fmi2Status {
+    let c = fmu.c;
+    let vr = 0u32;
+    let mut x = 0.0;
+    let mut n = 0i32;
+    let mut s: fmi2String = std::ptr::null();
+    unsafe {
+        match name {
+            "SetDebugLogging" => f::set_debug_logging::<M>(c, 1, 0, std::ptr::null()),
+            "SetupExperiment" => f::setup_experiment::<M>(c, 0, 0.0, 0.0, 0, 0.0),
+            "EnterInitializationMode" => f::enter_initialization_mode::<M>(c),
+            "ExitInitializationMode" => f::exit_initialization_mode::<M>(c),
+            "Terminate" => f::terminate::<M>(c),
+            "GetReal" => f::get_real::<M>(c, &vr, 1, &mut x),
+            "GetInteger" => f::get_integer::<M>(c, &vr, 1, &mut n),
+            "GetBoolean" => f::get_boolean::<M>(c, &vr, 1, &mut n),
+            "GetString" => f::get_string::<M>(c, &vr, 1, &mut s),
+            "SetReal" => f::set_real::<M>(c, &vr, 1, &x),
+            "SetInteger" => f::set_integer::<M>(c, &1, 1, &n),
+            "SetBoolean" => f::set_boolean::<M>(c, &vr, 1, &n),
+            "GetFMUstate" => {
+                let mut st: fmi2FMUstate = std::ptr::null_mut();
+                f::get_fmu_state::<M>(c, &mut st)
+            }
+            "DoStep" => f::do_step::<M>(c, 0.0, 0.1, 1),
+            "GetRealStatus" => f::get_real_status::<M>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut x),
+            "GetBooleanStatus" => f::get_boolean_status::<M>(c, FMI2_TERMINATED, &mut n),
+            "GetDirectionalDerivative" => f::unsupported::<M>(c, ims_fmu::instance::Call::DirectionalDerivative, "test"),
+            "CancelStep" => f::unsupported::<M>(c, ims_fmu::instance::Call::CancelStep, "test"),
+            "Reset" => f::reset::<M>(c),
+            _ => unreachable!("{name}"),
+        }
+    }
+}
+
+#[test]
+fn every_function_in_every_state() {
+    // (function, states where the standard allows it). "Get" is allowed everywhere after instantiation.
+    let all = ["instantiated", "initializationMode", "stepComplete", "terminated", "error"];
+    let table: &[(&str, &[&str])] = &[
+        ("SetDebugLogging", &all),
+        ("SetupExperiment", &["instantiated"]),
+        ("EnterInitializationMode", &["instantiated"]),
+        ("ExitInitializationMode", &["initializationMode"]),
+        ("Terminate", &["stepComplete"]),
+        ("GetReal", &all),
+        ("GetInteger", &all),
+        ("GetBoolean", &all),
+        ("GetString", &all),
+        ("SetReal", &["instantiated", "initializationMode", "stepComplete"]),
+        ("SetInteger", &["instantiated", "initializationMode"]),
+        ("SetBoolean", &["instantiated", "initializationMode", "stepComplete"]),
+        ("GetFMUstate", &all),
+        ("DoStep", &["stepComplete"]),
+        ("GetRealStatus", &["stepComplete", "terminated"]),
+        ("GetBooleanStatus", &["stepComplete", "terminated"]),
+        ("Reset", &all),
+    ];
+    for (func, allowed) in table {
+        for phase in all {
+            let fmu = in_phase(phase);
+            let st = call(&fmu, func);
+            if allowed.contains(&phase) {
+                assert!(st <= FMI2_WARNING, "{func} in {phase} returned {st}: {}", fmu.last_error());
+            } else {
+                assert_eq!(st, FMI2_ERROR, "{func} in {phase} must be refused");
+                assert!(["illegal call sequence", "cannot be set", "fixed parameter"].iter().any(|m| fmu.last_error().contains(m)),
+                    "{func} in {phase}: {}", fmu.last_error());
+            }
+        }
+    }
+    // Unsupported functions fail with a message in every state.
+    for phase in all {
+        let fmu = in_phase(phase);
+        for func in ["GetDirectionalDerivative", "CancelStep"] {
+            assert_eq!(call(&fmu, func), FMI2_ERROR);
+            assert!(!fmu.last_error().is_empty());
+        }
+    }
+}
+
+#[test]
+fn random_call_sequences_never_crash() {
+    let funcs = [
+        "SetDebugLogging", "SetupExperiment", "EnterInitializationMode", "ExitInitializationMode", "Terminate",
+        "GetReal", "GetInteger", "GetBoolean", "GetString", "SetReal", "SetInteger", "SetBoolean", "GetFMUstate",
+        "DoStep", "GetRealStatus", "GetBooleanStatus", "Reset", "CancelStep",
+    ];
+    let mut seed = 12345u64;
+    for _ in 0..200 {
+        let fmu = Fmu::new();
+        for _ in 0..30 {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            let st = call(&fmu, funcs[(seed >> 33) as usize % funcs.len()]);
+            assert!((FMI2_OK..=FMI2_ERROR).contains(&st));
+        }
+    }
+}
+
+// ---------------------------------------------------------------- logging
+
+#[test]
+fn log_messages_go_through_a_percent_s_format_with_declared_categories() {
+    let fmu = Fmu::with_logging(true);
+    fmu.init();
+    let log = fmu.log();
+    let declared: Vec<&str> = ims_fmu::model::COMMON_LOG_CATEGORIES.iter().map(|c| c.0).collect();
+    assert!(!log.is_empty());
+    for e in &log {
+        assert_eq!(e.format, "%s");
+        assert_eq!(e.instance, "inst");
+        assert!(declared.contains(&e.category.as_str()), "undeclared category {}", e.category);
+        assert!(e.status != 5, "never log with fmi2Pending");
+    }
+    assert!(log.iter().any(|e| e.message == "initialized with 100% of the % signs"));
+}
+
+#[test]
+fn debug_logging_can_be_switched_per_category() {
+    let fmu = Fmu::new();
+    fmu.init();
+    assert!(fmu.log().is_empty(), "no debug output with loggingOn = false");
+    let cats = [c"logEvents".as_ptr()];
+    assert_eq!(unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, cats.as_ptr()) }, FMI2_OK);
+    fmu.step(0.0, 0.1);
+    assert!(fmu.log().iter().all(|e| e.category != "logCalls"), "logCalls stays off");
+    let bad = [c"logNoSuchThing".as_ptr()];
+    assert_eq!(unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, bad.as_ptr()) }, FMI2_ERROR);
+    assert!(fmu.last_error().contains("logNoSuchThing"));
+    // Errors are reported even with debug logging off.
+    let fmu = Fmu::new();
+    assert_eq!(fmu.step(0.0, 0.1), FMI2_ERROR);
+    assert!(fmu.last_error().contains("illegal call sequence"));
+}
+
+// ---------------------------------------------------------------- get / set rules
+
+#[test]
+fn causality_and_variability_rules_are_enforced() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_real(Y, 1.0), FMI2_ERROR, "outputs cannot be set");
+    assert!(fmu.last_error().contains("'y' is an output"));
+    assert_eq!(fmu.set_real(OFFSET, 2.0), FMI2_OK, "fixed parameter before initialization");
+    fmu.init();
+    assert_eq!(fmu.get_real(Y), (FMI2_OK, 2.0));
+    assert_eq!(fmu.set_real(OFFSET, 3.0), FMI2_ERROR, "fixed parameter after initialization");
+    assert!(fmu.last_error().contains("fixed parameter"));
+    assert_eq!(fmu.get_real(OFFSET).1, 2.0, "a refused set changes nothing");
+    assert_eq!(fmu.set_real(GAIN, 2.0), FMI2_OK, "tunable parameter while stepping");
+    assert_eq!(fmu.set_real(GAIN, 20.0), FMI2_ERROR, "tunable parameter outside its range");
+    assert_eq!(fmu.get_real(GAIN).1, 2.0);
+    assert_eq!(fmu.set_real(99, 1.0), FMI2_ERROR);
+    assert!(fmu.last_error().contains("unknown Real value reference 99"));
+    // A batch with one bad reference changes nothing.
+    let vrs = [U, 42];
+    let xs = [5.0, 6.0];
+    assert_eq!(unsafe { f::set_real::<M>(fmu.c, vrs.as_ptr(), 2, xs.as_ptr()) }, FMI2_ERROR);
+    assert_eq!(fmu.get_real(U).1, 0.0);
+    // NULL arrays are errors.
+    assert_eq!(unsafe { f::get_real::<M>(fmu.c, std::ptr::null(), 1, std::ptr::null_mut()) }, FMI2_ERROR);
+    // Strings round-trip and survive until the next call.
+    let mut p: fmi2String = std::ptr::null();
+    assert_eq!(unsafe { f::get_string::<M>(fmu.c, &LABEL, 1, &mut p) }, FMI2_OK);
+    assert_eq!(unsafe { s(p) }, "hello");
+}
+
+#[test]
+fn out_of_range_parameters_are_rejected_when_initialization_ends() {
+    let fmu = Fmu::new();
+    assert_eq!(fmu.set_int(LEVEL, 7), FMI2_OK);
+    fmu.setup();
+    fmu.enter();
+    assert_eq!(fmu.exit(), FMI2_ERROR);
+    assert!(fmu.last_error().contains("'level' = 7"), "{}", fmu.last_error());
+    assert_eq!(fmu.set_int(LEVEL, 3), FMI2_OK, "still in initialization mode: fix and retry");
+    assert_eq!(fmu.exit(), FMI2_OK);
+    let fmu = Fmu::new();
+    fmu.set_real(OFFSET, -200.0);
+    fmu.setup();
+    fmu.enter();
+    assert_eq!(fmu.exit(), FMI2_ERROR);
+    assert!(fmu.last_error().contains("'offset'"));
+}
+
+// ---------------------------------------------------------------- stepping
+
+#[test]
+fn communication_points_accept_rounding_and_reject_mismatches() {
+    let fmu = Fmu::new();
+    fmu.init();
+    fmu.set_real(U, 1.0);
+    let mut t = 0.0;
+    for _ in 0..1000 {
+        assert_eq!(fmu.step(t, 0.001), FMI2_OK);
+        t += 0.001; // accumulates rounding error
+    }
+    assert!((fmu.get_real(Y).1 - 1.0).abs() < 1e-12);
+    assert_eq!(fmu.step(t + 0.01, 0.001), FMI2_ERROR);
+    assert!(fmu.last_error().contains("does not match"));
+    assert_eq!(fmu.step(t, -1.0), FMI2_ERROR);
+    assert_eq!(fmu.step(t, f64::NAN), FMI2_ERROR);
+    assert_eq!(fmu.step(t, 0.001), FMI2_OK, "a refused step changes nothing");
+}
+
+#[test]
+fn a_panic_becomes_fatal_with_a_message() {
+    let fmu = Fmu::new();
+    fmu.init();
+    let one = 1;
+    assert_eq!(unsafe { f::set_boolean::<M>(fmu.c, &PANIC, 1, &one) }, FMI2_OK);
+    assert_eq!(fmu.step(0.0, 0.1), FMI2_FATAL);
+    assert!(fmu.log().iter().any(|e| e.status == FMI2_FATAL && e.message.contains("panicked")));
+    assert_eq!(fmu.step(0.0, 0.1), FMI2_ERROR, "a fatal instance refuses further calls");
+}
+
+// ---------------------------------------------------------------- FMU state and reset
+
+#[test]
+fn get_set_serialize_restore_replay_is_bit_identical() {
+    let fmu = Fmu::new();
+    fmu.init();
+    let input = |k: usize| ((k as f64) * 0.37).sin();
+    let mut t = 0.0;
+    for k in 0..50 {
+        fmu.set_real(U, input(k));
+        fmu.step(t, 0.01);
+        t += 0.01;
+    }
+    let snap = fmu.get_state();
+    let bytes = fmu.serialize(snap);
+    let run = |fmu: &Fmu, t0: f64| -> Vec<u64> {
+        let mut t = t0;
+        (50..100)
+            .map(|k| {
+                fmu.set_real(U, input(k));
+                assert_eq!(fmu.step(t, 0.01), FMI2_OK);
+                t += 0.01;
+                fmu.get_real(Y).1.to_bits()
+            })
+            .collect()
+    };
+    let first = run(&fmu, t);
+    assert_eq!(unsafe { f::set_fmu_state::<M>(fmu.c, snap) }, FMI2_OK);
+    assert_eq!(run(&fmu, t), first, "set state and replay");
+    // Through the serialized bytes, into a fresh instance.
+    let other = Fmu::new();
+    let (st, restored) = other.deserialize(&bytes);
+    assert_eq!(st, FMI2_OK);
+    assert_eq!(unsafe { f::set_fmu_state::<M>(other.c, restored) }, FMI2_OK);
+    assert_eq!(run(&other, t), first, "deserialize into another instance and replay");
+    let mut s = snap;
+    assert_eq!(unsafe { f::free_fmu_state::<M>(fmu.c, &mut s) }, FMI2_OK);
+    assert!(s.is_null());
+    assert_eq!(unsafe { f::set_fmu_state::<M>(fmu.c, snap) }, FMI2_ERROR, "a freed state is refused");
+}
+
+#[test]
+fn truncated_or_corrupted_states_are_rejected() {
+    let fmu = Fmu::new();
+    fmu.init();
+    fmu.set_real(U, 1.0);
+    fmu.step(0.0, 0.1);
+    let bytes = fmu.serialize(fmu.get_state());
+    for n in [0, 1, 7, 10, bytes.len() / 2, bytes.len() - 1] {
+        let (st, p) = fmu.deserialize(&bytes[..n]);
+        assert_eq!(st, FMI2_ERROR, "truncated to {n}");
+        assert!(p.is_null());
+    }
+    for i in 0..bytes.len() {
+        let mut bad = bytes.clone();
+        bad[i] ^= 0x5a;
+        let (st, _) = fmu.deserialize(&bad);
+        assert_eq!(st, FMI2_ERROR, "byte {i} altered");
+    }
+    let mut longer = bytes.clone();
+    longer.push(0);
+    assert_eq!(fmu.deserialize(&longer).0, FMI2_ERROR);
+    assert!(fmu.last_error().contains("trailing"));
+    assert_eq!(fmu.deserialize(&bytes).0, FMI2_OK);
+}
+
+#[test]
+fn reset_returns_to_the_state_after_instantiation() {
+    let fmu = Fmu::new();
+    fmu.set_real(OFFSET, 5.0);
+    fmu.init();
+    fmu.set_real(U, 1.0);
+    fmu.step(0.0, 0.5);
+    assert_eq!(unsafe { f::reset::<M>(fmu.c) }, FMI2_OK);
+    assert_eq!(fmu.get_real(OFFSET).1, 0.0, "parameters back to start values");
+    assert_eq!(fmu.get_real(U).1, 0.0);
+    fmu.init();
+    assert_eq!(fmu.get_real(Y), (FMI2_OK, 0.0));
+    assert_eq!(fmu.get_int(COUNT), (FMI2_OK, 0));
+    fmu.set_real(U, 1.0);
+    assert_eq!(fmu.step(0.0, 0.5), FMI2_OK, "time restarts at the start time");
+}
+
+#[test]
+fn instances_stepped_concurrently_on_threads_are_independent() {
+    let handles: Vec<_> = (0..6)
+        .map(|i| {
+            std::thread::spawn(move || {
+                let fmu = Fmu::new();
+                fmu.init();
+                fmu.set_real(U, i as f64);
+                let mut t = 0.0;
+                for _ in 0..20_000 {
+                    assert_eq!(fmu.step(t, 1e-4), FMI2_OK);
+                    t += 1e-4;
+                }
+                fmu.get_real(Y).1
+            })
+        })
+        .collect();
+    for (i, h) in handles.into_iter().enumerate() {
+        let y = h.join().unwrap();
+        assert!((y - 2.0 * i as f64).abs() < 1e-9, "instance {i}: {y}");
+    }
+}
+
+#[test]
+fn description_of_the_test_model_is_consistent() {
+    ims_fmu::check_table(&VARS).unwrap();
+    let xml = ims_fmu::description::model_description_xml::<M>().unwrap();
+    assert!(xml.contains(&format!("guid=\"{}\"", guid().to_str().unwrap())));
+    assert!(xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"), "y is the 2nd variable");
+    assert!(xml.contains("<Unknown index=\"5\" dependencies=\"\"/>"), "count is the 5th variable");
+}
