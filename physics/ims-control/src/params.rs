@@ -180,7 +180,9 @@ impl ControllerParams {
             k3: 51.8,
             kp2: 20.3,
             w3: 1e-10,
-            gamma: SVector::<f64, 6>::from([0.0, 0.0, 4500.0, 0.0, 0.0, 0.0]),
+            // The printed structure's load-step transient (predicted acceleration wrong by F/m) makes
+            // the estimate overshoot by > 10 % at the delay-robust rate 4500; 300 keeps it within 5 %.
+            gamma: SVector::<f64, 6>::from([0.0, 0.0, 300.0, 0.0, 0.0, 0.0]),
             ..ControllerParams::default()
         }
     }

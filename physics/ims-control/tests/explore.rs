@@ -50,3 +50,20 @@ fn trace() {
             s.t, s.x_d, s.out.x_r, s.x, s.v, s.out.x_r_dot, s.out.x_r_ddot, s.p1, s.p2, s.out.p2_d, s.out.u_v1, s.out.u_v2, s.out.f_hat, s.out.z1, s.out.z2, s.out.z3);
     }
 }
+
+#[test]
+#[ignore]
+fn sweep_printed() {
+    for g3 in [300.0, 600.0, 1000.0, 1500.0, 2500.0, 4500.0] {
+        for w3 in [0.0, 3e-11, 1e-10, 3e-10] {
+            let mut cp = ControllerParams::printed();
+            cp.gamma[2] = g3;
+            cp.w3 = w3;
+            let r = simulate(Case::One, &cp, Master::GaussSeidel);
+            let enter = r.samples.iter().find(|s| s.t >= 2.0 && (s.out.f_hat + 32e3).abs() <= 1600.0).map(|s| s.t);
+            let worst = enter.map(|e| r.window(e, 99.0).map(|s| (s.out.f_hat + 32e3).abs() / 32e3).fold(0.0, f64::max));
+            let r2 = simulate(Case::One, &cp.with_mode(Mode::C2), Master::GaussSeidel);
+            println!("g3={g3} w3={w3:e}: enter {:?} worst {:?} rms C1 {:.3e} C2 {:.3e} maxv {:.3}", enter.map(|e| e - 2.0), worst, r.rms_z1(2.0, 7.0), r2.rms_z1(2.0, 7.0), r.max_abs(0.0, 9.0, |s| s.v));
+        }
+    }
+}

@@ -192,10 +192,3 @@ proptest! {
     }
 }
 
-#[test]
-#[ignore]
-fn dump_jump() {
-    for (t, x, v, a) in planned(|t| if t >= 0.5 - 1e-12 { 0.4 } else { 0.1 }, 800).iter().filter(|s| s.0 > 0.45) {
-        println!("{t:.3} {x:.12} {v:.12} {a:.6}");
-    }
-}
