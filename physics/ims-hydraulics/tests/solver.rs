@@ -115,11 +115,13 @@ fn statistics_are_counted_per_call_and_cumulatively() {
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
     let u = PlantInputs { u_v1: 0.3, u_v2: -0.3, F_ext: 0.0 };
     let (mut acc, mut rej, mut ev) = (0u64, 0u64, 0u64);
-    for _ in 0..10 {
+    for k in 0..10 {
         let s = plant.advance(&p, &u, COMM_STEP, &tol(&p)).unwrap();
         assert!(s.accepted >= 1);
-        // FSAL: 6 evaluations per attempted step plus one at the start (and the initial guess).
-        assert!(s.rhs_evals >= 6 * (s.accepted + s.rejected) + 1);
+        // FSAL: 6 evaluations per attempted step, one at the start of each call (new inputs),
+        // and one for the initial step-size guess on the very first call only.
+        let first = u32::from(k == 0);
+        assert_eq!(s.rhs_evals, 6 * (s.accepted + s.rejected) + 1 + first);
         acc += u64::from(s.accepted);
         rej += u64::from(s.rejected);
         ev += u64::from(s.rhs_evals);
