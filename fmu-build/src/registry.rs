@@ -13,6 +13,11 @@ pub struct FmuSpec {
     pub guid: fn() -> Result<String, String>,
     pub documentation: fn(&str) -> String,
     pub parameters: fn() -> String,
+    pub check_table: fn() -> Result<(), String>,
+}
+
+fn check<M: Model>() -> Result<(), String> {
+    ims_fmu::check_table(M::info().variables).map_err(|e| format!("{}: {e}", M::info().identifier))
 }
 
 impl FmuSpec {
@@ -24,6 +29,7 @@ impl FmuSpec {
             guid: guid::<M>,
             documentation: documentation_html::<M>,
             parameters: parameters_markdown::<M>,
+            check_table: check::<M>,
         }
     }
 

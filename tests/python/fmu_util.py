@@ -1,0 +1,68 @@
+"""Small helpers over fmpy's FMU2Slave for the tests."""
+import shutil
+import tempfile
+import threading
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+
+
+class Slave:
+    """One instance of a packaged FMU, with variables addressed by name."""
+
+    def __init__(self, path, name="instance", logging=False, unzipdir=None):
+        self.md = read_model_description(str(path))
+        self._own_dir = unzipdir is None
+        self.dir = unzipdir or extract(str(path))
+        self.vars = {v.name: v for v in self.md.modelVariables}
+        self.messages = []
+        self._lock = threading.Lock()
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.fmu.instantiate(loggingOn=logging, callbacks=None)
+
+    def vr(self, name):
+        return self.vars[name].valueReference
+
+    def set(self, **values):
+        for name, value in values.items():
+            v = self.vars[name]
+            if v.type == "Real":
+                self.fmu.setReal([v.valueReference], [float(value)])
+            elif v.type == "Integer":
+                self.fmu.setInteger([v.valueReference], [int(value)])
+            elif v.type == "Boolean":
+                self.fmu.setBoolean([v.valueReference], [bool(value)])
+            else:
+                self.fmu.setString([v.valueReference], [str(value)])
+
+    def get(self, *names):
+        out = []
+        for name in names:
+            v = self.vars[name]
+            if v.type == "Real":
+                out.append(self.fmu.getReal([v.valueReference])[0])
+            elif v.type == "Integer":
+                out.append(self.fmu.getInteger([v.valueReference])[0])
+            else:
+                out.append(self.fmu.getBoolean([v.valueReference])[0])
+        return out if len(out) > 1 else out[0]
+
+    def init(self, start=0.0, stop=None, tolerance=None, **params):
+        self.set(**params)
+        self.fmu.setupExperiment(tolerance=tolerance, startTime=start, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        self.fmu.exitInitializationMode()
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()
+        if self._own_dir:
+            shutil.rmtree(self.dir, ignore_errors=True)

@@ -1,0 +1,198 @@
+"""Conformance of every packaged FMU: fmpy validation, exported symbols, shared-library dependencies,
+GUID, capability flags, state replay, reset, many instances and threads."""
+import pathlib
+import subprocess
+import threading
+import zipfile
+
+import pytest
+from fmpy import extract
+from fmpy.validation import validate_fmu
+
+from conftest import FMU_DIR, ROOT
+from fmu_util import Slave
+
+FMUS = ["ImsScenario", "ImsPlant", "ImsController"]
+
+COMMON = """GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment
+EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString
+SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize
+SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative""".split()
+COSIM = """SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus
+GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
+
+
+def packaged():
+    return [f for f in FMUS if (FMU_DIR / f"{f}.fmu").exists()]
+
+
+def path_of(ident):
+    p = FMU_DIR / f"{ident}.fmu"
+    if not p.exists():
+        pytest.fail(f"{p} is missing: build it with `cargo run --release -p fmu-build`")
+    return p
+
+
+@pytest.fixture(params=FMUS)
+def fmu(request):
+    return path_of(request.param)
+
+
+def test_validation_reports_no_problem(fmu):
+    assert validate_fmu(str(fmu)) == []
+
+
+def test_archive_layout_and_committed_description(fmu):
+    ident = fmu.stem
+    with zipfile.ZipFile(fmu) as z:
+        names = z.namelist()
+        assert names == ["modelDescription.xml", f"binaries/linux64/{ident}.so", "documentation/index.html"]
+        xml = z.read("modelDescription.xml").decode()
+    committed = (ROOT / "modelDescription" / f"{ident}.xml").read_text()
+    assert xml == committed, "the committed modelDescription is stale"
+
+
+def _library(fmu, tmp_path):
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(tmp_path)
+    return tmp_path / "binaries" / "linux64" / f"{fmu.stem}.so"
+
+
+def test_every_fmi2_function_is_exported(fmu, tmp_path):
+    so = _library(fmu, tmp_path)
+    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    exported = {line.split()[-1] for line in out.splitlines() if " T " in line}
+    missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]
+    assert missing == []
+
+
+def test_ldd_finds_every_dependency(fmu, tmp_path):
+    so = _library(fmu, tmp_path)
+    out = subprocess.run(["ldd", str(so)], capture_output=True, text=True, check=True).stdout
+    assert "not found" not in out
+    libs = {line.split()[0] for line in out.splitlines() if line.strip()}
+    allowed = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "/lib64/ld-linux")
+    assert all(any(lib.startswith(a) for a in allowed) for lib in libs), libs
+
+
+def test_wrong_guid_is_refused(fmu):
+    from fmpy import read_model_description
+    from fmpy.fmi2 import FMU2Slave
+
+    md = read_model_description(str(fmu))
+    d = extract(str(fmu))
+    slave = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=d,
+                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="x")
+    with pytest.raises(Exception):
+        slave.instantiate()
+
+
+def test_capability_flags_are_honest(fmu):
+    from fmpy import read_model_description
+
+    cs = read_model_description(str(fmu)).coSimulation
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    assert not cs.canBeInstantiatedOnlyOncePerProcess
+    assert not cs.needsExecutionTool
+    assert not cs.providesDirectionalDerivative
+
+
+def _outputs(slave):
+    return [v.name for v in slave.md.modelVariables if v.causality == "output"]
+
+
+def _drive(slave, n, t0, h, inputs):
+    """Steps n times, setting inputs(k) first; returns the outputs after each step, as bit patterns."""
+    outs = _outputs(slave)
+    rows = []
+    t = t0
+    for k in range(n):
+        for name, value in inputs(k).items():
+            slave.set(**{name: value})
+        slave.fmu.doStep(t, h)
+        t += h
+        rows.append([float(x).hex() for x in slave.fmu.getReal([slave.vr(o) for o in outs if slave.vars[o].type == "Real"])])
+    return rows, t
+
+
+def _inputs_for(ident):
+    import math
+
+    if ident == "ImsPlant":
+        return lambda k: {"u_v1": 0.3 * math.sin(0.05 * k), "u_v2": -0.3 * math.sin(0.05 * k), "F_ext": -5e3}
+    if ident == "ImsController":
+        return lambda k: {"x": 0.1 + 1e-4 * k, "x_dot": 0.02, "P1": 5e6, "P2": 3e6, "x_d": 0.1 + 2e-4 * k}
+    return lambda k: {}
+
+
+def _params_for(ident):
+    return {"case": 1} if ident == "ImsScenario" else {}
+
+
+def test_state_replay_is_bit_identical(fmu):
+    ident = fmu.stem
+    s = Slave(fmu)
+    s.init(**_params_for(ident))
+    inputs = _inputs_for(ident)
+    _, t = _drive(s, 300, 0.0, 0.005, inputs)
+    state = s.fmu.getFMUState()
+    blob = s.fmu.serializeFMUState(state)
+    first, _ = _drive(s, 300, t, 0.005, lambda k: inputs(k + 300))
+    s.fmu.setFMUState(state)
+    again, _ = _drive(s, 300, t, 0.005, lambda k: inputs(k + 300))
+    assert again == first
+    other = Slave(fmu, name="other")
+    other.init(**_params_for(ident))
+    other.fmu.setFMUState(other.fmu.deserializeFMUState(blob))
+    third, _ = _drive(other, 300, t, 0.005, lambda k: inputs(k + 300))
+    assert third == first
+    with pytest.raises(Exception):
+        other.fmu.deserializeFMUState(blob[:-3])
+    s.fmu.freeFMUState(state)
+    s.close()
+    other.close()
+
+
+def test_reset_returns_to_the_start(fmu):
+    ident = fmu.stem
+    s = Slave(fmu)
+    s.init(**_params_for(ident))
+    first, _ = _drive(s, 200, 0.0, 0.005, _inputs_for(ident))
+    s.fmu.reset()
+    s.init(**_params_for(ident))
+    again, _ = _drive(s, 200, 0.0, 0.005, _inputs_for(ident))
+    assert again == first
+    s.close()
+
+
+def test_thousand_instantiate_free_cycles(fmu):
+    d = extract(str(fmu))
+    for i in range(1000):
+        s = Slave(fmu, name=f"i{i}", unzipdir=d)
+        if i % 250 == 0:
+            s.init(**_params_for(fmu.stem))
+            s.fmu.doStep(0.0, 0.005)
+        s.fmu.freeInstance()
+
+
+def test_concurrent_instances_on_threads(fmu):
+    ident = fmu.stem
+    ref = Slave(fmu)
+    ref.init(**_params_for(ident))
+    expected, _ = _drive(ref, 400, 0.0, 0.005, _inputs_for(ident))
+    ref.close()
+    d = extract(str(fmu))
+    results = {}
+
+    def work(i):
+        s = Slave(fmu, name=f"t{i}", unzipdir=d)
+        s.init(**_params_for(ident))
+        results[i], _ = _drive(s, 400, 0.0, 0.005, _inputs_for(ident))
+        s.fmu.freeInstance()
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(4)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(results[i] == expected for i in range(4))
