@@ -27,7 +27,10 @@ fn t_min(d: f64, v: f64, a1: f64, a2: f64) -> f64 {
 
 /// Runs the filter from rest at 0 towards a constant target `d` (exact zero reference derivatives).
 /// Returns (arrival time, max overshoot beyond d, trajectory of (xr_ddot, next state)).
-fn step_response(l: &Limits, d: f64, n: usize) -> (Option<f64>, f64, Vec<(f64, Vector2<f64>)>) {
+/// (arrival time, overshoot, per sample (xr_ddot, next state)).
+type Response = (Option<f64>, f64, Vec<(f64, Vector2<f64>)>);
+
+fn step_response(l: &Limits, d: f64, n: usize) -> Response {
     let mut xr = Vector2::new(0.0, 0.0);
     let mut arrive = None;
     let mut overshoot: f64 = 0.0;

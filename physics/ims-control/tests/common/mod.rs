@@ -4,7 +4,7 @@
 
 use ims_cases::Case;
 use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs};
-use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance};
+use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance, DEFAULT_TOLERANCE};
 
 /// How the master orders the controller and the plant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,7 +44,7 @@ pub fn simulate(case: Case, cp: &ControllerParams, master: Master) -> Run {
     // At rest at x0 = 0.1 m, in static equilibrium with F_ext(0).
     let mut plant = Plant::new(PlantState::initial(&pp, r0.f_ext).expect("plant initial state"));
     assert!((plant.state.x - 0.1).abs() < 1e-12);
-    let tol = Tolerance::scaled(1e-8, &pp);
+    let tol = Tolerance::scaled(DEFAULT_TOLERANCE, &pp);
     let meas = |st: &PlantState, x_d: f64| Measurements { x: st.x, x_dot: st.v, p1: st.P1, p2: st.P2, x_d };
     let m0 = meas(&plant.state, r0.x_d);
     let mut cs = ControllerState::new(cp, &m0);
@@ -81,6 +81,9 @@ pub fn simulate(case: Case, cp: &ControllerParams, master: Master) -> Run {
         }
         let u = PlantInputs { u_v1: out.u_v1, u_v2: out.u_v2, F_ext: r.f_ext };
         plant.advance(&pp, &u, t_s, &tol).expect("plant step");
+    }
+    if std::env::var("SHOW_SOLVER").is_ok() {
+        eprintln!("solver totals: {:?}", plant.totals);
     }
     Run { samples, plant: pp, faults }
 }
