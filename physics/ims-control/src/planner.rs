@@ -76,7 +76,7 @@ fn sgn(x: f64) -> f64 {
 /// Sliding variable delta of eq. (17) for the transformed error eta = W^-1 y (eq. (14)).
 ///
 /// `ap`, `am` > 0 are the acceleration margins left above and below the fed-forward reference
-/// acceleration; `dv_lo`, `dv_hi` bound v so that the next planned velocity stays within limits.
+/// acceleration; `d1`, `d2` bound delta so that the next planned velocity stays within limits.
 fn delta(eta: Vector2<f64>, ap: f64, am: f64, d1: f64, d2: f64) -> f64 {
     let (eta1, eta2) = (eta[0], eta[1]);
     // y ahead of the reference: the final (braking) phase accelerates positively, bounded by ap.

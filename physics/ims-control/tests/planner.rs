@@ -195,3 +195,18 @@ proptest! {
     }
 }
 
+
+#[test]
+fn transformation_isolates_the_sample_time() {
+    // Eqs. (12)-(16): with W = [[T^2, -T^2/2], [0, T]], W^-1 A_c W = A_d and W^-1 B_c = B_d.
+    for t in [1e-3, 5e-3, 0.02] {
+        let w = nalgebra::Matrix2::new(t * t, -t * t / 2.0, 0.0, t);
+        let wi = planner::w_inv(t);
+        assert!((wi * w - nalgebra::Matrix2::identity()).norm() < 1e-12);
+        assert!((w.try_inverse().unwrap() - wi).norm() < 1e-9 * wi.norm());
+        let a_d = wi * planner::a_c(t) * w;
+        let b_d = wi * planner::b_c(t);
+        assert!((a_d - nalgebra::Matrix2::new(1.0, 1.0, 0.0, 1.0)).norm() < 1e-12, "{a_d}");
+        assert!((b_d - Vector2::new(1.0, 1.0)).norm() < 1e-12, "{b_d}");
+    }
+}
