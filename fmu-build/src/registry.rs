@@ -39,7 +39,10 @@ impl FmuSpec {
     }
 }
 
-pub const FMUS: &[FmuSpec] = &[FmuSpec::of::<ims_scenario_fmu::Scenario>("ImsScenario", "ims-scenario-fmu")];
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec::of::<ims_scenario_fmu::Scenario>("ImsScenario", "ims-scenario-fmu"),
+    FmuSpec::of::<ims_plant_fmu::PlantModel>("ImsPlant", "ims-plant-fmu"),
+];
 
 pub fn find(name: &str) -> Option<&'static FmuSpec> {
     FMUS.iter().find(|f| f.identifier == name)

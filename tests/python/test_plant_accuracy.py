@@ -49,8 +49,7 @@ def run_fmu(p: Params, inputs: np.ndarray, tolerance=None):
         t = 0.0
         for u in inputs:
             fmu.setReal([vr["u_v1"], vr["u_v2"], vr["F_ext"]], [float(c) for c in u])
-            status = fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H)
-            assert status == 0, f"doStep failed at t={t}"
+            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=H)  # raises on failure
             t += H
             rows.append(fmu.getReal(out_vr))
         fmu.terminate()

@@ -1,1 +1,9 @@
-//! placeholder
+//! ImsPlant.fmu: the nonlinear cylinder-and-valves model of the IMS (crate `ims-hydraulics`) as an FMI 2.0
+//! co-simulation slave.
+
+mod model;
+mod variables;
+
+pub use model::PlantModel;
+
+ims_fmu::export_fmi2!(crate::PlantModel);

@@ -1,0 +1,163 @@
+//! ImsPlant's equations: reads the table's values into `ims_hydraulics` types and back.
+
+use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
+use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance};
+use serde::{Deserialize, Serialize};
+
+use crate::variables::*;
+
+static INFO: ModelInfo = ModelInfo {
+    identifier: "ImsPlant",
+    description: "Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: &VARIABLES,
+    start_time: 0.0,
+    stop_time: 7.0,
+    step_size: 0.005,
+    tolerance: None,
+    variable_step_size: true,
+    documentation: "The paper's cylinder model, eqs. (1)-(4): m*x_ddot = P1*A1 - P2*A2 - b*x_dot + F_ext; V1/beta_e*dP1/dt = -A1*x_dot + Q1; V2/beta_e*dP2/dt = A2*x_dot + Q2; V1 = V01 + A1*x, V2 = V02 + A2*(x_max - x). Both valves follow one convention: u > 0 connects the chamber to supply (dP = Ps - P), u < 0 to tank (dP = P - Pt), and Q1, Q2 are the flows into the chambers.\n\n\
+Made numerically robust: a regularized orifice q = kv*u*dP/(dP^2 + p_cr^2)^(1/4) with dP kept signed, so a chamber above supply pushes oil back; a smooth cavitation floor p_min; chamber volumes floored at V_min; end stops at 0 and x_max (spring k_stop plus damper c_stop); an optional first-order spool lag tau_spool.\n\n\
+Inside each fmi2DoStep an error-controlled Dormand-Prince 5(4) integrator advances the state with the inputs held over the step; the internal step size is carried over from step to step and is part of the FMU state. NaN or infinite inputs make fmi2DoStep return fmi2Error with a message and leave the state unchanged.",
+};
+
+/// ImsPlant's state beyond the variable values.
+#[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
+pub struct PlantModel {
+    /// Parameters as validated when initialization ended.
+    params: PlantParams,
+    tol: Tolerance,
+    plant: Plant,
+    initialized: bool,
+}
+
+fn params_from(v: &Values) -> PlantParams {
+    PlantParams {
+        m: v.r(M),
+        b: v.r(B),
+        A1: v.r(A1),
+        A2: v.r(A2),
+        beta_e: v.r(BETA_E),
+        kv: v.r(KV),
+        V01: v.r(V01),
+        V02: v.r(V02),
+        x_max: v.r(X_MAX),
+        Ps: v.r(PS),
+        Pt: v.r(PT),
+        tau_spool: v.r(TAU_SPOOL),
+        p_cr: v.r(P_CR),
+        p_min: v.r(P_MIN),
+        p_band: v.r(P_BAND),
+        V_min: v.r(V_MIN),
+        k_stop: v.r(K_STOP),
+        c_stop: v.r(C_STOP),
+        d_stop: v.r(D_STOP),
+        x0: v.r(X0),
+        P2_0: v.r(P2_0),
+        init_equilibrium: v.b(INIT_EQUILIBRIUM),
+    }
+}
+
+/// Inputs, or an error naming the first non-finite one.
+fn inputs_from(v: &Values) -> Result<PlantInputs, ModelError> {
+    for (name, vr) in [("u_v1", U_V1), ("u_v2", U_V2), ("F_ext", F_EXT)] {
+        let x = v.r(vr);
+        if !x.is_finite() {
+            return Err(ModelError::error(format!("input '{name}' = {x} is not a finite number; the plant state is unchanged")));
+        }
+    }
+    Ok(PlantInputs { u_v1: v.r(U_V1), u_v2: v.r(U_V2), F_ext: v.r(F_EXT) })
+}
+
+impl PlantModel {
+    fn write_outputs(&self, v: &mut Values, inputs: &PlantInputs) {
+        let s = &self.plant.state;
+        let aux = self.plant.aux(&self.params, inputs);
+        v.set_r(X, s.x);
+        v.set_r(X_DOT, s.v);
+        v.set_r(P1, s.P1);
+        v.set_r(P2, s.P2);
+        v.set_r(X_DDOT, aux.x_ddot);
+        v.set_r(Q1, aux.Q1);
+        v.set_r(Q2, aux.Q2);
+        let t = &self.plant.totals;
+        v.set_i(STEPS, i32::try_from(t.accepted).unwrap_or(i32::MAX));
+        v.set_i(REJECTED, i32::try_from(t.rejected).unwrap_or(i32::MAX));
+        v.set_i(RHS_EVALS, i32::try_from(t.rhs_evals).unwrap_or(i32::MAX));
+    }
+
+    /// Parameters, tolerance and initial plant from the values, or an error naming the parameter.
+    fn prepare(v: &Values) -> Result<(PlantParams, Tolerance, Plant), ModelError> {
+        let params = params_from(v);
+        let f0 = v.r(F_EXT);
+        if !f0.is_finite() {
+            return Err(ModelError::error(format!("input 'F_ext' = {f0} is not a finite number")));
+        }
+        let state = PlantState::initial(&params, f0).map_err(|e| ModelError::error(e.to_string()))?;
+        Ok((params, Tolerance::scaled(v.r(TOLERANCE), &params), Plant::new(state)))
+    }
+}
+
+impl Model for PlantModel {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn new() -> Self {
+        let params = PlantParams::default();
+        let state = PlantState::initial(&params, 0.0).unwrap_or_else(|_| PlantState::at_rest(&params, params.x0, params.P2_0));
+        PlantModel {
+            tol: Tolerance::scaled(ims_hydraulics::DEFAULT_TOLERANCE, &params),
+            params,
+            plant: Plant::new(state),
+            initialized: false,
+        }
+    }
+
+    fn calculate(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<(), ModelError> {
+        if !self.initialized {
+            // Show the initial state the current parameters would give; invalid ones are reported
+            // when initialization ends.
+            if let Ok((params, tol, plant)) = Self::prepare(v) {
+                *self = PlantModel { params, tol, plant, initialized: false };
+            }
+        }
+        let inputs = inputs_from(v)?;
+        self.write_outputs(v, &inputs);
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<Status, ModelError> {
+        let (params, tol, plant) = Self::prepare(v)?;
+        let inputs = inputs_from(v)?;
+        *self = PlantModel { params, tol, plant, initialized: true };
+        self.write_outputs(v, &inputs);
+        Ok(Status::Ok)
+    }
+
+    fn do_step(&mut self, v: &mut Values, _ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
+        let inputs = inputs_from(v)?;
+        self.plant
+            .advance(&self.params, &inputs, h, &self.tol)
+            .map_err(|e| ModelError::error(format!("integration over [t, t + {h}] failed: {e}; the plant state is unchanged")))?;
+        self.write_outputs(v, &inputs);
+        Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn table_follows_the_rules() {
+        ims_fmu::check_table(&VARIABLES).unwrap();
+    }
+
+    #[test]
+    fn table_defaults_are_the_physics_defaults() {
+        let v = Values::from_table(&VARIABLES);
+        assert_eq!(params_from(&v), PlantParams::default());
+        assert_eq!(v.r(TOLERANCE), ims_hydraulics::DEFAULT_TOLERANCE);
+    }
+}

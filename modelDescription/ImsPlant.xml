@@ -1,0 +1,190 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{b6b35ca0-c2c4-a3e4-768e-18d4d0252847}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" version="0.1.0" generationTool="ims-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ImsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="0.00001"/>
+      <DisplayUnit name="MPa" factor="0.000001"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3/s">
+      <BaseUnit m="3" s="-1"/>
+      <DisplayUnit name="l/min" factor="60000"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m3/(s.Pa0.5)"/>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings: the simulation continues, but something needs attention"/>
+    <Category name="logStatusError" description="Errors: a call failed and says why"/>
+    <Category name="logStatusFatal" description="Fatal errors: an internal failure; the instance cannot be used any more"/>
+    <Category name="logCalls" description="Debug trace of every FMI function call"/>
+    <Category name="logEvents" description="Debug messages of the model: samples, solver statistics, parameter summaries"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="7" stepSize="0.005"/>
+  <ModelVariables>
+    <ScalarVariable name="u_v1" valueReference="0" description="Spool command of valve 1 (head side), normalized; &gt; 0 connects chamber 1 to supply, &lt; 0 to tank; saturated to [-1, 1]; eq. (3)" causality="input" variability="continuous">
+      <Real min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_v2" valueReference="1" description="Spool command of valve 2 (rod side), normalized; &gt; 0 connects chamber 2 to supply, &lt; 0 to tank; saturated to [-1, 1]; eq. (3)" causality="input" variability="continuous">
+      <Real min="-1" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_ext" valueReference="2" description="External force on the piston in +x (a load resisting extension is negative); F of eq. (1)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="3" description="Piston position, 0 = fully retracted; x_L of eq. (1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_dot" valueReference="4" description="Piston velocity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1" valueReference="5" description="Head-side chamber pressure; eq. (2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2" valueReference="6" description="Rod-side chamber pressure; eq. (2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_ddot" valueReference="7" description="Piston acceleration at the current state and inputs; eq. (1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q1" valueReference="8" description="Flow into chamber 1 through valve 1 (signed); eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="l/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q2" valueReference="9" description="Flow into chamber 2 through valve 2 (signed); eq. (3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m3/s" displayUnit="l/min"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="10" description="Moving mass; eq. (1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.001" max="1000000" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="11" description="Viscous friction coefficient; eq. (1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="100000000" start="2000"/>
+    </ScalarVariable>
+    <ScalarVariable name="A1" valueReference="12" description="Piston area, head side (bore 90 mm); eqs. (1)-(2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.000001" max="1" start="0.006361725123519331"/>
+    </ScalarVariable>
+    <ScalarVariable name="A2" valueReference="13" description="Annulus area, rod side (rod 64.8 mm); must be smaller than A1; eqs. (1)-(2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.000001" max="1" start="0.0030638068194869107"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta_e" valueReference="14" description="Effective bulk modulus of the oil; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" min="10000000" max="100000000000" start="1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="kv" valueReference="15" description="Valve flow gain: Q = kv*u*sqrt(dP); eq. (3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa0.5)" min="0.0000000001" max="0.001" start="0.00000178"/>
+    </ScalarVariable>
+    <ScalarVariable name="V01" valueReference="16" description="Dead volume of chamber 1 (hoses) at x = 0; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.00000001" max="1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="V02" valueReference="17" description="Dead volume of chamber 2 (hoses) at x = x_max; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.00000001" max="1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_max" valueReference="18" description="Stroke; end stops at 0 and x_max; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="100" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ps" valueReference="19" description="Supply pressure; must exceed Pt; eq. (4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="20000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Pt" valueReference="20" description="Tank pressure; eq. (4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="x0" valueReference="21" description="Initial piston position; must lie in [0, x_max]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-100" max="100" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2_0" valueReference="22" description="Initial rod-side pressure" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_spool" valueReference="23" description="Time constant of a first-order spool lag; 0 = static valve as in the paper" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_cr" valueReference="24" description="Orifice regularization pressure: below |dP| ~ p_cr the flow law turns linear, so it stays smooth at dP = 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1" max="10000000" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_min" valueReference="25" description="Cavitation floor: chamber pressures do not fall below it" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="20000"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_band" valueReference="26" description="Width of the smooth barrier above p_min in which falling pressures are slowed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1" max="10000000" start="100000"/>
+    </ScalarVariable>
+    <ScalarVariable name="V_min" valueReference="27" description="Smallest chamber volume the model allows" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.0000000001" max="1" start="0.00001"/>
+    </ScalarVariable>
+    <ScalarVariable name="k_stop" valueReference="28" description="End-stop spring stiffness beyond [0, x_max]" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1" max="10000000000000" start="1000000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="c_stop" valueReference="29" description="End-stop damping at full engagement" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="10000000000" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="d_stop" valueReference="30" description="Penetration over which the end-stop damping ramps in" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.000000001" max="1" start="0.0001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="31" description="Tolerance of the error-controlled integrator inside each step (relative; absolute scaled by x_max, 1 m/s and Ps). The master's setupExperiment tolerance is not used, so a master's loose default cannot degrade the plant" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.00000000000001" max="0.001" start="0.00000000001"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_steps" valueReference="0" description="Accepted internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="solver_rejected" valueReference="1" description="Rejected internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="rhs_evals" valueReference="2" description="Right-hand-side evaluations since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="init_equilibrium" valueReference="0" description="Start at rest in static equilibrium with the initial F_ext: P2 = P2_0 and P1 = (P2_0*A2 - F_ext)/A1; otherwise P1 = P2 = P2_0" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies="3"/>
+      <Unknown index="9" dependencies="1"/>
+      <Unknown index="10" dependencies="2"/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
