@@ -372,6 +372,18 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
         {
             return err(format!("'{}': only Real variables can be continuous", v.name));
         }
+        if let Some(u) = v.unit {
+            let Some(def) = crate::description::units::find(u) else {
+                return err(format!("'{}': unit '{u}' is not in the unit registry", v.name));
+            };
+            if let Some(d) = v.display_unit {
+                if !def.display.iter().any(|(n, _)| *n == d) {
+                    return err(format!("'{}': display unit '{d}' is not defined for '{u}'", v.name));
+                }
+            }
+        } else if v.display_unit.is_some() {
+            return err(format!("'{}': a display unit needs a unit", v.name));
+        }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
             if !(lo <= hi) {
                 return err(format!("'{}': min {} exceeds max {}", v.name, lo, hi));

@@ -42,6 +42,7 @@ impl FmuSpec {
 pub const FMUS: &[FmuSpec] = &[
     FmuSpec::of::<ims_scenario_fmu::Scenario>("ImsScenario", "ims-scenario-fmu"),
     FmuSpec::of::<ims_plant_fmu::PlantModel>("ImsPlant", "ims-plant-fmu"),
+    FmuSpec::of::<ims_controller_fmu::ControllerModel>("ImsController", "ims-controller-fmu"),
 ];
 
 pub fn find(name: &str) -> Option<&'static FmuSpec> {

@@ -31,7 +31,16 @@ pub const UNITS: &[UnitDef] = &[
     u("m3", 0, 3, 0),
     UnitDef { name: "m3/s", kg: 0, m: 3, s: -1, has_base: true, display: &[("l/min", 60000.0)] },
     UnitDef { name: "m3/(s.Pa0.5)", kg: 0, m: 0, s: 0, has_base: false, display: &[] },
-    u("1/(kg)", -1, 0, 0),
+    u("1/kg", -1, 0, 0),
+    u("1/m2", 0, -2, 0),
+    u("1/s2", 0, 0, -2),
+    u("s2/(kg2.m2)", -2, -2, 2),
+    u("Pa.s/m3", 1, -4, -1),
+    u("Pa.m3/s", 1, 2, -3),
+    u("m6/s2", 0, 6, -2),
+    u("m3/(s.N)", -1, 2, 1),
+    u("m3/(s.Pa)", -1, 4, 1),
+    u("m/(s.N)", -1, 0, 1),
     u("1", 0, 0, 0),
 ];
 

@@ -1,1 +1,9 @@
-//! placeholder
+//! ImsController.fmu: the constrained adaptive robust controller (crate `ims-control`) as a sampled-data
+//! FMI 2.0 co-simulation slave.
+
+mod model;
+mod variables;
+
+pub use model::ControllerModel;
+
+ims_fmu::export_fmi2!(crate::ControllerModel);

@@ -1,0 +1,399 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{8530f5c9-2831-1342-8988-60d34df369c2}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" version="0.1.0" generationTool="ims-fmu fmu-build" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="bar" factor="0.00001"/>
+      <DisplayUnit name="MPa" factor="0.000001"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/kg">
+      <BaseUnit kg="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="Pa.m3/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m2">
+      <BaseUnit m="2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="m3/(s.Pa0.5)"/>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="m3/(s.N)">
+      <BaseUnit kg="-1" m="2" s="1"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
+    </Unit>
+    <Unit name="m/(s.N)">
+      <BaseUnit kg="-1" s="1"/>
+    </Unit>
+    <Unit name="s2/(kg2.m2)">
+      <BaseUnit kg="-2" m="-2" s="2"/>
+    </Unit>
+    <Unit name="1/m2">
+      <BaseUnit m="-2"/>
+    </Unit>
+    <Unit name="1/s2">
+      <BaseUnit s="-2"/>
+    </Unit>
+    <Unit name="Pa.s/m3">
+      <BaseUnit kg="1" m="-4" s="-1"/>
+    </Unit>
+    <Unit name="m6/s2">
+      <BaseUnit m="6" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Warnings: the simulation continues, but something needs attention"/>
+    <Category name="logStatusError" description="Errors: a call failed and says why"/>
+    <Category name="logStatusFatal" description="Fatal errors: an internal failure; the instance cannot be used any more"/>
+    <Category name="logCalls" description="Debug trace of every FMI function call"/>
+    <Category name="logEvents" description="Debug messages of the model: samples, solver statistics, parameter summaries"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="7" stepSize="0.005"/>
+  <ModelVariables>
+    <ScalarVariable name="x" valueReference="0" description="Measured piston position x1 (0 = fully retracted)" causality="input" variability="continuous">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_dot" valueReference="1" description="Measured piston velocity x2" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="P1" valueReference="2" description="Measured head-side chamber pressure x3" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2" valueReference="3" description="Measured rod-side chamber pressure x4" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_d" valueReference="4" description="Operator reference position x_d; its derivatives are estimated by backward differences" causality="input" variability="continuous">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_v1" valueReference="5" description="Valve 1 (head side) spool command in [-1, 1]; &gt; 0 connects chamber 1 to supply; eq. (36)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_v2" valueReference="6" description="Valve 2 (rod side) spool command in [-1, 1]; &gt; 0 connects chamber 2 to supply; eq. (36)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_r" valueReference="7" description="Planned (constrained) position; eq. (7)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_r_dot" valueReference="8" description="Planned velocity; eq. (7)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_r_ddot" valueReference="9" description="Planned acceleration over the coming sample; eq. (18)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_hat" valueReference="10" description="Load estimate theta3_hat/theta1_hat (the paper's Fig. 5)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="z1" valueReference="11" description="Position error x - x_r; eq. (20)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="z2" valueReference="12" description="Velocity error x_dot - x_2eq; eq. (20)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z3" valueReference="13" description="Force error F_L - F_Ld; eq. (26)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_Ld" valueReference="14" description="Desired hydraulic force; eq. (23)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="P2_d" valueReference="15" description="Desired rod-side pressure; eq. (31), corrected" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="e_p2" valueReference="16" description="Pressure error P2 - P2_d; eq. (32)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa" displayUnit="bar"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_1" valueReference="17" description="Estimate of theta1 = 1/m; eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/kg"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_2" valueReference="18" description="Estimate of theta2 = b/m; eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_3" valueReference="19" description="Estimate of theta3 = F_n/m (load over mass); eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_4" valueReference="20" description="Estimate of theta4 = beta_e; eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_5" valueReference="21" description="Estimate of theta5 = beta_e*Q1 deviation; eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa.m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_6" valueReference="22" description="Estimate of theta6 = beta_e*Q2 deviation; eq. (19)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa.m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_hat_1" valueReference="23" description="Estimate of the pressure loop's theta_p1 = beta_e; eq. (35)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_hat_2" valueReference="24" description="Estimate of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eq. (35)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="Pa.m3/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="T_s" valueReference="25" description="Sampling time T of the control law; updates happen at t0 + k*T_s; eq. (7)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="0.1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_min" valueReference="26" description="Lower velocity constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-10" max="-0.000001" start="-0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_max" valueReference="27" description="Upper velocity constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.000001" max="10" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_min" valueReference="28" description="Lower acceleration constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="-100" max="-0.000001" start="-1"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_max" valueReference="29" description="Upper acceleration constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.000001" max="100" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ff_guard" valueReference="30" description="Planner feedforward guard: the reference acceleration fed forward is clamped to (1 - ff_guard) times the limits; eq. (18)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.5" start="0.03"/>
+    </ScalarVariable>
+    <ScalarVariable name="A1" valueReference="31" description="Head-side piston area the controller assumes; eq. (21)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.00001" max="1" start="0.006361725123519331"/>
+    </ScalarVariable>
+    <ScalarVariable name="A2" valueReference="32" description="Rod-side annulus area the controller assumes (&lt; A1); eq. (21)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" min="0.00001" max="1" start="0.0030638068194869107"/>
+    </ScalarVariable>
+    <ScalarVariable name="V01" valueReference="33" description="Dead volume of chamber 1 at x = 0; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.000001" max="1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="V02" valueReference="34" description="Dead volume of chamber 2 at x = x_max; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0.000001" max="1" start="0.0005"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_max" valueReference="35" description="Stroke; eq. (2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.001" max="10" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="Ps" valueReference="36" description="Supply pressure; eq. (4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="20000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Pt" valueReference="37" description="Tank pressure (&lt; Ps); eq. (4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="10000000" start="300000"/>
+    </ScalarVariable>
+    <ScalarVariable name="kv" valueReference="38" description="Valve flow gain used to invert the orifice law; eqs. (3), (36)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa0.5)" min="0.000000001" max="0.001" start="0.00000178"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_eps" valueReference="39" description="Minimum working pressure kept in chamber 1 by valve 2; eq. (31)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="1500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="dP_min" valueReference="40" description="Floor of the pressure drop under the square root of the valve inversion; eq. (36)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="1000" max="10000000" start="200000"/>
+    </ScalarVariable>
+    <ScalarVariable name="P_margin" valueReference="41" description="Measured pressures outside [-P_margin, Ps + P_margin] are implausible: both valves close and the step returns fmi2Warning" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="5000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="k1" valueReference="42" description="Position-error gain; eq. (20)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="25"/>
+    </ScalarVariable>
+    <ScalarVariable name="k2" valueReference="43" description="Velocity-error gain, F_Lds1 = -k2*z2/theta1_min; eq. (23)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="ks2" valueReference="44" description="Linear robust gain of F_Lds2 = -ks2*z2; eq. (24)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="k3" valueReference="45" description="Force-error gain; eq. (27)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="ks3" valueReference="46" description="Linear robust gain of Q_v1ds2 = -ks3*z3; eq. (28)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.N)" min="0" max="0.001" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="kp2" valueReference="47" description="Pressure-error gain of valve 2; eq. (33)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="ksp2" valueReference="48" description="Linear robust gain of Q_v2ds2; eq. (34)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="0.000001" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="w3" valueReference="49" description="Weight of phi3*z3 in tau3 = tau2 + w3*phi3*z3 (printed structure only); eq. (29)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/(s.N)" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="blend_x2" valueReference="50" description="Delay-robust structure: share of the measured velocity in valve 1's flow compensation (the rest is the planned velocity)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="kz1_comp" valueReference="51" description="Delay-robust structure: position-error term in valve 1's flow-compensation velocity" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="16"/>
+    </ScalarVariable>
+    <ScalarVariable name="lead" valueReference="52" description="Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="5" start="0.82"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_1" valueReference="53" description="Adaptation rate Gamma_1 of theta1; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/(kg2.m2)" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_2" valueReference="54" description="Adaptation rate Gamma_2 of theta2; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_3" valueReference="55" description="Adaptation rate Gamma_3 of theta3; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0" max="1000000000000" start="4500"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_4" valueReference="56" description="Adaptation rate Gamma_4 of theta4; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s/m3" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_5" valueReference="57" description="Adaptation rate Gamma_5 of theta5; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_6" valueReference="58" description="Adaptation rate Gamma_6 of theta6; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_p_1" valueReference="59" description="Adaptation rate of the pressure loop's theta_p1; eqs. (19), (35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_p_2" valueReference="60" description="Adaptation rate of the pressure loop's theta_p2; eqs. (19), (35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m6/s2" min="0" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_1" valueReference="61" description="Lower bound of theta1 = 1/m; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="-1000000000000" max="1000000000000" start="0.0016666666666666668"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_2" valueReference="62" description="Lower bound of theta2 = b/m; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="-1000000000000" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_3" valueReference="63" description="Lower bound of theta3 = F_n/m (load over mass); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="-1000000000000" max="1000000000000" start="-250"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_4" valueReference="64" description="Lower bound of theta4 = beta_e; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="500000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_5" valueReference="65" description="Lower bound of theta5 = beta_e*Q1 deviation; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="-2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_min_6" valueReference="66" description="Lower bound of theta6 = beta_e*Q2 deviation; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="-2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_1" valueReference="67" description="Upper bound of theta1 = 1/m; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="-1000000000000" max="1000000000000" start="0.004"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_2" valueReference="68" description="Upper bound of theta2 = b/m; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="-1000000000000" max="1000000000000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_3" valueReference="69" description="Upper bound of theta3 = F_n/m (load over mass); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="-1000000000000" max="1000000000000" start="250"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_4" valueReference="70" description="Upper bound of theta4 = beta_e; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="1500000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_5" valueReference="71" description="Upper bound of theta5 = beta_e*Q1 deviation; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_max_6" valueReference="72" description="Upper bound of theta6 = beta_e*Q2 deviation; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_1" valueReference="73" description="Initial estimate of theta1 = 1/m (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/kg" min="-1000000000000" max="1000000000000" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_2" valueReference="74" description="Initial estimate of theta2 = b/m (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="-1000000000000" max="1000000000000" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_3" valueReference="75" description="Initial estimate of theta3 = F_n/m (load over mass) (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="-1000000000000" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_4" valueReference="76" description="Initial estimate of theta4 = beta_e (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="800000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_5" valueReference="77" description="Initial estimate of theta5 = beta_e*Q1 deviation (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_hat_0_6" valueReference="78" description="Initial estimate of theta6 = beta_e*Q2 deviation (within its bounds); eq. (19)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_min_1" valueReference="79" description="Lower bound of the pressure loop's theta_p1 = beta_e; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="500000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_min_2" valueReference="80" description="Lower bound of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="-2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_max_1" valueReference="81" description="Upper bound of the pressure loop's theta_p1 = beta_e; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="1500000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_max_2" valueReference="82" description="Upper bound of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="2000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_hat_0_1" valueReference="83" description="Initial estimate of the pressure loop's theta_p1 = beta_e; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="-1000000000000" max="1000000000000" start="800000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_p_hat_0_2" valueReference="84" description="Initial estimate of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="0" description="Controller: 1 = C1 constrained adaptive robust (planner + load adaptation), 2 = C2 constrained deterministic robust (planner, no adaptation), 3 = C3 adaptive robust without the planner" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="structure" valueReference="1" description="Loop structure: 1 = delay-robust (stable and accurate with one sample of loop delay, e.g. a Jacobi master), 2 = the paper as printed (needs same-instant measurements, i.e. a Gauss-Seidel master, and the gains listed in the documentation)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault" valueReference="2" description="0 = normal; 1 = a non-finite input, 2 = a non-finite value inside the control law, 3 = an implausible pressure: in each fault case both valves are closed" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <ScalarVariable name="samples" valueReference="3" description="Control updates committed since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="6" dependencies="1 2 3 4 5"/>
+      <Unknown index="7" dependencies="1 2 3 4 5"/>
+      <Unknown index="8" dependencies="1 2 3 4 5"/>
+      <Unknown index="9" dependencies="1 2 3 4 5"/>
+      <Unknown index="10" dependencies="1 2 3 4 5"/>
+      <Unknown index="11" dependencies="1 2 3 4 5"/>
+      <Unknown index="12" dependencies="1 2 3 4 5"/>
+      <Unknown index="13" dependencies="1 2 3 4 5"/>
+      <Unknown index="14" dependencies="1 2 3 4 5"/>
+      <Unknown index="15" dependencies="1 2 3 4 5"/>
+      <Unknown index="16" dependencies="1 2 3 4 5"/>
+      <Unknown index="17" dependencies="1 2 3 4 5"/>
+      <Unknown index="18" dependencies="1 2 3 4 5"/>
+      <Unknown index="19" dependencies="1 2 3 4 5"/>
+      <Unknown index="20" dependencies="1 2 3 4 5"/>
+      <Unknown index="21" dependencies="1 2 3 4 5"/>
+      <Unknown index="22" dependencies="1 2 3 4 5"/>
+      <Unknown index="23" dependencies="1 2 3 4 5"/>
+      <Unknown index="24" dependencies="1 2 3 4 5"/>
+      <Unknown index="25" dependencies="1 2 3 4 5"/>
+      <Unknown index="88" dependencies="1 2 3 4 5"/>
+      <Unknown index="89" dependencies="1 2 3 4 5"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
