@@ -1,0 +1,2 @@
+"""Co-simulation of the three packaged FMUs (ImsScenario -> ImsController <-> ImsPlant) over fmpy."""
+from .cosim import run, MASTERS  # noqa: F401
