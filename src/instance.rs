@@ -427,6 +427,14 @@ impl<M: Model> Instance<M> {
 
     /// fmi2Set*: checks every value reference and rule first, so a rejected call changes nothing.
     pub fn set(&mut self, vt: VarType, vrs: &[u32], values: &[Incoming]) -> Status {
+        if values.len() != vrs.len() {
+            return self.fail("fmi2Set*: as many values as value references are needed");
+        }
+        self.set_with(vt, vrs, |i| values[i])
+    }
+
+    /// As [`Instance::set`] with the i-th value produced on demand (no buffer to allocate).
+    pub fn set_with<'a>(&mut self, vt: VarType, vrs: &[u32], value: impl Fn(usize) -> Incoming<'a>) -> Status {
         let what = match vt {
             VarType::Real => "fmi2SetReal",
             VarType::Integer => "fmi2SetInteger",
@@ -435,9 +443,6 @@ impl<M: Model> Instance<M> {
         };
         if !self.allow(Call::Set) {
             return Status::Error;
-        }
-        if values.len() != vrs.len() {
-            return self.fail(&format!("{what}: as many values as value references are needed"));
         }
         if let Err(s) = self.check_vrs(vt, vrs, what) {
             return s;
@@ -449,10 +454,14 @@ impl<M: Model> Instance<M> {
                 return self.fail(&format!("{what}: '{}' {why}", var.name));
             }
         }
-        let before = self.core.values.clone();
-        for (&vr, val) in vrs.iter().zip(values) {
+        // Only a tunable parameter changed while stepping needs a check after the write, and so a copy
+        // to restore; inputs are written in place without allocating.
+        let check_after = phase == Phase::StepComplete
+            && vrs.iter().any(|&vr| Self::variable(vt, vr).is_some_and(|v| v.causality == Causality::Parameter));
+        let before = if check_after { Some(self.core.values.clone()) } else { None };
+        for (i, &vr) in vrs.iter().enumerate() {
             let v = &mut self.core.values;
-            match *val {
+            match value(i) {
                 Incoming::Real(x) => v.set_r(vr, x),
                 Incoming::Integer(n) => v.set_i(vr, n),
                 Incoming::Boolean(b) => v.set_b(vr, b),
@@ -464,7 +473,7 @@ impl<M: Model> Instance<M> {
             }
         }
         // Tunable parameters changed while stepping are checked now: there is no later point.
-        if phase == Phase::StepComplete {
+        if let Some(before) = before {
             let changed = |var: &Variable| vrs.iter().any(|&vr| var.vr == vr && var.var_type() == vt);
             let checked = check_parameter_ranges(M::info().variables, &self.core.values, changed)
                 .and_then(|_| M::validate_tunable(&self.core.values));

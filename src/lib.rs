@@ -10,6 +10,8 @@ pub mod ffi;
 pub mod instance;
 pub mod model;
 pub mod state;
+#[doc(hidden)]
+pub mod testing;
 pub mod values;
 pub mod variables;
 

@@ -2,7 +2,7 @@
 //! state, instantiation checks, logging, get/set rules, FMU state round trips and corrupt states, reset,
 //! panics, many instances and threads.
 
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_char, CStr, CString};
 use std::sync::Mutex;
 
 use ims_fmu::ffi::{self as f, types::*};
@@ -101,152 +101,16 @@ impl Model for Integrator {
 
 type M = Integrator;
 
-// ---------------------------------------------------------------- a logger that records
+use ims_fmu::testing::{callbacks, Env};
 
-#[derive(Debug, Clone)]
-struct Entry {
-    status: c_int,
-    category: String,
-    format: String,
-    message: String,
-    instance: String,
-}
-
-struct Env {
-    log: Mutex<Vec<Entry>>,
-}
-
-unsafe fn s(p: *const c_char) -> String {
-    if p.is_null() {
-        "<NULL>".into()
-    } else {
-        unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-    }
-}
-
-// Stable Rust cannot define a C-variadic function. The layer always calls the logger with exactly one
-// variadic argument, a pointer, which the x86_64 System V ABI passes in the same register as a sixth
-// fixed pointer argument, so this fixed-arity function receives it faithfully.
-unsafe extern "C" fn record(
-    env: *mut c_void,
-    name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    format: *const c_char,
-    message: *const c_char,
-) {
-    let env = unsafe { &*(env as *const Env) };
-    let e = unsafe {
-        Entry { status, category: s(category), format: s(format), message: s(message), instance: s(name) }
-    };
-    env.log.lock().unwrap().push(e);
-}
-
-fn callbacks(env: &Env) -> fmi2CallbackFunctions {
-    type Fixed = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, *const c_char);
-    let logger: fmi2CallbackLogger = unsafe { std::mem::transmute::<Fixed, fmi2CallbackLogger>(record) };
-    fmi2CallbackFunctions {
-        logger: Some(logger),
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: env as *const Env as *mut c_void,
-    }
-}
+type Fmu = ims_fmu::testing::Fmu<M>;
 
 fn guid() -> CString {
     CString::new(ims_fmu::description::guid::<M>().unwrap()).unwrap()
 }
 
-struct Fmu {
-    c: fmi2Component,
-    env: Box<Env>,
-    _cb: Box<fmi2CallbackFunctions>,
-}
-
-impl Fmu {
-    fn new() -> Fmu {
-        Self::with_logging(false)
-    }
-
-    fn with_logging(on: bool) -> Fmu {
-        let env = Box::new(Env { log: Mutex::new(Vec::new()) });
-        let cb = Box::new(callbacks(&env));
-        let c = unsafe {
-            f::instantiate::<M>(c"inst".as_ptr(), FMI2_CO_SIMULATION, guid().as_ptr(), c"file:///tmp".as_ptr(), &*cb, 0, on as c_int)
-        };
-        assert!(!c.is_null());
-        Fmu { c, env, _cb: cb }
-    }
-
-    fn log(&self) -> Vec<Entry> {
-        self.env.log.lock().unwrap().clone()
-    }
-
-    fn clear(&self) {
-        self.env.log.lock().unwrap().clear();
-    }
-
-    fn last_error(&self) -> String {
-        self.log().iter().rev().find(|e| e.status >= FMI2_WARNING).map(|e| e.message.clone()).unwrap_or_default()
-    }
-
-    fn setup(&self) -> fmi2Status {
-        unsafe { f::setup_experiment::<M>(self.c, 0, 0.0, 0.0, 0, 0.0) }
-    }
-    fn enter(&self) -> fmi2Status {
-        unsafe { f::enter_initialization_mode::<M>(self.c) }
-    }
-    fn exit(&self) -> fmi2Status {
-        unsafe { f::exit_initialization_mode::<M>(self.c) }
-    }
-    fn init(&self) {
-        assert_eq!(self.setup(), FMI2_OK);
-        assert_eq!(self.enter(), FMI2_OK);
-        assert_eq!(self.exit(), FMI2_OK);
-    }
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { f::do_step::<M>(self.c, t, h, 1) }
-    }
-    fn set_real(&self, vr: u32, x: f64) -> fmi2Status {
-        unsafe { f::set_real::<M>(self.c, &vr, 1, &x) }
-    }
-    fn get_real(&self, vr: u32) -> (fmi2Status, f64) {
-        let mut x = f64::NAN;
-        let st = unsafe { f::get_real::<M>(self.c, &vr, 1, &mut x) };
-        (st, x)
-    }
-    fn set_int(&self, vr: u32, n: i32) -> fmi2Status {
-        unsafe { f::set_integer::<M>(self.c, &vr, 1, &n) }
-    }
-    fn get_int(&self, vr: u32) -> (fmi2Status, i32) {
-        let mut n = -1;
-        let st = unsafe { f::get_integer::<M>(self.c, &vr, 1, &mut n) };
-        (st, n)
-    }
-    fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { f::get_fmu_state::<M>(self.c, &mut s) }, FMI2_OK);
-        s
-    }
-    fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
-        let mut n = 0usize;
-        assert_eq!(unsafe { f::serialized_fmu_state_size::<M>(self.c, s, &mut n) }, FMI2_OK);
-        let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { f::serialize_fmu_state::<M>(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) }, FMI2_OK);
-        buf
-    }
-    fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
-        let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let st = unsafe { f::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
-        (st, s)
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { f::free_instance::<M>(self.c) }
-    }
+fn s(p: *const c_char) -> String {
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
 }
 
 // ---------------------------------------------------------------- instantiation
@@ -285,7 +149,7 @@ fn instantiate_rejects_wrong_guid_type_and_null_callbacks() {
 #[test]
 fn thousand_instantiate_free_cycles() {
     for i in 0..1000 {
-        let fmu = Fmu::new();
+        let fmu = Fmu::new(false);
         if i % 100 == 0 {
             fmu.init();
             assert_eq!(fmu.set_real(U, 1.0), FMI2_OK);
@@ -300,7 +164,7 @@ fn thousand_instantiate_free_cycles() {
 
 /// Drives a fresh instance into `phase` (by name) and returns it.
 fn in_phase(phase: &str) -> Fmu {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     match phase {
         "instantiated" => {}
         "initializationMode" => {
@@ -414,7 +278,7 @@ fn random_call_sequences_never_crash() {
     ];
     let mut seed = 12345u64;
     for _ in 0..200 {
-        let fmu = Fmu::new();
+        let fmu = Fmu::new(false);
         for _ in 0..30 {
             seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
             let st = call(&fmu, funcs[(seed >> 33) as usize % funcs.len()]);
@@ -427,7 +291,7 @@ fn random_call_sequences_never_crash() {
 
 #[test]
 fn log_messages_go_through_a_percent_s_format_with_declared_categories() {
-    let fmu = Fmu::with_logging(true);
+    let fmu = Fmu::new(true);
     fmu.init();
     let log = fmu.log();
     let declared: Vec<&str> = ims_fmu::model::COMMON_LOG_CATEGORIES.iter().map(|c| c.0).collect();
@@ -443,7 +307,7 @@ fn log_messages_go_through_a_percent_s_format_with_declared_categories() {
 
 #[test]
 fn debug_logging_can_be_switched_per_category() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.init();
     assert!(fmu.log().is_empty(), "no debug output with loggingOn = false");
     let cats = [c"logEvents".as_ptr()];
@@ -454,7 +318,7 @@ fn debug_logging_can_be_switched_per_category() {
     assert_eq!(unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, bad.as_ptr()) }, FMI2_ERROR);
     assert!(fmu.last_error().contains("logNoSuchThing"));
     // Errors are reported even with debug logging off.
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     assert_eq!(fmu.step(0.0, 0.1), FMI2_ERROR);
     assert!(fmu.last_error().contains("illegal call sequence"));
 }
@@ -463,7 +327,7 @@ fn debug_logging_can_be_switched_per_category() {
 
 #[test]
 fn causality_and_variability_rules_are_enforced() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     assert_eq!(fmu.set_real(Y, 1.0), FMI2_ERROR, "outputs cannot be set");
     assert!(fmu.last_error().contains("'y' is an output"));
     assert_eq!(fmu.set_real(OFFSET, 2.0), FMI2_OK, "fixed parameter before initialization");
@@ -487,12 +351,12 @@ fn causality_and_variability_rules_are_enforced() {
     // Strings round-trip and survive until the next call.
     let mut p: fmi2String = std::ptr::null();
     assert_eq!(unsafe { f::get_string::<M>(fmu.c, &LABEL, 1, &mut p) }, FMI2_OK);
-    assert_eq!(unsafe { s(p) }, "hello");
+    assert_eq!(s(p), "hello");
 }
 
 #[test]
 fn out_of_range_parameters_are_rejected_when_initialization_ends() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     assert_eq!(fmu.set_int(LEVEL, 7), FMI2_OK);
     fmu.setup();
     fmu.enter();
@@ -500,7 +364,7 @@ fn out_of_range_parameters_are_rejected_when_initialization_ends() {
     assert!(fmu.last_error().contains("'level' = 7"), "{}", fmu.last_error());
     assert_eq!(fmu.set_int(LEVEL, 3), FMI2_OK, "still in initialization mode: fix and retry");
     assert_eq!(fmu.exit(), FMI2_OK);
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.set_real(OFFSET, -200.0);
     fmu.setup();
     fmu.enter();
@@ -512,7 +376,7 @@ fn out_of_range_parameters_are_rejected_when_initialization_ends() {
 
 #[test]
 fn communication_points_accept_rounding_and_reject_mismatches() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.init();
     fmu.set_real(U, 1.0);
     let mut t = 0.0;
@@ -530,7 +394,7 @@ fn communication_points_accept_rounding_and_reject_mismatches() {
 
 #[test]
 fn a_panic_becomes_fatal_with_a_message() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.init();
     let one = 1;
     assert_eq!(unsafe { f::set_boolean::<M>(fmu.c, &PANIC, 1, &one) }, FMI2_OK);
@@ -543,7 +407,7 @@ fn a_panic_becomes_fatal_with_a_message() {
 
 #[test]
 fn get_set_serialize_restore_replay_is_bit_identical() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.init();
     let input = |k: usize| ((k as f64) * 0.37).sin();
     let mut t = 0.0;
@@ -569,7 +433,7 @@ fn get_set_serialize_restore_replay_is_bit_identical() {
     assert_eq!(unsafe { f::set_fmu_state::<M>(fmu.c, snap) }, FMI2_OK);
     assert_eq!(run(&fmu, t), first, "set state and replay");
     // Through the serialized bytes, into a fresh instance.
-    let other = Fmu::new();
+    let other = Fmu::new(false);
     let (st, restored) = other.deserialize(&bytes);
     assert_eq!(st, FMI2_OK);
     assert_eq!(unsafe { f::set_fmu_state::<M>(other.c, restored) }, FMI2_OK);
@@ -582,7 +446,7 @@ fn get_set_serialize_restore_replay_is_bit_identical() {
 
 #[test]
 fn truncated_or_corrupted_states_are_rejected() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.init();
     fmu.set_real(U, 1.0);
     fmu.step(0.0, 0.1);
@@ -607,7 +471,7 @@ fn truncated_or_corrupted_states_are_rejected() {
 
 #[test]
 fn reset_returns_to_the_state_after_instantiation() {
-    let fmu = Fmu::new();
+    let fmu = Fmu::new(false);
     fmu.set_real(OFFSET, 5.0);
     fmu.init();
     fmu.set_real(U, 1.0);
@@ -627,7 +491,7 @@ fn instances_stepped_concurrently_on_threads_are_independent() {
     let handles: Vec<_> = (0..6)
         .map(|i| {
             std::thread::spawn(move || {
-                let fmu = Fmu::new();
+                let fmu = Fmu::new(false);
                 fmu.init();
                 fmu.set_real(U, i as f64);
                 let mut t = 0.0;

@@ -294,14 +294,11 @@ unsafe fn set_typed<M: Model, T: Copy>(
         guard::<M>(c, |s| {
             let Some(vr) = slice(vr, n) else { return null_arg(s, func, "vr") };
             let Some(vals) = slice(v, n) else { return null_arg(s, func, "value") };
-            let mut incoming = Vec::with_capacity(n);
-            for &x in vals {
-                match conv(x) {
-                    Some(i) => incoming.push(i),
-                    None => return null_arg(s, func, "value[i]"),
-                }
+            if vals.iter().any(|&x| conv(x).is_none()) {
+                return null_arg(s, func, "value[i]");
             }
-            status_of(s.inst.set(vt, vr, &incoming))
+            // Checked above: every value converts; the fallback is never used.
+            status_of(s.inst.set_with(vt, vr, |i| conv(vals[i]).unwrap_or(Incoming::Real(f64::NAN))))
         })
     }
 }
