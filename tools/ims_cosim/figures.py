@@ -23,10 +23,10 @@ def _fig(nrows=1, height=4.2, **kw):
     return fig, axes[:, 0]
 
 
-def _finish(fig, axes, title, path):
+def _finish(fig, axes, title, path, legend_loc="best"):
     for ax in axes:
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize=8, framealpha=0.9)
+        ax.legend(loc=legend_loc, fontsize=8, framealpha=0.9)
     axes[-1].set_xlabel("time t (s)")
     fig.suptitle(title, fontsize=11)
     fig.tight_layout()
@@ -83,7 +83,7 @@ def fig06(r, path, sfx):
 
     def draw(ax):
         ax.plot(c1["t"], c1["x_d"], color=COL["ref"], ls="--", lw=1.0, label="$x_d$ (reference, with dither)")
-        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=1.6, label="$x_r$, C1 (constrained plan)")
+        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=3.2, alpha=0.45, label="$x_r$, C1 (constrained plan)")
         ax.plot(c1["t"], c1["x"], color=COL[1], lw=1.0, label="$x$, C1")
         ax.plot(c3["t"], c3["x"], color=COL[3], lw=1.0, ls="-.", label="$x$, C3")
         ax.set_ylabel("position (m)")
@@ -109,13 +109,13 @@ def fig07(r, path, sfx):
     a.plot(t[1:], np.diff(c1["x_d"]) / np.diff(t), color="0.75", lw=0.7,
            label="$\\Delta x_d/\\Delta t$ (reference incl. dither; spikes clipped)")
     a.plot(t, c1["x_d_dot"], color=COL["ref"], ls="--", lw=1.0, label="$\\dot x_d$ (reference)")
-    a.plot(t, c1["x_r_dot"], color=COL["plan"], lw=1.8, label="$\\dot x_r$, C1 (constrained plan)")
+    a.plot(t, c1["x_r_dot"], color=COL["plan"], lw=3.2, alpha=0.45, label="$\\dot x_r$, C1 (constrained plan)")
     a.plot(t, c1["x_dot"], color=COL[1], lw=1.0, label="$\\dot x$, C1")
     a.plot(c3["t"], c3["x_dot"], color=COL[3], lw=0.9, alpha=0.9, label="$\\dot x$, C3")
     _limits(a, M.V_MAX)
     a.set_ylim(-1.3, 1.3)
     a.set_ylabel("velocity (m/s)")
-    return _finish(fig, [a], f"Fig. 7 - Case 2: velocities, C1 vs C3{sfx}", path)
+    return _finish(fig, [a], f"Fig. 7 - Case 2: velocities, C1 vs C3{sfx}", path, "upper right")
 
 
 def fig08(r, path, sfx):
@@ -138,7 +138,7 @@ def fig09(r, path, sfx):
 
     def draw(ax):
         ax.plot(c1["t"], c1["x_d"], color=COL["ref"], ls="--", lw=1.2, label="$x_d$ (reference, 0.6 m/s cruise)")
-        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=1.6, label="$x_r$, C1 (constrained plan)")
+        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=3.2, alpha=0.45, label="$x_r$, C1 (constrained plan)")
         ax.plot(c1["t"], c1["x"], color=COL[1], lw=1.0, label="$x$, C1")
         ax.plot(c3["t"], c3["x"], color=COL[3], lw=1.0, ls="-.", label="$x$, C3")
         ax.set_ylabel("position (m)")
@@ -161,7 +161,7 @@ def fig10(r, path, sfx):
     c1, c3 = r[3, 1], r[3, 3]
     fig, (a,) = _fig(1, 4.6)
     a.plot(c1["t"], c1["x_d_dot"], color=COL["ref"], ls="--", lw=1.2, label="$\\dot x_d$ (reference)")
-    a.plot(c1["t"], c1["x_r_dot"], color=COL["plan"], lw=1.8, label="$\\dot x_r$, C1 (constrained plan)")
+    a.plot(c1["t"], c1["x_r_dot"], color=COL["plan"], lw=3.2, alpha=0.45, label="$\\dot x_r$, C1 (constrained plan)")
     a.plot(c1["t"], c1["x_dot"], color=COL[1], lw=1.0, label=f"$\\dot x$, C1 (max {M.max_abs(c1, 'x_dot'):.3f} m/s)")
     a.plot(c3["t"], c3["x_dot"], color=COL[3], lw=1.0, ls="-.",
            label=f"$\\dot x$, C3 (max {M.max_abs(c3, 'x_dot'):.3f} m/s)")
