@@ -3,8 +3,28 @@ import shutil
 import tempfile
 import threading
 
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from ctypes import byref
+
+from fmpy import calloc, extract, free, read_model_description
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+
+
+def recording_callbacks(sink):
+    """Callbacks whose logger appends (status, category, message) to `sink`; fmpy's C proxy does the
+    printf-style formatting of the variadic call first, as a C importer would."""
+    from fmpy.logging import addLoggerProxy
+
+    def log(env, name, status, category, message):
+        sink.append((status, category.decode(), message.decode()))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(log)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    cb._keep = log  # the ctypes callback must outlive the instance
+    return cb
 
 
 class Slave:
@@ -23,7 +43,8 @@ class Slave:
             modelIdentifier=self.md.coSimulation.modelIdentifier,
             instanceName=name,
         )
-        self.fmu.instantiate(loggingOn=logging, callbacks=None)
+        self._callbacks = recording_callbacks(self.messages)
+        self.fmu.instantiate(loggingOn=logging, callbacks=self._callbacks)
 
     def vr(self, name):
         return self.vars[name].valueReference

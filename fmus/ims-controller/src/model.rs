@@ -174,22 +174,16 @@ impl ControllerModel {
         let base = self.state.unwrap_or_else(|| ControllerState::new(&self.params, m));
         let (lo, hi) = (-self.p_margin, self.params.Ps + self.p_margin);
         let implausible = [m.p1, m.p2].iter().any(|p| p.is_finite() && !(lo..=hi).contains(p));
-        let (next, mut out) = update(&self.params, &base, m);
-        let mut reason = match out.fault {
-            Some(Fault::NonFiniteInput) => Some(SafeReason::NonFiniteInput),
-            Some(Fault::NonFiniteInternal) => Some(SafeReason::NonFiniteInternal),
-            None => None,
-        };
-        if implausible && reason.is_none() {
-            reason = Some(SafeReason::ImplausiblePressure);
-        }
-        if reason.is_some() {
+        if implausible {
             // Safe state: both valves closed, the control law's state left as it was.
-            out.u_v1 = 0.0;
-            out.u_v2 = 0.0;
-            return (base, out, reason);
+            return (base, Outputs::safe(&base, Fault::NonFiniteInput), Some(SafeReason::ImplausiblePressure));
         }
-        (next, out, None)
+        let (next, out) = update(&self.params, &base, m);
+        match out.fault {
+            Some(Fault::NonFiniteInput) => (base, out, Some(SafeReason::NonFiniteInput)),
+            Some(Fault::NonFiniteInternal) => (base, out, Some(SafeReason::NonFiniteInternal)),
+            None => (next, out, None),
+        }
     }
 
     fn describe(reason: SafeReason, m: &Measurements, p: &ControllerParams, margin: f64) -> String {

@@ -135,7 +135,9 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    fn safe(s: &ControllerState, fault: Fault) -> Outputs {
+    /// The safe output at state `s`: both valves closed, diagnostics from `s` (for callers that detect a
+    /// fault the law itself cannot see, such as an implausible measurement).
+    pub fn safe(s: &ControllerState, fault: Fault) -> Outputs {
         let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
         let th = s.theta_hat;
         Outputs {
