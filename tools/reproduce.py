@@ -1,13 +1,14 @@
 #!/usr/bin/env python3
 """Reproduces the paper's three cases through fmpy: CSVs, Figures 4-10, a results table; exit 1 if a claim fails.
 
-Usage: .venv/bin/python tools/reproduce.py [--out results] [--master gauss-seidel|jacobi|both]
+Usage: .venv/bin/python tools/reproduce.py [--out results] [--master gauss-seidel|jacobi|both] [--docs DIR]
 
 Runs Case 1 (C1, C2), Case 2 (C1, C3) and Case 3 (C1, C3) with the FMUs of target/fmu (build them with
 `cargo run --release -p fmu-build`) and the controller's default parameters, and writes
   <out>/csv/case{n}_C{m}_{master}.csv   one per run,
   <out>/figures/<master>/fig*.png       Figures 4-10 for each master,
-  <out>/results.md                      the results table as Markdown.
+  <out>/results.md                      the results table as Markdown,
+and with --docs DIR compact (palette) copies of the figures: DIR/<master>/fig*.png (as in docs/figures).
 """
 import argparse
 import pathlib
@@ -18,7 +19,7 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 from ims_cosim import MASTERS, run  # noqa: E402
 from ims_cosim import metrics as M  # noqa: E402
-from ims_cosim.figures import make_figures  # noqa: E402
+from ims_cosim.figures import compact_copy, make_figures  # noqa: E402
 
 
 def run_all(master, csv_dir, log=print):
@@ -46,11 +47,12 @@ def table_rows(results):
 def print_table(results):
     masters, rows = table_rows(results)
     w = max(len(r[1]) for r in rows)
-    head = f"{'case':4s}  {'claim':{w}s}  {'runs':6s}  {'target':34s}" + "".join(f"  {m:>24s}" for m in masters)
+    cw = max(len(per[m].fmt_value()) + 5 for r in rows for per in [r[4]] for m in masters)
+    head = f"{'case':4s}  {'claim':{w}s}  {'runs':6s}  {'target':34s}" + "".join(f"  {m:>{cw}s}" for m in masters)
     print(head)
     print("-" * len(head))
     for case, name, runs, target, per in rows:
-        cells = "".join(f"  {per[m].fmt_value() + ' ' + per[m].verdict:>24s}" for m in masters)
+        cells = "".join(f"  {per[m].fmt_value() + ' ' + per[m].verdict:>{cw}s}" for m in masters)
         print(f"{case:<4d}  {name:{w}s}  {runs:6s}  {target:34s}{cells}")
 
 
@@ -70,6 +72,8 @@ def main(argv=None):
     ap.add_argument("--out", default="results", help="output directory (default: results)")
     ap.add_argument("--master", default="both", choices=list(MASTERS) + ["both"],
                     help="co-simulation master (default: both)")
+    ap.add_argument("--docs", default=None, metavar="DIR",
+                    help="also write compact copies of the figures to DIR/<master>/ (e.g. docs/figures)")
     args = ap.parse_args(argv)
     out = pathlib.Path(args.out)
     masters = list(MASTERS) if args.master == "both" else [args.master]
@@ -80,7 +84,10 @@ def main(argv=None):
         print(f"[{master}] running the three cases")
         runs = run_all(master, csv_dir)
         results[master] = M.claims(runs)
-        figures += make_figures(runs, out / "figures" / master, f" ({master})")
+        figs = make_figures(runs, out / "figures" / master, f" ({master})")
+        figures += figs
+        if args.docs:
+            figures += [compact_copy(f, pathlib.Path(args.docs) / master / f.name) for f in figs]
     print(f"\nall runs and figures in {time.perf_counter() - t_start:.1f} s\n")
     print_table(results)
     md = ["# Reproduction of the paper's three cases", "",

@@ -187,3 +187,14 @@ def make_figures(runs, out_dir, title_suffix=""):
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     return [fn(runs, out_dir / name, title_suffix) for name, fn in FIGURES]
+
+
+def compact_copy(src, dst, colors=64):
+    """Writes a palette (64-colour) copy of a PNG, about 4x smaller, for committing (docs/figures)."""
+    from PIL import Image  # a dependency of matplotlib
+
+    dst = pathlib.Path(dst)
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    with Image.open(src) as im:
+        im.convert("RGB").quantize(colors=colors).save(dst, optimize=True)
+    return dst

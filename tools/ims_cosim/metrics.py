@@ -124,8 +124,12 @@ class Claim:
     target: str      # human-readable target, e.g. "<= 1.5 s"
     passed: bool     # None for reported-only values
     unit: str = ""
+    detail: str = ""  # run-specific detail shown next to the value, e.g. the two totals of a ratio
 
     def fmt_value(self):
+        return self._fmt() + (f" ({self.detail})" if self.detail else "")
+
+    def _fmt(self):
         v = self.value
         if self.unit == "mm":
             return f"{v * 1e3:.4g} mm"
@@ -180,16 +184,17 @@ def claims_case2(c1, c3):
     for key in tv1:
         tj, p = key
         ratio = tv3[key] / tv1[key]
-        out.append(Claim(2, f"TV({p}) over [{tj}, {tj + JUMP_WINDOW:.1f}] s: C1 {tv1[key] / 1e6:.2f} MPa, "
-                            f"C3 {tv3[key] / 1e6:.2f} MPa", "C3/C1", ratio, f">= {TV_RATIO_MIN}",
-                         _ge(ratio, TV_RATIO_MIN)))
+        out.append(Claim(2, f"TV({p}) over [{tj}, {tj + JUMP_WINDOW:.1f}] s", "C3/C1", ratio, f">= {TV_RATIO_MIN}",
+                         _ge(ratio, TV_RATIO_MIN),
+                         detail=f"C1 {tv1[key] / 1e6:.2f} MPa, C3 {tv3[key] / 1e6:.2f} MPa"))
     lo, hi = pressure_range(c1)
     out.append(Claim(2, "min(P1, P2)", "C1", lo, f">= p_min + 0.1 MPa = {(P_MIN + P_MARGIN) / 1e6:.2f} MPa",
                      _ge(lo, P_MIN + P_MARGIN), "MPa"))
     out.append(Claim(2, "max(P1, P2)", "C1", hi, f"<= Ps - 0.1 MPa = {(PS - P_MARGIN) / 1e6:.2f} MPa",
                      _le(hi, PS - P_MARGIN), "MPa"))
     lo3, hi3 = pressure_range(c3)
-    out.append(Claim(2, "min(P1, P2) / max(P1, P2)", "C3", lo3, f"reported; max {hi3 / 1e6:.2f} MPa", None, "MPa"))
+    out.append(Claim(2, "min(P1, P2)", "C3", lo3, "reported", None, "MPa"))
+    out.append(Claim(2, "max(P1, P2)", "C3", hi3, "reported", None, "MPa"))
     return out
 
 
