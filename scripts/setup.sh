@@ -38,3 +38,4 @@ if ! .venv/bin/python -c "import fmpy, pytest, numpy, scipy, matplotlib" >/dev/n
 else
     say "Python packages present in .venv"
 fi
+say "set-up complete: Rust toolchain $(cargo --version | cut -d' ' -f2), Python venv .venv with fmpy $(.venv/bin/python -c 'import fmpy; print(fmpy.__version__)')"
