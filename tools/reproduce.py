@@ -63,7 +63,8 @@ def markdown_table(results):
     for case, name, runs, target, per in rows:
         cells = " | ".join(f"{per[m].fmt_value()} **{per[m].verdict}**" if per[m].passed is not None
                            else f"{per[m].fmt_value()}" for m in masters)
-        out.append(f"| {case} | {name} | {runs} | {target} | {cells} |")
+        esc = name.replace("|", "\\|")
+        out.append(f"| {case} | {esc} | {runs} | {target} | {cells} |")
     return "\n".join(out) + "\n"
 
 
