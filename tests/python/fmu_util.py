@@ -3,27 +3,35 @@ import shutil
 import tempfile
 import threading
 
-from ctypes import byref
+from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p, cast
 
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
                        fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
 
 
+# The FMUs call the logger with the format "%s" and the message as its one variadic argument. ctypes
+# cannot receive varargs, but on x86_64 a pointer passed as the first variadic argument arrives exactly
+# like a sixth fixed pointer argument, so this fixed-arity callback reads it. (fmpy's own logger proxy
+# keeps one process-wide target, which cannot give each instance its own record.)
+_LOGGER6 = CFUNCTYPE(None, c_void_p, c_char_p, c_int, c_char_p, c_char_p, c_char_p)
+_ALIVE = []  # callbacks must outlive every instance that may still call them
+
+
 def recording_callbacks(sink):
-    """Callbacks whose logger appends (status, category, message) to `sink`; fmpy's C proxy does the
-    printf-style formatting of the variadic call first, as a C importer would."""
-    from fmpy.logging import addLoggerProxy
+    """Callbacks whose logger appends (status, category, message) to `sink`; it also records the format
+    string, which must always be "%s"."""
 
-    def log(env, name, status, category, message):
-        sink.append((status, category.decode(), message.decode()))
+    def log(env, name, status, category, fmt, arg):
+        message = arg.decode() if fmt == b"%s" and arg is not None else f"<format {fmt!r}>"
+        sink.append((status, category.decode() if category else "<NULL>", message))
 
+    thunk = _LOGGER6(log)
     cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(log)
+    cb.logger = cast(thunk, fmi2CallbackLoggerTYPE)
     cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
     cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
-    addLoggerProxy(byref(cb))
-    cb._keep = log  # the ctypes callback must outlive the instance
+    _ALIVE.append((thunk, log, cb))
     return cb
 
 

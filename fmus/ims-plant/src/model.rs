@@ -122,9 +122,19 @@ impl Model for PlantModel {
                 *self = PlantModel { params, tol, plant, initialized: false };
             }
         }
-        let inputs = inputs_from(v)?;
-        self.write_outputs(v, &inputs);
-        Ok(())
+        match inputs_from(v) {
+            Ok(inputs) => {
+                self.write_outputs(v, &inputs);
+                Ok(())
+            }
+            Err(e) => {
+                // The state outputs stay readable; the algebraic ones would be NaN and keep their values.
+                Err(ModelError {
+                    status: Status::Warning,
+                    message: format!("{}; x_ddot, Q1 and Q2 are not updated", e.message),
+                })
+            }
+        }
     }
 
     fn exit_initialization(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<Status, ModelError> {
