@@ -534,14 +534,6 @@ impl<M: Model> Instance<M> {
         Ok(self.core.time)
     }
 
-    /// fmi2GetBooleanStatus(fmi2Terminated).
-    pub fn terminated(&mut self) -> Result<bool, Status> {
-        if !self.allow(Call::Status) {
-            return Err(Status::Error);
-        }
-        Ok(self.core.terminate_requested)
-    }
-
     // ----- FMU state -----
 
     pub fn get_state(&mut self) -> Result<Core<M>, Status> {

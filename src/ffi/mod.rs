@@ -489,91 +489,63 @@ pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_
     unsafe { guard::<M>(c, |s| status_of(s.inst.do_step(t, h))) }
 }
 
-pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+/// A status query: NULL check of `value`, the state machine's check (status queries are allowed after a
+/// step), then `answer` gives the value or the status to return.
+unsafe fn status_query<M: Model, T>(
+    c: fmi2Component,
+    func: &'static str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&mut Slot<M>) -> Option<T>,
+) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
             if value.is_null() {
-                return null_arg(s, "fmi2GetStatus", "value");
+                return null_arg(s, func, "value");
             }
             if let Err(st) = s.inst.last_successful_time() {
                 return status_of(st);
             }
-            match kind {
-                // Steps are never asynchronous, so the last step's status is all there is to report.
-                FMI2_DO_STEP_STATUS => {
-                    *value = if s.inst.phase() == Phase::StepFailed { FMI2_DISCARD } else { FMI2_OK };
+            match answer(s) {
+                Some(v) => {
+                    *value = v;
                     FMI2_OK
                 }
-                _ => status_of(s.inst.fail(&format!("fmi2GetStatus: status kind {kind} is not available (steps are never pending)"))),
+                None => status_of(s.inst.fail(&format!("{func}: status kind {kind} is not available from it"))),
             }
+        })
+    }
+}
+
+pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    // Steps are never asynchronous, so the last step's status is all there is to report.
+    unsafe {
+        status_query::<M, _>(c, "fmi2GetStatus", kind, value, |s| {
+            (kind == FMI2_DO_STEP_STATUS).then(|| if s.inst.phase() == Phase::StepFailed { FMI2_DISCARD } else { FMI2_OK })
         })
     }
 }
 
 pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    unsafe {
-        guard::<M>(c, |s| {
-            if value.is_null() {
-                return null_arg(s, "fmi2GetRealStatus", "value");
-            }
-            match s.inst.last_successful_time() {
-                Err(st) => status_of(st),
-                Ok(t) if kind == FMI2_LAST_SUCCESSFUL_TIME => {
-                    *value = t;
-                    FMI2_OK
-                }
-                Ok(_) => status_of(s.inst.fail(&format!("fmi2GetRealStatus: status kind {kind} is not a Real status"))),
-            }
-        })
-    }
+    unsafe { status_query::<M, _>(c, "fmi2GetRealStatus", kind, value, |s| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| s.inst.time())) }
 }
 
 pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
-    unsafe {
-        guard::<M>(c, |s| {
-            if value.is_null() {
-                return null_arg(s, "fmi2GetIntegerStatus", "value");
-            }
-            if let Err(st) = s.inst.last_successful_time() {
-                return status_of(st);
-            }
-            status_of(s.inst.fail(&format!("fmi2GetIntegerStatus: status kind {kind} is not an Integer status")))
-        })
-    }
+    unsafe { status_query::<M, _>(c, "fmi2GetIntegerStatus", kind, value, |_| None) }
 }
 
 pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     unsafe {
-        guard::<M>(c, |s| {
-            if value.is_null() {
-                return null_arg(s, "fmi2GetBooleanStatus", "value");
-            }
-            match s.inst.terminated() {
-                Err(st) => status_of(st),
-                Ok(b) if kind == FMI2_TERMINATED => {
-                    *value = b as fmi2Boolean;
-                    FMI2_OK
-                }
-                Ok(_) => status_of(s.inst.fail(&format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status"))),
-            }
+        status_query::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |s| {
+            (kind == FMI2_TERMINATED).then(|| s.inst.core.terminate_requested as fmi2Boolean)
         })
     }
 }
 
 pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
     unsafe {
-        guard::<M>(c, |s| {
-            if value.is_null() {
-                return null_arg(s, "fmi2GetStringStatus", "value");
-            }
-            if let Err(st) = s.inst.last_successful_time() {
-                return status_of(st);
-            }
-            if kind == FMI2_PENDING_STATUS {
-                *value = c"no step is pending: steps are never asynchronous".as_ptr();
-                return FMI2_OK;
-            }
-            status_of(s.inst.fail(&format!("fmi2GetStringStatus: status kind {kind} is not a String status")))
+        status_query::<M, _>(c, "fmi2GetStringStatus", kind, value, |_| {
+            (kind == FMI2_PENDING_STATUS).then(|| c"no step is pending: steps are never asynchronous".as_ptr())
         })
     }
 }

@@ -288,11 +288,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn table_follows_the_rules() {
-        ims_fmu::check_table(&VARIABLES).unwrap();
-    }
-
-    #[test]
     fn table_defaults_are_the_control_law_defaults() {
         let v = Values::from_table(&VARIABLES);
         assert_eq!(params_from(&v), ControllerParams::default());

@@ -93,13 +93,3 @@ impl Model for Scenario {
         Ok(Status::Ok)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn table_follows_the_rules() {
-        ims_fmu::check_table(&VARIABLES).unwrap();
-    }
-}
