@@ -285,7 +285,7 @@ impl<M: Model> Instance<M> {
             return self.fail(&format!("fmi2SetupExperiment: startTime {start} is not a finite number"));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
+            if stop.is_nan() || stop < start {
                 return self.fail(&format!("fmi2SetupExperiment: stopTime {stop} lies before startTime {start}"));
             }
         }
@@ -322,7 +322,7 @@ impl<M: Model> Instance<M> {
         let mut model = core.model.clone();
         let mut values = core.values.clone();
         let result = model.exit_initialization(&mut values, &mut ctx);
-        if matches!(result, Ok(_)) {
+        if result.is_ok() {
             core.model = model;
             core.values = values;
             core.dirty = false;

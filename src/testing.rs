@@ -146,6 +146,8 @@ impl<M: Model> Fmu<M> {
         assert_eq!(unsafe { ffi::get_fmu_state::<M>(self.c, &mut s) }, FMI2_OK);
         s
     }
+    // The layer checks `s` against the states it handed out before using it.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
         assert_eq!(unsafe { ffi::serialized_fmu_state_size::<M>(self.c, s, &mut n) }, FMI2_OK);

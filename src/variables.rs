@@ -385,7 +385,7 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
             return err(format!("'{}': a display unit needs a unit", v.name));
         }
         if let (Some(lo), Some(hi)) = (v.min, v.max) {
-            if !(lo <= hi) {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
                 return err(format!("'{}': min {} exceeds max {}", v.name, lo, hi));
             }
         }

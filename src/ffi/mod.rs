@@ -3,6 +3,13 @@
 //!
 //! Each entry point checks its pointers, catches panics (a panic never unwinds into the importer: it
 //! becomes fmi2Fatal with a log message) and hands the work to [`Instance`].
+//!
+//! # Safety
+//!
+//! Every `unsafe fn` here is an FMI 2.0 entry point with the contract of the standard: a component
+//! returned by [`instantiate`] and not yet freed (NULL is refused), arrays valid for the lengths given,
+//! NUL-terminated strings, and FMU states returned by this instance (unknown ones are refused).
+#![allow(clippy::missing_safety_doc)]
 
 pub mod logger;
 pub mod types;
@@ -537,7 +544,7 @@ pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKin
 pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
     unsafe {
         status_query::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |s| {
-            (kind == FMI2_TERMINATED).then(|| s.inst.core.terminate_requested as fmi2Boolean)
+            (kind == FMI2_TERMINATED).then_some(s.inst.core.terminate_requested as fmi2Boolean)
         })
     }
 }
