@@ -103,10 +103,10 @@ def test_bad_inputs_close_both_valves_and_warn(controller_fmu, bad):
 
 
 @pytest.mark.parametrize("params,name", [
-    ({"A2": 0.01}, "A2"),
-    ({"v_max": -0.1}, "v_max"),
+    ({"A2": 0.01}, "'A2'"),
+    ({"v_max": -0.1}, "'v_max'"),
     ({"T_s": 0.0}, "T_s"),
-    ({"theta_hat_0_3": 1e3}, "theta_hat_0"),
+    ({"theta_hat_0_3": 1e3}, "'theta_hat_0_3'"),
     ({"mode": 4}, "mode"),
 ])
 def test_impossible_parameters_are_rejected_naming_them(controller_fmu, params, name):

@@ -254,7 +254,14 @@ impl Model for ControllerModel {
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
         let params = params_from(v);
-        params.validate().map_err(|e| ModelError::error(format!("invalid parameter: {e}")))?;
+        params.validate().map_err(|e| {
+            // Vector parameters are separate FMU variables, numbered from 1.
+            let name = match e.index {
+                Some(i) => format!("{}_{}", e.name, i + 1),
+                None => e.name.to_string(),
+            };
+            ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {}: {}", e.value, e.rule))
+        })?;
         *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, v.r(P_MARGIN), ctx.time) };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
         let (_, out, reason) = self.compute(&measurements(v));

@@ -93,7 +93,9 @@ impl PlantModel {
         if !f0.is_finite() {
             return Err(ModelError::error(format!("input 'F_ext' = {f0} is not a finite number")));
         }
-        let state = PlantState::initial(&params, f0).map_err(|e| ModelError::error(e.to_string()))?;
+        let state = PlantState::initial(&params, f0).map_err(|e| {
+            ModelError::error(format!("fmi2ExitInitializationMode: parameter '{}' = {}: {}", e.name, e.value, e.rule))
+        })?;
         Ok((params, Tolerance::scaled(v.r(TOLERANCE), &params), Plant::new(state)))
     }
 }
