@@ -1,4 +1,4 @@
-//! Closed-loop checks of the paper's claims (design note section 7) with the plant of
+//! Closed-loop checks of the paper's claims (docs/cases.md) with the plant of
 //! `ims-hydraulics` in process, the case references of `ims-cases`, T_s = 5 ms, under a
 //! Gauss-Seidel and a Jacobi (one sample of delay) master. Figures are printed (`--nocapture`).
 
@@ -125,7 +125,7 @@ fn case3_velocity_constraint_and_minimum_time() {
     }
 }
 
-/// The printed structure with one sample of delay: documented as unstable (design note 4a). This
+/// The printed structure with one sample of delay: documented as unstable (physics/ims-control/README.md, "Structures"). This
 /// test pins that finding so a change to either structure is noticed.
 #[test]
 fn printed_structure_is_unstable_with_one_sample_of_delay() {

@@ -61,7 +61,7 @@ pub(crate) fn rhs(p: &PlantParams, y: &[f64; N_STATES], u: &PlantInputs) -> ([f6
     let q1 = valve_flow_in(p.kv, s1, p1, p.Ps, p.Pt, p.p_cr);
     let q2 = valve_flow_in(p.kv, s2, p2, p.Ps, p.Pt, p.p_cr);
 
-    // eq. (2), chamber 2 written with flow INTO the chamber (design note section 2).
+    // eq. (2), chamber 2 written with flow INTO the chamber (one sign convention for both valves, see README.md).
     let (v1, v2) = volumes(p, x);
     let dp1 = cavitation_barrier(p, p1, p.beta_e / v1 * (-p.A1 * v + q1));
     let dp2 = cavitation_barrier(p, p2, p.beta_e / v2 * (p.A2 * v + q2));

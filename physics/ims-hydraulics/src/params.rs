@@ -5,7 +5,7 @@ use std::fmt;
 
 /// All plant parameters, SI units. Field names match the FMU variable names.
 ///
-/// Areas follow the design note's reading of the paper (bore 90 mm, rod 64.8 mm;
+/// Areas follow the project's reading of the paper (bore 90 mm, rod 64.8 mm;
 /// the paper's "cm" is a misprint).
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, PartialEq, Debug, Serialize, Deserialize)]
