@@ -56,3 +56,77 @@ fn scenario_rejects_an_unknown_case_in_the_fmi_crate_importer() {
     inst.enter_initialization_mode().expect("enter init");
     assert!(inst.exit_initialization_mode().is_err());
 }
+
+/// Value reference of variable `name` from the model description the importer parsed.
+fn vr(import: &Fmi2Import, name: &str) -> u32 {
+    use fmi::traits::FmiImport;
+    import
+        .model_description()
+        .model_variables
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
+}
+
+/// Case 1 in closed loop entirely inside the `fmi` importer (a second, independent importer besides
+/// fmpy), Jacobi master: the load estimate claim holds.
+#[test]
+fn closed_loop_case_1_in_the_fmi_crate_importer() {
+    let scen: Fmi2Import = fmi::import::from_path(fmu("ImsScenario")).expect("import scenario");
+    let ctrl: Fmi2Import = fmi::import::from_path(fmu("ImsController")).expect("import controller");
+    let plant: Fmi2Import = fmi::import::from_path(fmu("ImsPlant")).expect("import plant");
+    let mut s = scen.instantiate_cs("scenario", false, false).expect("instantiate");
+    let mut c = ctrl.instantiate_cs("controller", false, false).expect("instantiate");
+    let mut p = plant.instantiate_cs("plant", false, false).expect("instantiate");
+    let s_out = [vr(&scen, "x_d"), vr(&scen, "F_ext")];
+    let p_in = [vr(&plant, "u_v1"), vr(&plant, "u_v2"), vr(&plant, "F_ext")];
+    let p_out = [vr(&plant, "x"), vr(&plant, "x_dot"), vr(&plant, "P1"), vr(&plant, "P2")];
+    let c_in = [vr(&ctrl, "x"), vr(&ctrl, "x_dot"), vr(&ctrl, "P1"), vr(&ctrl, "P2"), vr(&ctrl, "x_d")];
+    let c_out = [vr(&ctrl, "u_v1"), vr(&ctrl, "u_v2"), vr(&ctrl, "F_hat")];
+    s.set_integer(&[vr(&scen, "case")], &[1]).expect("case");
+    c.set_integer(&[vr(&ctrl, "mode")], &[1]).expect("mode");
+    s.setup_experiment(None, 0.0, None).expect("setup");
+    c.setup_experiment(None, 0.0, None).expect("setup");
+    p.setup_experiment(None, 0.0, None).expect("setup");
+    s.enter_initialization_mode().expect("init");
+    c.enter_initialization_mode().expect("init");
+    p.enter_initialization_mode().expect("init");
+    let (mut sv, mut y, mut u) = ([0.0; 2], [0.0; 4], [0.0; 3]);
+    s.get_real(&s_out, &mut sv).expect("get");
+    p.set_real(&p_in, &[0.0, 0.0, sv[1]]).expect("set");
+    p.get_real(&p_out, &mut y).expect("get");
+    c.set_real(&c_in, &[y[0], y[1], y[2], y[3], sv[0]]).expect("set");
+    s.exit_initialization_mode().expect("exit");
+    c.exit_initialization_mode().expect("exit");
+    p.exit_initialization_mode().expect("exit");
+    let h = 0.005;
+    let mut t = 0.0;
+    let mut entered: Option<f64> = None;
+    let mut worst_after: f64 = 0.0;
+    for _ in 0..1400 {
+        // Jacobi: exchange at t, then every FMU steps.
+        s.get_real(&s_out, &mut sv).expect("get");
+        p.get_real(&p_out, &mut y).expect("get");
+        c.get_real(&c_out, &mut u).expect("get");
+        if t >= 2.0 - 1e-9 {
+            let err = (u[2] - sv[1]).abs() / 32e3;
+            if entered.is_none() && err <= 0.05 {
+                entered = Some(t - 2.0);
+            }
+            if entered.is_some() {
+                worst_after = worst_after.max(err);
+            }
+        }
+        p.set_real(&p_in, &[u[0], u[1], sv[1]]).expect("set");
+        c.set_real(&c_in, &[y[0], y[1], y[2], y[3], sv[0]]).expect("set");
+        p.do_step(t, h, true).expect("plant step");
+        c.do_step(t, h, true).expect("controller step");
+        s.do_step(t, h, true).expect("scenario step");
+        t += h;
+    }
+    let entered = entered.expect("F_hat never entered the 5 % band");
+    assert!(entered <= 1.5, "F_hat entered the band {entered} s after the step");
+    assert!(worst_after <= 0.10, "worst F_hat error after entering the band: {worst_after}");
+}
