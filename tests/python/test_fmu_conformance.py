@@ -196,3 +196,17 @@ def test_concurrent_instances_on_threads(fmu):
     for t in threads:
         t.join()
     assert all(results[i] == expected for i in range(4))
+
+
+def test_fmpy_simulate_fmu_runs_the_default_experiment(fmu):
+    """fmpy's own master loop (its simulate_fmu), with the FMU's DefaultExperiment and start values."""
+    import math
+
+    from fmpy import simulate_fmu
+
+    ident = fmu.stem
+    result = simulate_fmu(str(fmu), start_values=_params_for(ident), validate=True)
+    assert len(result) > 500
+    assert float(result["time"][-1]) == pytest.approx(7.0)
+    for name in result.dtype.names:
+        assert all(math.isfinite(float(x)) for x in result[name]), name
