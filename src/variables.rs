@@ -163,14 +163,20 @@ impl Variable {
         }
     }
 
-    /// A Real parameter (`tunable` when it may change during the simulation).
-    pub const fn real_parameter(name: &'static str, vr: u32, tunable: bool, start: f64) -> Self {
+    /// A variable with no unit, range, description or dependencies yet (the builders below add them).
+    pub const fn plain(
+        name: &'static str,
+        vr: u32,
+        causality: Causality,
+        variability: Variability,
+        start: Start,
+    ) -> Self {
         Variable {
             name,
             vr,
-            causality: Causality::Parameter,
-            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
-            start: Start::Real(start),
+            causality,
+            variability,
+            start,
             unit: None,
             display_unit: None,
             min: None,
@@ -178,91 +184,50 @@ impl Variable {
             description: "",
             dependencies: Dependencies::None,
         }
+    }
+
+    const fn parameter_variability(tunable: bool) -> Variability {
+        if tunable {
+            Variability::Tunable
+        } else {
+            Variability::Fixed
+        }
+    }
+
+    /// A Real parameter (`tunable` when it may change during the simulation).
+    pub const fn real_parameter(name: &'static str, vr: u32, tunable: bool, start: f64) -> Self {
+        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Real(start))
     }
 
     /// An Integer parameter.
     pub const fn integer_parameter(name: &'static str, vr: u32, tunable: bool, start: i32) -> Self {
-        Variable {
-            name,
-            vr,
-            causality: Causality::Parameter,
-            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
-            start: Start::Integer(start),
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "",
-            dependencies: Dependencies::None,
-        }
+        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Integer(start))
     }
 
     /// A Boolean parameter.
     pub const fn boolean_parameter(name: &'static str, vr: u32, tunable: bool, start: bool) -> Self {
-        Variable {
-            name,
-            vr,
-            causality: Causality::Parameter,
-            variability: if tunable { Variability::Tunable } else { Variability::Fixed },
-            start: Start::Boolean(start),
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "",
-            dependencies: Dependencies::None,
-        }
+        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Boolean(start))
+    }
+
+    /// A String parameter.
+    pub const fn string_parameter(name: &'static str, vr: u32, start: &'static str) -> Self {
+        Self::plain(name, vr, Causality::Parameter, Variability::Fixed, Start::String(start))
     }
 
     /// A continuous Real input with its start value.
     pub const fn real_input(name: &'static str, vr: u32, start: f64) -> Self {
-        Variable {
-            name,
-            vr,
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            start: Start::Real(start),
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "",
-            dependencies: Dependencies::None,
-        }
+        Self::plain(name, vr, Causality::Input, Variability::Continuous, Start::Real(start))
     }
 
     /// A calculated Real output (`discrete` for sampled outputs that change only at sample instants).
     pub const fn real_output(name: &'static str, vr: u32, discrete: bool) -> Self {
-        Variable {
-            name,
-            vr,
-            causality: Causality::Output,
-            variability: if discrete { Variability::Discrete } else { Variability::Continuous },
-            start: Start::NoneReal,
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "",
-            dependencies: Dependencies::None,
-        }
+        let variability = if discrete { Variability::Discrete } else { Variability::Continuous };
+        Self::plain(name, vr, Causality::Output, variability, Start::NoneReal)
     }
 
     /// A calculated Integer output.
     pub const fn integer_output(name: &'static str, vr: u32) -> Self {
-        Variable {
-            name,
-            vr,
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            start: Start::NoneInteger,
-            unit: None,
-            display_unit: None,
-            min: None,
-            max: None,
-            description: "",
-            dependencies: Dependencies::None,
-        }
+        Self::plain(name, vr, Causality::Output, Variability::Discrete, Start::NoneInteger)
     }
 
     pub const fn unit(mut self, unit: &'static str) -> Self {

@@ -29,19 +29,7 @@ static VARS: [Variable; 8] = [
     Variable::integer_output("count", COUNT).describe("steps taken"),
     Variable::integer_parameter("level", LEVEL, false, 1).range(0.0, 5.0),
     Variable::boolean_parameter("panic", PANIC, true, false),
-    Variable {
-        name: "label",
-        vr: LABEL,
-        causality: ims_fmu::variables::Causality::Parameter,
-        variability: ims_fmu::variables::Variability::Fixed,
-        start: ims_fmu::variables::Start::String("hello"),
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        description: "a string",
-        dependencies: ims_fmu::variables::Dependencies::None,
-    },
+    Variable::string_parameter("label", LABEL, "hello").describe("a string"),
 ];
 
 static INFO: ModelInfo = ModelInfo {
