@@ -378,42 +378,17 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// fmi2GetReal/Integer/Boolean: values in the order of `vrs`.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        self.get_with(VarType::Real, vrs, out.len(), "fmi2GetReal", |v, i, vr| out[i] = v.r(vr))
-    }
-
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        self.get_with(VarType::Integer, vrs, out.len(), "fmi2GetInteger", |v, i, vr| out[i] = v.i(vr))
-    }
-
-    pub fn get_boolean(&mut self, vrs: &[u32], out: &mut [bool]) -> Status {
-        self.get_with(VarType::Boolean, vrs, out.len(), "fmi2GetBoolean", |v, i, vr| out[i] = v.b(vr))
-    }
-
-    pub fn get_string(&mut self, vrs: &[u32], out: &mut Vec<String>) -> Status {
-        out.clear();
-        let mut tmp = Vec::with_capacity(vrs.len());
-        let s = self.get_with(VarType::String, vrs, vrs.len(), "fmi2GetString", |v, _, vr| {
-            tmp.push(v.string.get(vr as usize).cloned().unwrap_or_default())
-        });
-        *out = tmp;
-        s
-    }
-
-    fn get_with(
+    /// fmi2Get*: checks the call and every value reference, brings calculated values up to date, then
+    /// hands `put` each (position, value reference) with the values, in the order of `vrs`.
+    pub fn get_with(
         &mut self,
         vt: VarType,
         vrs: &[u32],
-        n_out: usize,
         what: &str,
         mut put: impl FnMut(&Values, usize, u32),
     ) -> Status {
         if !self.allow(Call::Get) {
             return Status::Error;
-        }
-        if n_out < vrs.len() {
-            return self.fail(&format!("{what}: output array shorter than the list of value references"));
         }
         if let Err(s) = self.check_vrs(vt, vrs, what) {
             return s;

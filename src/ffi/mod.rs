@@ -232,39 +232,35 @@ pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
 
 // ---------------------------------------------------------------- get / set
 
-pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+/// fmi2GetReal/Integer/Boolean: `read` converts the stored value of a value reference to the C type.
+unsafe fn get_typed<M: Model, T>(
+    c: fmi2Component,
+    vt: VarType,
+    func: &'static str,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut T,
+    read: impl Fn(&crate::values::Values, u32) -> T,
+) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetReal", "vr") };
-            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetReal", "value") };
-            status_of(s.inst.get_real(vr, out))
+            let Some(vr) = slice(vr, n) else { return null_arg(s, func, "vr") };
+            let Some(out) = slice_mut(v, n) else { return null_arg(s, func, "value") };
+            status_of(s.inst.get_with(vt, vr, func, |vals, i, r| out[i] = read(vals, r)))
         })
     }
+}
+
+pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+    unsafe { get_typed::<M, _>(c, VarType::Real, "fmi2GetReal", vr, n, v, |vals, r| vals.r(r)) }
 }
 
 pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
-    unsafe {
-        guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetInteger", "vr") };
-            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetInteger", "value") };
-            status_of(s.inst.get_integer(vr, out))
-        })
-    }
+    unsafe { get_typed::<M, _>(c, VarType::Integer, "fmi2GetInteger", vr, n, v, |vals, r| vals.i(r)) }
 }
 
 pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
-    unsafe {
-        guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetBoolean", "vr") };
-            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetBoolean", "value") };
-            let mut tmp = vec![false; n];
-            let st = s.inst.get_boolean(vr, &mut tmp);
-            for (o, b) in out.iter_mut().zip(tmp) {
-                *o = b as fmi2Boolean;
-            }
-            status_of(st)
-        })
-    }
+    unsafe { get_typed::<M, _>(c, VarType::Boolean, "fmi2GetBoolean", vr, n, v, |vals, r| vals.b(r) as fmi2Boolean) }
 }
 
 pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
@@ -272,9 +268,12 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
         guard::<M>(c, |s| {
             let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetString", "vr") };
             let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetString", "value") };
-            let mut tmp = Vec::new();
-            let st = s.inst.get_string(vr, &mut tmp);
-            s.strings = tmp.iter().map(|t| c_string(t)).collect();
+            // The returned pointers stay valid until the next fmi2GetString of this instance.
+            let mut strings = Vec::with_capacity(n);
+            let st = s.inst.get_with(VarType::String, vr, "fmi2GetString", |vals, _, r| {
+                strings.push(c_string(vals.string.get(r as usize).map(String::as_str).unwrap_or("")))
+            });
+            s.strings = strings;
             for (o, cs) in out.iter_mut().zip(&s.strings) {
                 *o = cs.as_ptr();
             }
