@@ -77,19 +77,20 @@ def fig05(r, path, sfx):
     return _finish(fig, [a], f"Fig. 5 - Case 1: real-time estimate of the load{sfx}", path)
 
 
+def _positions(ax, c1, c3, ref_lw, ref_label):
+    """Reference, C1's plan, and the positions of C1 and C3 (Figs. 6 and 9)."""
+    ax.plot(c1["t"], c1["x_d"], color=COL["ref"], ls="--", lw=ref_lw, label=ref_label)
+    ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=3.2, alpha=0.45, label="$x_r$, C1 (constrained plan)")
+    ax.plot(c1["t"], c1["x"], color=COL[1], lw=1.0, label="$x$, C1")
+    ax.plot(c3["t"], c3["x"], color=COL[3], lw=1.0, ls="-.", label="$x$, C3")
+    ax.set_ylabel("position (m)")
+
+
 def fig06(r, path, sfx):
     c1, c3 = r[2, 1], r[2, 3]
     fig, axes = _fig(2, 6.4, sharex=False)
-
-    def draw(ax):
-        ax.plot(c1["t"], c1["x_d"], color=COL["ref"], ls="--", lw=1.0, label="$x_d$ (reference, with dither)")
-        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=3.2, alpha=0.45, label="$x_r$, C1 (constrained plan)")
-        ax.plot(c1["t"], c1["x"], color=COL[1], lw=1.0, label="$x$, C1")
-        ax.plot(c3["t"], c3["x"], color=COL[3], lw=1.0, ls="-.", label="$x$, C3")
-        ax.set_ylabel("position (m)")
-
-    draw(axes[0])
-    draw(axes[1])
+    for ax in axes:
+        _positions(ax, c1, c3, 1.0, "$x_d$ (reference, with dither)")
     axes[1].set_xlim(1.7, 2.7)
     axes[1].set_ylim(0.09, 0.33)
     axes[1].set_title("zoom on the first velocity jump (t = 1.8 s)", fontsize=9)
@@ -135,16 +136,8 @@ def fig08(r, path, sfx):
 def fig09(r, path, sfx):
     c1, c3 = r[3, 1], r[3, 3]
     fig, axes = _fig(2, 6.4, sharex=False)
-
-    def draw(ax):
-        ax.plot(c1["t"], c1["x_d"], color=COL["ref"], ls="--", lw=1.2, label="$x_d$ (reference, 0.6 m/s cruise)")
-        ax.plot(c1["t"], c1["x_r"], color=COL["plan"], lw=3.2, alpha=0.45, label="$x_r$, C1 (constrained plan)")
-        ax.plot(c1["t"], c1["x"], color=COL[1], lw=1.0, label="$x$, C1")
-        ax.plot(c3["t"], c3["x"], color=COL[3], lw=1.0, ls="-.", label="$x$, C3")
-        ax.set_ylabel("position (m)")
-
-    draw(axes[0])
-    draw(axes[1])
+    for ax in axes:
+        _positions(ax, c1, c3, 1.2, "$x_d$ (reference, 0.6 m/s cruise)")
     axes[1].axhspan(M.X_TARGET - M.SETTLE_TOL, M.X_TARGET + M.SETTLE_TOL, color="0.5", alpha=0.2,
                     label="target $\\pm$0.5 mm")
     ts = M.settle_time(c1)
