@@ -362,8 +362,8 @@ impl<M: Model> Instance<M> {
     // ----- get / set -----
 
     fn variable(vt: VarType, vr: u32) -> Option<&'static Variable> {
-        // Value references are dense per type in table order (checked by `check_table`).
-        M::info().variables.iter().filter(|v| v.var_type() == vt).nth(vr as usize)
+        // A value reference is the variable's position in the table (checked by `check_table`).
+        M::info().variables.get(vr as usize).filter(|v| v.vr == vr && v.var_type() == vt)
     }
 
     /// Brings calculated values up to date before a read.
@@ -383,7 +383,16 @@ impl<M: Model> Instance<M> {
     fn check_vrs(&mut self, vt: VarType, vrs: &[u32], what: &str) -> Result<(), Status> {
         for &vr in vrs {
             if Self::variable(vt, vr).is_none() {
-                return Err(self.invalid_argument(what, &format!("unknown {} value reference {vr}", vt.name())));
+                let why = match M::info().variables.get(vr as usize) {
+                    Some(other) => format!(
+                        "value reference {vr} is the {} variable '{}', not a variable of type {}",
+                        other.var_type().name(),
+                        other.name,
+                        vt.name()
+                    ),
+                    None => format!("unknown {} value reference {vr}", vt.name()),
+                };
+                return Err(self.invalid_argument(what, &why));
             }
         }
         Ok(())
@@ -464,11 +473,7 @@ impl<M: Model> Instance<M> {
                 Incoming::Real(x) => v.set_r(vr, x),
                 Incoming::Integer(n) => v.set_i(vr, n),
                 Incoming::Boolean(b) => v.set_b(vr, b),
-                Incoming::String(s) => {
-                    if let Some(slot) = v.string.get_mut(vr as usize) {
-                        *slot = s.to_owned();
-                    }
-                }
+                Incoming::String(s) => v.set_s(vr, s),
             }
         }
         // Tunable parameters changed while stepping are checked now: there is no later point.

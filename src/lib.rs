@@ -15,9 +15,12 @@ pub mod state;
 pub mod testing;
 pub mod values;
 pub mod variables;
+pub mod views;
 
 pub use fmt::G;
 pub use instance::{Core, Incoming, Instance, LogSink, Phase};
 pub use model::{Context, Log, Model, ModelError, ModelInfo, Status};
 pub use values::Values;
 pub use variables::{check_table, Variable};
+/// Declares an FMU's variables once: value references, the table and typed views (see ims-fmu-macros).
+pub use ims_fmu_macros::variables;

@@ -2,73 +2,108 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{Start, Variable};
+use crate::variables::{Start, VarType, Variable};
 
-/// The value store: one vector per FMI type, index = value reference.
+/// The value of one variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+impl Value {
+    pub fn var_type(&self) -> VarType {
+        match self {
+            Value::Real(_) => VarType::Real,
+            Value::Integer(_) => VarType::Integer,
+            Value::Boolean(_) => VarType::Boolean,
+            Value::String(_) => VarType::String,
+        }
+    }
+}
+
+/// The value store: slot = value reference (value references are unique across types and dense in
+/// table order, see [`crate::check_table`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Values {
-    pub real: Vec<f64>,
-    pub integer: Vec<i32>,
-    pub boolean: Vec<bool>,
-    pub string: Vec<String>,
+    slots: Vec<Value>,
 }
 
 impl Values {
-    /// Start values of a table (0 / false / "" where a variable has none).
+    /// Start values of a table (0 / false where a variable has none).
     pub fn from_table(vars: &[Variable]) -> Self {
-        let mut v = Values { real: Vec::new(), integer: Vec::new(), boolean: Vec::new(), string: Vec::new() };
-        for var in vars {
-            match var.start {
-                Start::Real(x) => v.real.push(x),
-                Start::NoneReal => v.real.push(0.0),
-                Start::Integer(n) => v.integer.push(n),
-                Start::NoneInteger => v.integer.push(0),
-                Start::Boolean(b) => v.boolean.push(b),
-                Start::NoneBoolean => v.boolean.push(false),
-                Start::String(s) => v.string.push(s.to_owned()),
-            }
-        }
-        v
+        let slots = vars
+            .iter()
+            .map(|var| match var.start {
+                Start::Real(x) => Value::Real(x),
+                Start::NoneReal => Value::Real(0.0),
+                Start::Integer(n) => Value::Integer(n),
+                Start::NoneInteger => Value::Integer(0),
+                Start::Boolean(b) => Value::Boolean(b),
+                Start::NoneBoolean => Value::Boolean(false),
+                Start::String(s) => Value::String(s.to_owned()),
+            })
+            .collect();
+        Values { slots }
     }
 
-    /// Real value by value reference (NaN for an unknown one, which the model's checks then catch).
+    /// Real value by value reference (NaN for an unknown one or another type, which the model's checks
+    /// then catch).
     pub fn r(&self, vr: u32) -> f64 {
-        self.real.get(vr as usize).copied().unwrap_or(f64::NAN)
+        match self.slots.get(vr as usize) {
+            Some(Value::Real(x)) => *x,
+            _ => f64::NAN,
+        }
     }
 
-    /// Sets a Real value by value reference; an unknown one is ignored (tables are checked by tests).
+    /// Sets a Real value; an unknown value reference or another type is ignored (tables are checked by
+    /// tests, and the FMI layer checks references before it sets).
     pub fn set_r(&mut self, vr: u32, x: f64) {
-        if let Some(slot) = self.real.get_mut(vr as usize) {
+        if let Some(Value::Real(slot)) = self.slots.get_mut(vr as usize) {
             *slot = x;
         }
     }
 
     pub fn i(&self, vr: u32) -> i32 {
-        self.integer.get(vr as usize).copied().unwrap_or(0)
+        match self.slots.get(vr as usize) {
+            Some(Value::Integer(n)) => *n,
+            _ => 0,
+        }
     }
 
     pub fn set_i(&mut self, vr: u32, n: i32) {
-        if let Some(slot) = self.integer.get_mut(vr as usize) {
+        if let Some(Value::Integer(slot)) = self.slots.get_mut(vr as usize) {
             *slot = n;
         }
     }
 
     pub fn b(&self, vr: u32) -> bool {
-        self.boolean.get(vr as usize).copied().unwrap_or(false)
+        matches!(self.slots.get(vr as usize), Some(Value::Boolean(true)))
     }
 
     pub fn set_b(&mut self, vr: u32, b: bool) {
-        if let Some(slot) = self.boolean.get_mut(vr as usize) {
+        if let Some(Value::Boolean(slot)) = self.slots.get_mut(vr as usize) {
             *slot = b;
         }
     }
 
-    /// `true` when the vectors have the lengths the table demands (used to validate restored states).
+    pub fn s(&self, vr: u32) -> &str {
+        match self.slots.get(vr as usize) {
+            Some(Value::String(s)) => s,
+            _ => "",
+        }
+    }
+
+    pub fn set_s(&mut self, vr: u32, s: &str) {
+        if let Some(Value::String(slot)) = self.slots.get_mut(vr as usize) {
+            s.clone_into(slot);
+        }
+    }
+
+    /// `true` when there is one slot of the right type per variable (used to validate restored states).
     pub fn matches_table(&self, vars: &[Variable]) -> bool {
-        let t = Values::from_table(vars);
-        t.real.len() == self.real.len()
-            && t.integer.len() == self.integer.len()
-            && t.boolean.len() == self.boolean.len()
-            && t.string.len() == self.string.len()
+        self.slots.len() == vars.len() && self.slots.iter().zip(vars).all(|(s, v)| s.var_type() == v.var_type())
     }
 }

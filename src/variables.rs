@@ -129,7 +129,7 @@ pub enum Dependencies {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct Variable {
     pub name: &'static str,
-    /// Value reference; dense per type: 0, 1, 2, ... in table order.
+    /// Value reference: the variable's position in the table (unique across types).
     pub vr: u32,
     pub causality: Causality,
     pub variability: Variability,
@@ -279,12 +279,11 @@ impl std::fmt::Display for TableError {
 
 impl std::error::Error for TableError {}
 
-/// Checks the rules the glue relies on: unique names, dense value references per type in table order,
+/// Checks the rules the glue relies on: unique names, value references equal to the table positions,
 /// FMI-legal causality/variability/start combinations, dependencies naming inputs, ranges holding the
 /// start value.
 pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
     let err = |m: String| Err(TableError(m));
-    let mut next = [0u32; 4];
     for (i, v) in vars.iter().enumerate() {
         if vars[..i].iter().any(|w| w.name == v.name) {
             return err(format!("variable name '{}' is used twice", v.name));
@@ -292,17 +291,12 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
         if v.name.is_empty() || v.name.chars().any(|c| !(c.is_ascii_alphanumeric() || c == '_')) {
             return err(format!("variable name '{}' is not a plain identifier", v.name));
         }
-        let t = v.var_type() as usize;
-        if v.vr != next[t] {
+        if v.vr as usize != i {
             return err(format!(
-                "'{}': {} value references must be dense in table order (expected {}, found {})",
-                v.name,
-                v.var_type().name(),
-                next[t],
-                v.vr
+                "'{}': value references are the table positions (expected {i}, found {})",
+                v.name, v.vr
             ));
         }
-        next[t] += 1;
         match v.causality {
             Causality::Parameter => {
                 if !matches!(v.variability, Variability::Fixed | Variability::Tunable) {

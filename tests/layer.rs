@@ -16,10 +16,10 @@ const U: u32 = 0; // Real input
 const Y: u32 = 1; // Real output: integral of gain*u
 const GAIN: u32 = 2; // Real tunable parameter
 const OFFSET: u32 = 3; // Real fixed parameter
-const COUNT: u32 = 0; // Integer output: steps taken
-const LEVEL: u32 = 1; // Integer fixed parameter in [0, 5]
-const PANIC: u32 = 0; // Boolean tunable parameter: make the next step panic
-const LABEL: u32 = 0; // String parameter
+const COUNT: u32 = 4; // Integer output: steps taken
+const LEVEL: u32 = 5; // Integer fixed parameter in [0, 5]
+const PANIC: u32 = 6; // Boolean tunable parameter: make the next step panic
+const LABEL: u32 = 7; // String parameter
 
 static VARS: [Variable; 8] = [
     Variable::real_input("u", U, 0.0).unit("m").describe("input"),
@@ -190,12 +190,12 @@ fn call(fmu: &Fmu, name: &str) -> fmi2Status {
             "ExitInitializationMode" => f::exit_initialization_mode::<M>(c),
             "Terminate" => f::terminate::<M>(c),
             "GetReal" => f::get_real::<M>(c, &vr, 1, &mut x),
-            "GetInteger" => f::get_integer::<M>(c, &vr, 1, &mut n),
-            "GetBoolean" => f::get_boolean::<M>(c, &vr, 1, &mut n),
-            "GetString" => f::get_string::<M>(c, &vr, 1, &mut s),
+            "GetInteger" => f::get_integer::<M>(c, &COUNT, 1, &mut n),
+            "GetBoolean" => f::get_boolean::<M>(c, &PANIC, 1, &mut n),
+            "GetString" => f::get_string::<M>(c, &LABEL, 1, &mut s),
             "SetReal" => f::set_real::<M>(c, &vr, 1, &x),
-            "SetInteger" => f::set_integer::<M>(c, &1, 1, &n),
-            "SetBoolean" => f::set_boolean::<M>(c, &vr, 1, &n),
+            "SetInteger" => f::set_integer::<M>(c, &LEVEL, 1, &n),
+            "SetBoolean" => f::set_boolean::<M>(c, &PANIC, 1, &n),
             "GetFMUstate" => {
                 let mut st: fmi2FMUstate = std::ptr::null_mut();
                 f::get_fmu_state::<M>(c, &mut st)

@@ -332,7 +332,7 @@ pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReferen
             // The returned pointers stay valid until the next fmi2GetString of this instance.
             let mut strings = Vec::with_capacity(n);
             let st = s.inst.get_with(VarType::String, vr, "fmi2GetString", |vals, _, r| {
-                strings.push(c_string(vals.string.get(r as usize).map(String::as_str).unwrap_or("")))
+                strings.push(c_string(vals.s(r)))
             });
             s.strings = strings;
             for (o, cs) in out.iter_mut().zip(&s.strings) {

@@ -398,11 +398,16 @@ fn call<M: Model>(
                     F::GetBoolean => VarType::Boolean,
                     _ => VarType::String,
                 };
-                let n = vars.iter().filter(|v| v.var_type() == vt).count() as u32;
-                let mut vrs: Vec<u32> = (0..n).collect();
+                let mut vrs: Vec<u32> = vars.iter().filter(|v| v.var_type() == vt).map(|v| v.vr).collect();
+                let n = vrs.len();
                 if bad || n == 0 {
                     expect = if ok { Expect::BadArgument } else { Expect::Illegal };
-                    vrs.push(n + rng.below(5) as u32);
+                    // Past the table, or a variable of another type.
+                    let other = vars.iter().filter(|v| v.var_type() != vt).map(|v| v.vr).nth(rng.below(3) as usize);
+                    vrs.push(match other {
+                        Some(vr) if rng.below(2) == 0 => vr,
+                        _ => vars.len() as u32 + rng.below(5) as u32,
+                    });
                 }
                 let len = vrs.len();
                 let mut reals = vec![0.0; len];
@@ -419,8 +424,8 @@ fn call<M: Model>(
                         return Err(format!("{f:?} of every variable returned {st}: {}", entry_text(fmu)));
                     }
                     if vt == VarType::Real && matches!(o.s, S::StepComplete | S::StepFailed | S::Terminated) {
-                        for v in vars.iter().filter(|v| v.var_type() == vt && v.causality == Causality::Output) {
-                            let x = reals[v.vr as usize];
+                        let of_type = vars.iter().filter(|v| v.var_type() == vt);
+                        for (v, &x) in of_type.zip(&reals).filter(|(v, _)| v.causality == Causality::Output) {
                             if !x.is_finite() {
                                 return Err(format!("output '{}' = {x}", v.name));
                             }

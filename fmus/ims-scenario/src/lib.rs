@@ -1,6 +1,7 @@
 //! ImsScenario.fmu: the reference trajectory x_d and the external load F_ext of the paper's three cases.
 
 mod model;
+pub mod variables;
 
 pub use model::Scenario;
 

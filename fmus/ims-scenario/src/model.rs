@@ -1,28 +1,10 @@
-//! Variables and equations of ImsScenario: outputs are pure functions of time (crate `ims-cases`).
+//! ImsScenario's equations: outputs are pure functions of time (crate `ims-cases`).
 
 use ims_cases::Case;
-use ims_fmu::variables::Variable;
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
 use serde::{Deserialize, Serialize};
 
-// Value references (dense per type, in table order).
-const CASE: u32 = 0; // Integer
-const X_D: u32 = 0; // Real
-const X_D_DOT: u32 = 1;
-const F_EXT: u32 = 2;
-
-static VARIABLES: [Variable; 4] = [
-    Variable::integer_parameter("case", CASE, false, 1)
-        .range(1.0, 3.0)
-        .describe("Which of the paper's cases: 1 = load step and forth-and-back move (C1 vs C2), 2 = velocity jumps with dithers (C1 vs C3), 3 = point-to-point move above the velocity limit (C1 vs C3)"),
-    Variable::real_output("x_d", X_D, false).unit("m").describe("Desired piston position x_d"),
-    Variable::real_output("x_d_dot", X_D_DOT, false)
-        .unit("m/s")
-        .describe("Time derivative of x_d (zero across the dither jumps of case 2)"),
-    Variable::real_output("F_ext", F_EXT, false)
-        .unit("N")
-        .describe("External force on the piston, positive in +x (extension); a load resisting extension is negative"),
-];
+use crate::variables::{read_parameters, write_outputs, VARIABLES};
 
 static INFO: ModelInfo = ModelInfo {
     identifier: "ImsScenario",
@@ -49,10 +31,13 @@ pub struct Scenario {
 
 impl Scenario {
     fn write_outputs(case: Case, t: f64, v: &mut Values) {
-        let r = case.reference(t);
-        v.set_r(X_D, r.x_d);
-        v.set_r(X_D_DOT, r.x_d_dot);
-        v.set_r(F_EXT, r.f_ext);
+        write_outputs(v, &case.reference(t));
+    }
+
+    /// The case the `case` parameter names, if it is one.
+    fn case_of(v: &Values) -> Result<Case, i32> {
+        let n = read_parameters(v).map_or(i32::MIN, |p| p.case);
+        Case::from_number(n.into()).ok_or(n)
     }
 
     fn case(&self) -> Option<Case> {
@@ -71,7 +56,7 @@ impl Model for Scenario {
 
     fn calculate(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), ModelError> {
         // Before initialization ends the parameter may still be invalid: show what it would give.
-        let case = self.case().or_else(|| Case::from_number(v.i(CASE).into()));
+        let case = self.case().or_else(|| Self::case_of(v).ok());
         if let Some(case) = case {
             Self::write_outputs(case, ctx.time, v);
         }
@@ -79,10 +64,9 @@ impl Model for Scenario {
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let n = v.i(CASE);
-        let case = Case::from_number(n.into())
-            .ok_or_else(|| ModelError::error(format!("parameter 'case' = {n}: the scenario knows cases 1, 2 and 3 only")))?;
-        self.case = Some(n);
+        let case = Self::case_of(v)
+            .map_err(|n| ModelError::error(format!("parameter 'case' = {n}: the scenario knows cases 1, 2 and 3 only")))?;
+        self.case = Some(case.number());
         Self::write_outputs(case, ctx.time, v);
         Ok(Status::Ok)
     }

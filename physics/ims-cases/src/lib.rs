@@ -23,7 +23,7 @@ pub enum Case {
 }
 
 /// Reference and load at one instant.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Reference {
     /// Desired position x_d [m].
     pub x_d: f64,
