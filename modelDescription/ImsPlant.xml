@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{50bbda6f-f10c-5add-49e3-5c8a8002921c}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{87e790d7-3587-8c6c-5de4-0f63110471ea}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -154,19 +154,19 @@
     <ScalarVariable name="tolerance" valueReference="32" description="Tolerance of the error-controlled integrator inside each step (relative; absolute scaled by x_max, 1 m/s and Ps). The master's setupExperiment tolerance is not used, so a master's loose default cannot degrade the plant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.00000000000001" max="0.001" start="0.00000000001"/>
     </ScalarVariable>
-    <ScalarVariable name="solver_steps" valueReference="0" description="Accepted internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="solver_steps" valueReference="33" description="Accepted internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="solver_rejected" valueReference="1" description="Rejected internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="solver_rejected" valueReference="34" description="Rejected internal integrator steps since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="rhs_evals" valueReference="2" description="Right-hand-side evaluations since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="rhs_evals" valueReference="35" description="Right-hand-side evaluations since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="init_equilibrium" valueReference="0" description="Start at rest in static equilibrium with the initial F_ext: P2 = P2_0 and P1 = (P2_0*A2 - F_ext)/A1; otherwise P1 = P2 = P2_0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="init_equilibrium" valueReference="36" description="Start at rest in static equilibrium with the initial F_ext: P2 = P2_0 and P1 = (P2_0*A2 - F_ext)/A1; otherwise P1 = P2 = P2_0" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="F_ext_max" valueReference="33" description="Plausibility bound of the external force: an F_ext with |F_ext| &gt; F_ext_max is refused (fmi2Discard, the previous value is kept), as are NaN and infinite inputs" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_ext_max" valueReference="37" description="Plausibility bound of the external force: an F_ext with |F_ext| &gt; F_ext_max is refused (fmi2Discard, the previous value is kept), as are NaN and infinite inputs" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000000" start="1000000"/>
     </ScalarVariable>
   </ModelVariables>

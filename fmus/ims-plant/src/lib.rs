@@ -2,7 +2,7 @@
 //! co-simulation slave.
 
 mod model;
-mod variables;
+pub mod variables;
 
 pub use model::PlantModel;
 

@@ -1,4 +1,4 @@
-//! ImsPlant's equations: reads the table's values into `ims_hydraulics` types and back.
+//! ImsPlant's equations: the `ims_hydraulics` plant advanced over each communication step.
 
 use ims_fmu::variables::Variable;
 use ims_fmu::{Context, Incoming, Model, ModelError, ModelInfo, Status, Values, G};
@@ -6,7 +6,7 @@ use ims_hydraulics::integrator::{Limits, SolverError};
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance};
 use serde::{Deserialize, Serialize};
 
-use crate::variables::*;
+use crate::variables::{read_inputs, read_parameters, vr, write_outputs, Outputs, Parameters, VARIABLES};
 
 static INFO: ModelInfo = ModelInfo {
     identifier: "ImsPlant",
@@ -34,40 +34,12 @@ pub struct PlantModel {
     initialized: bool,
 }
 
-fn params_from(v: &Values) -> PlantParams {
-    PlantParams {
-        m: v.r(M),
-        b: v.r(B),
-        A1: v.r(A1),
-        A2: v.r(A2),
-        beta_e: v.r(BETA_E),
-        kv1: v.r(KV1),
-        kv2: v.r(KV2),
-        V01: v.r(V01),
-        V02: v.r(V02),
-        x_max: v.r(X_MAX),
-        Ps: v.r(PS),
-        Pt: v.r(PT),
-        tau_spool: v.r(TAU_SPOOL),
-        p_cr: v.r(P_CR),
-        p_min: v.r(P_MIN),
-        p_band: v.r(P_BAND),
-        V_min: v.r(V_MIN),
-        k_stop: v.r(K_STOP),
-        c_stop: v.r(C_STOP),
-        d_stop: v.r(D_STOP),
-        x0: v.r(X0),
-        P2_0: v.r(P2_0),
-        init_equilibrium: v.b(INIT_EQUILIBRIUM),
-    }
-}
-
 /// Why the plant refuses `x` for input `name` (checked when set, and again before use).
 fn refuse_input(v: &Values, name: &str, x: f64) -> Option<String> {
     if !x.is_finite() {
         return Some(format!("input '{name}' = {} is not a finite number", G(x)));
     }
-    let bound = v.r(F_EXT_MAX);
+    let bound = v.r(vr::F_EXT_MAX);
     if name == "F_ext" && x.abs() > bound {
         return Some(format!(
             "input 'F_ext' = {} N exceeds the plausibility bound F_ext_max = {} N (likely a unit error or a diverged load model)",
@@ -80,12 +52,23 @@ fn refuse_input(v: &Values, name: &str, x: f64) -> Option<String> {
 
 /// Inputs, or an error naming the first one the plant refuses.
 fn inputs_from(v: &Values) -> Result<PlantInputs, ModelError> {
-    for (name, vr) in [("u_v1", U_V1), ("u_v2", U_V2), ("F_ext", F_EXT)] {
-        if let Some(why) = refuse_input(v, name, v.r(vr)) {
-            return Err(ModelError::discard(format!("{why}; the plant state is unchanged")));
+    let inputs = read_inputs(v).map_err(|e| ModelError::error(e.to_string()))?;
+    refuse_inputs(v, &inputs).map_err(|why| ModelError::discard(format!("{why}; the plant state is unchanged")))?;
+    Ok(inputs)
+}
+
+fn refuse_inputs(v: &Values, i: &PlantInputs) -> Result<(), String> {
+    for (name, x) in [("u_v1", i.u_v1), ("u_v2", i.u_v2), ("F_ext", i.F_ext)] {
+        if let Some(why) = refuse_input(v, name, x) {
+            return Err(why);
         }
     }
-    Ok(PlantInputs { u_v1: v.r(U_V1), u_v2: v.r(U_V2), F_ext: v.r(F_EXT) })
+    Ok(())
+}
+
+/// The validated parameters' physics part, or an error naming the parameter.
+fn parameters(v: &Values) -> Result<Parameters, ModelError> {
+    read_parameters(v).map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))
 }
 
 /// Solver limits per communication step; the limit on internal steps bounds a step's wall time
@@ -120,23 +103,27 @@ impl PlantModel {
     fn write_outputs(&self, v: &mut Values, inputs: &PlantInputs) {
         let s = &self.plant.state;
         let aux = self.plant.aux(&self.params, inputs);
-        v.set_r(X, s.x);
-        v.set_r(X_DOT, s.v);
-        v.set_r(P1, s.P1);
-        v.set_r(P2, s.P2);
-        v.set_r(X_DDOT, aux.x_ddot);
-        v.set_r(Q1, aux.Q1);
-        v.set_r(Q2, aux.Q2);
         let t = &self.plant.totals;
-        v.set_i(STEPS, i32::try_from(t.accepted).unwrap_or(i32::MAX));
-        v.set_i(REJECTED, i32::try_from(t.rejected).unwrap_or(i32::MAX));
-        v.set_i(RHS_EVALS, i32::try_from(t.rhs_evals).unwrap_or(i32::MAX));
+        let count = |n: u64| i32::try_from(n).unwrap_or(i32::MAX);
+        let out = Outputs {
+            x: s.x,
+            x_dot: s.v,
+            P1: s.P1,
+            P2: s.P2,
+            x_ddot: aux.x_ddot,
+            Q1: aux.Q1,
+            Q2: aux.Q2,
+            solver_steps: count(t.accepted),
+            solver_rejected: count(t.rejected),
+            rhs_evals: count(t.rhs_evals),
+        };
+        write_outputs(v, &out);
     }
 
     /// Parameters, tolerance and initial plant from the values, or an error naming the parameter.
     fn prepare(v: &Values) -> Result<(PlantParams, Tolerance, Plant), ModelError> {
-        let params = params_from(v);
-        let f0 = v.r(F_EXT);
+        let Parameters { plant: params, tolerance, .. } = parameters(v)?;
+        let f0 = v.r(vr::F_EXT);
         if let Some(why) = refuse_input(v, "F_ext", f0) {
             return Err(ModelError::error(format!("fmi2ExitInitializationMode: {why}")));
         }
@@ -156,7 +143,7 @@ impl PlantModel {
             };
             ModelError::error(format!("fmi2ExitInitializationMode: {msg}"))
         })?;
-        Ok((params, Tolerance::scaled(v.r(TOLERANCE), &params), Plant::new(state)))
+        Ok((params, Tolerance::scaled(tolerance, &params), Plant::new(state)))
     }
 }
 
@@ -213,11 +200,12 @@ impl Model for PlantModel {
         if !initialized {
             return Ok(());
         }
-        if self.params != params_from(v) {
+        let p = read_parameters(v).map_err(|e| e.to_string())?;
+        if self.params != p.plant {
             return Err("the plant's parameters differ from the parameter values".into());
         }
         self.params.validate().map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
-        if self.tol != Tolerance::scaled(v.r(TOLERANCE), &self.params) {
+        if self.tol != Tolerance::scaled(p.tolerance, &self.params) {
             return Err("the integrator tolerance differs from the parameter 'tolerance'".into());
         }
         let s = &self.plant.state;
@@ -227,12 +215,7 @@ impl Model for PlantModel {
         if !(self.plant.h_next.is_finite() && self.plant.h_next >= 0.0) {
             return Err(format!("the carried integrator step size {} s is not a number >= 0", G(self.plant.h_next)));
         }
-        for (name, vr) in [("u_v1", U_V1), ("u_v2", U_V2), ("F_ext", F_EXT)] {
-            if let Some(why) = refuse_input(v, name, v.r(vr)) {
-                return Err(why);
-            }
-        }
-        Ok(())
+        refuse_inputs(v, &read_inputs(v).map_err(|e| e.to_string())?)
     }
 
     fn exit_initialization(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<Status, ModelError> {
@@ -260,7 +243,7 @@ mod tests {
     fn refused(spoil: impl Fn(&mut ims_fmu::Core<PlantModel>), why: &str) {
         let fmu = Fmu::<PlantModel>::new(false);
         fmu.init();
-        assert_eq!(fmu.set_reals(&[U_V1, U_V2], &[0.3, -0.3]), FMI2_OK);
+        assert_eq!(fmu.set_reals(&[vr::U_V1, vr::U_V2], &[0.3, -0.3]), FMI2_OK);
         assert_eq!(fmu.step(0.0, 0.005), FMI2_OK);
         let s = fmu.get_state();
         assert_eq!(fmu.deserialize(&fmu.serialize(s)).0, FMI2_OK);
@@ -275,11 +258,11 @@ mod tests {
         refused(|c| c.model.params.m = 1.0, "parameters differ");
         refused(|c| c.model.plant.h_next = f64::NAN, "step size");
         refused(|c| c.model.plant.state.P1 = f64::INFINITY, "not finite");
-        refused(|c| c.values.set_r(F_EXT, f64::NAN), "'F_ext'");
+        refused(|c| c.values.set_r(vr::F_EXT, f64::NAN), "'F_ext'");
         refused(
             |c| {
                 c.model.params.P2_0 = 30e6;
-                c.values.set_r(P2_0, 30e6);
+                c.values.set_r(vr::P2_0, 30e6);
             },
             "P2_0",
         );
@@ -290,7 +273,7 @@ mod tests {
     fn a_tiny_step_leaves_the_next_one_working() {
         let fmu = Fmu::<PlantModel>::new(false);
         fmu.init();
-        assert_eq!(fmu.set_reals(&[U_V1, U_V2], &[0.3, -0.3]), FMI2_OK);
+        assert_eq!(fmu.set_reals(&[vr::U_V1, vr::U_V2], &[0.3, -0.3]), FMI2_OK);
         let mut t = 0.0;
         for h in [1e-16, 0.005, 1e-16, 1e-300, 0.005, 1e-16, 1e-16, 0.005] {
             assert_eq!(fmu.step(t, h), FMI2_OK, "h = {h}: {}", fmu.last_error());
@@ -302,19 +285,20 @@ mod tests {
     fn a_step_beyond_the_internal_step_limit_is_refused_with_the_state_kept() {
         let fmu = Fmu::<PlantModel>::new(false);
         fmu.init();
-        assert_eq!(fmu.set_reals(&[U_V1, U_V2, F_EXT], &[0.5, -0.5, -1e4]), FMI2_OK);
-        let before = fmu.get_real(X).1;
+        assert_eq!(fmu.set_reals(&[vr::U_V1, vr::U_V2, vr::F_EXT], &[0.5, -0.5, -1e4]), FMI2_OK);
+        let before = fmu.get_real(vr::X).1;
         let st = fmu.step(0.0, 1e300);
         assert_eq!(st, ims_fmu::ffi::types::FMI2_DISCARD, "{}", fmu.last_error());
         let e = fmu.last_error();
         assert!(e.contains("200000 internal integrator steps") || e.contains("below the limit of 1e-12 x h"), "{e}");
-        assert_eq!(fmu.get_real(X).1, before, "state unchanged");
+        assert_eq!(fmu.get_real(vr::X).1, before, "state unchanged");
     }
 
     #[test]
     fn table_defaults_are_the_physics_defaults() {
         let v = Values::from_table(&VARIABLES);
-        assert_eq!(params_from(&v), PlantParams::default());
-        assert_eq!(v.r(TOLERANCE), ims_hydraulics::DEFAULT_TOLERANCE);
+        let p = read_parameters(&v).unwrap();
+        assert_eq!(p.plant, PlantParams::default());
+        assert_eq!(p.tolerance, ims_hydraulics::DEFAULT_TOLERANCE);
     }
 }
