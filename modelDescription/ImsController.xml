@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{d22d8269-55fe-6003-1253-a78bf1045dfe}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{23d34faf-9336-c25e-5907-5152a69b061a}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -345,109 +345,109 @@
     <ScalarVariable name="theta_p_hat_0_2" valueReference="85" description="Initial estimate of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="0" description="Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2 = C2 constrained deterministic robust (planner, no estimation or adaptation), 3 = C3 adaptive robust without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with planned-velocity feedforward through the orifice inversion, valve 2 holding base_p2 with a P loop base_kp2; for commissioning and as a fallback)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode" valueReference="86" description="Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2 = C2 constrained deterministic robust (planner, no estimation or adaptation), 3 = C3 adaptive robust without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with planned-velocity feedforward through the orifice inversion, valve 2 holding base_p2 with a P loop base_kp2; for commissioning and as a fallback)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="structure" valueReference="1" description="Loop structure of modes 1-3: 1 = delay-robust backstepping (stable with one sample of loop delay), 2 = the paper as printed (needs same-instant measurements, i.e. a Gauss-Seidel master, and the gains listed in the documentation), 3 = observer-based flow control (default: load from the measured pressure force, adapted valve gains, no velocity feedback)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="structure" valueReference="87" description="Loop structure of modes 1-3: 1 = delay-robust backstepping (stable with one sample of loop delay), 2 = the paper as printed (needs same-instant measurements, i.e. a Gauss-Seidel master, and the gains listed in the documentation), 3 = observer-based flow control (default: load from the measured pressure force, adapted valve gains, no velocity feedback)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="3" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="fault" valueReference="2" description="0 = normal; 1 = a non-finite input, 2 = a non-finite value inside the control law, 3 = a pressure outside [-P_margin, Ps + P_margin], 4 = a position outside the stroke by more than x_margin, 5 = |x_dot| above x_dot_max, 6 = pressure levels that show another unit than Pa (kPa, bar, MPa), 7 = a position that looks like millimetres (or jumps faster than x_dot_max): in each fault case both valves are closed for that sample" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="fault" valueReference="88" description="0 = normal; 1 = a non-finite input, 2 = a non-finite value inside the control law, 3 = a pressure outside [-P_margin, Ps + P_margin], 4 = a position outside the stroke by more than x_margin, 5 = |x_dot| above x_dot_max, 6 = pressure levels that show another unit than Pa (kPa, bar, MPa), 7 = a position that looks like millimetres (or jumps faster than x_dot_max): in each fault case both valves are closed for that sample" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="samples" valueReference="3" description="Control updates committed since the start" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="samples" valueReference="89" description="Control updates committed since the start" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="m_min" valueReference="86" description="Smallest moving mass (piston, rod and load) the machine can have; theta_max_1 = 1/m_min when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_min" valueReference="90" description="Smallest moving mass (piston, rod and load) the machine can have; theta_max_1 = 1/m_min when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.001" max="10000000" start="250"/>
     </ScalarVariable>
-    <ScalarVariable name="m_max" valueReference="87" description="Largest moving mass; theta_min_1 = 1/m_max when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="m_max" valueReference="91" description="Largest moving mass; theta_min_1 = 1/m_max when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg" min="0.001" max="10000000" start="600"/>
     </ScalarVariable>
-    <ScalarVariable name="F_min" valueReference="88" description="Most negative external load in +x (a load resisting extension is negative); theta3 bounds = extremes of F/m over [F_min, F_max] x [m_min, m_max] when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_min" valueReference="92" description="Most negative external load in +x (a load resisting extension is negative); theta3 bounds = extremes of F/m over [F_min, F_max] x [m_min, m_max] when bounds_from_mass_and_load" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-1000000000" max="1000000000" start="-62500"/>
     </ScalarVariable>
-    <ScalarVariable name="F_max" valueReference="89" description="Most positive external load in +x; see F_min" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="F_max" valueReference="93" description="Most positive external load in +x; see F_min" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="-1000000000" max="1000000000" start="62500"/>
     </ScalarVariable>
-    <ScalarVariable name="bounds_from_mass_and_load" valueReference="0" description="true: theta_min_1, theta_max_1, theta_min_3, theta_max_3 are derived from m_min, m_max, F_min, F_max (kg, N) and their own values are ignored; false: the theta bounds apply as given" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bounds_from_mass_and_load" valueReference="94" description="true: theta_min_1, theta_max_1, theta_min_3, theta_max_3 are derived from m_min, m_max, F_min, F_max (kg, N) and their own values are ignored; false: the theta bounds apply as given" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke_margin_lo" valueReference="90" description="Usable stroke of the planner: [stroke_margin_lo, x_max - stroke_margin_hi]; x_r never leaves it and brakes in time for its ends, and an x_d outside it is clamped (one warning per excursion)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_margin_lo" valueReference="95" description="Usable stroke of the planner: [stroke_margin_lo, x_max - stroke_margin_hi]; x_r never leaves it and brakes in time for its ends, and an x_d outside it is clamped (one warning per excursion)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="stroke_margin_hi" valueReference="91" description="Distance of the usable stroke's upper end below x_max (see stroke_margin_lo)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stroke_margin_hi" valueReference="96" description="Distance of the usable stroke's upper end below x_max (see stroke_margin_lo)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="x_margin" valueReference="92" description="Plausibility: a measured position outside [-x_margin, x_max + x_margin] closes both valves (fault 4, or 7 when it looks like millimetres)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x_margin" valueReference="97" description="Plausibility: a measured position outside [-x_margin, x_max + x_margin] closes both valves (fault 4, or 7 when it looks like millimetres)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="10" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="x_dot_max" valueReference="93" description="Plausibility: a measured |x_dot| above it (fault 5), or a position moving faster than it between two samples (fault 7), closes both valves" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="x_dot_max" valueReference="98" description="Plausibility: a measured |x_dot| above it (fault 5), or a position moving faster than it between two samples (fault 7), closes both valves" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.001" max="1000" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="obs_w" valueReference="94" description="Bandwidth of the load/velocity observer on the measured pressure force (poles at exp(-obs_w*T_s)); it gives F_hat (structure 3) and the velocity when velocity_source = 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="obs_w" valueReference="99" description="Bandwidth of the load/velocity observer on the measured pressure force (poles at exp(-obs_w*T_s)); it gives F_hat (structure 3) and the velocity when velocity_source = 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1" max="1000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="kx" valueReference="95" description="Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kx" valueReference="100" description="Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="lead_ff" valueReference="96" description="Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lead_ff" valueReference="101" description="Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="kf" valueReference="97" description="Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot + b*x_r_dot - F_hat" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf" valueReference="102" description="Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot + b*x_r_dot - F_hat" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_p2" valueReference="98" description="Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_p2" valueReference="103" description="Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_hold" valueReference="99" description="Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_hold" valueReference="104" description="Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="3100000"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_kv1" valueReference="100" description="Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt = -gamma_kv1*z1*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_kv1" valueReference="105" description="Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt = -gamma_kv1*z1*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/m2" min="0" max="1000000" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_kv2" valueReference="101" description="Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt = gamma_kv2*e_p2*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_kv2" valueReference="106" description="Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt = gamma_kv2*e_p2*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/(Pa.m)" min="0" max="0.001" start="0.000001"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_min" valueReference="102" description="Lower bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="psi_min" valueReference="107" description="Lower bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.01" max="1" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_max" valueReference="103" description="Upper bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="psi_max" valueReference="108" description="Upper bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="base_kx" valueReference="104" description="Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_kx" valueReference="109" description="Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="16"/>
     </ScalarVariable>
-    <ScalarVariable name="base_kp2" valueReference="105" description="Mode 4 baseline: rod-pressure loop gain of valve 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_kp2" valueReference="110" description="Mode 4 baseline: rod-pressure loop gain of valve 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="base_p2" valueReference="106" description="Mode 4 baseline: fixed rod-pressure reference, absolute" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_p2" valueReference="111" description="Mode 4 baseline: fixed rod-pressure reference, absolute" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="3100000"/>
     </ScalarVariable>
-    <ScalarVariable name="velocity_source" valueReference="4" description="Piston velocity: 1 = the x_dot input, 2 = estimated inside the controller from x and the measured pressure force (the x_dot input is then ignored)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="velocity_source" valueReference="112" description="Piston velocity: 1 = the x_dot input, 2 = estimated inside the controller from x and the measured pressure force (the x_dot input is then ignored)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="meas_delay" valueReference="5" description="Known delay of the measurements in samples (sensor and bus, not the master's exchange): structure 3 and mode 4 compare the measured x with the plan of that many samples earlier" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="meas_delay" valueReference="113" description="Known delay of the measurements in samples (sensor and bus, not the master's exchange): structure 3 and mode 4 compare the measured x with the plan of that many samples earlier" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kx_hold" valueReference="107" description="Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned speed &gt;= v_sched), because closed valves give the hydraulic mode no damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kx_hold" valueReference="114" description="Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned speed &gt;= v_sched), because closed valves give the hydraulic mode no damping" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="v_sched" valueReference="108" description="Structure 3: planned speed from which the full position gain kx applies" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_sched" valueReference="115" description="Structure 3: planned speed from which the full position gain kx applies" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="c_load" valueReference="109" description="Structure 3: share of the load-change compressibility volume fed forward, c_load*V1/(beta*A1)*dF_hat/dt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_load" valueReference="116" description="Structure 3: share of the load-change compressibility volume fed forward, c_load*V1/(beta*A1)*dF_hat/dt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kf_lead" valueReference="110" description="Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf_lead" valueReference="117" description="Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="5" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_band" valueReference="111" description="Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_band" valueReference="118" description="Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="kf_hold" valueReference="112" description="Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf_hold" valueReference="119" description="Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="z1_lp" valueReference="113" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="z1_lp" valueReference="120" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
   </ModelVariables>

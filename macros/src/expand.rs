@@ -65,19 +65,22 @@ fn start_of(var: &Var, index: Option<usize>) -> syn::Result<Option<Expr>> {
     }
 }
 
-fn unit_of(var: &Var, index: Option<usize>) -> syn::Result<Option<LitStr>> {
-    match (&var.unit, index) {
-        (None, _) => Ok(None),
-        (Some(Unit::Same(u)), _) => Ok(Some(u.clone())),
-        (Some(Unit::Each(us)), Some(i)) => {
-            let n = var.len.unwrap_or(1);
-            if us.len() != n {
-                return Err(err(var.name.span(), format!("{} units for {n} components", us.len())));
-            }
-            Ok(Some(us[i - 1].clone()))
+fn unit_of(var: &Var, index: Option<usize>, lists: &[List]) -> syn::Result<Option<LitStr>> {
+    let n = var.len.unwrap_or(1);
+    let (items, span) = match &var.unit {
+        None => return Ok(None),
+        Some(Unit::Same(u)) => return Ok(Some(u.clone())),
+        Some(Unit::Each(us)) => (us.as_slice(), var.name.span()),
+        Some(Unit::List(name)) => {
+            let list = lists.iter().find(|l| l.name == *name).ok_or_else(|| err(name.span(), format!("no `let {name}` list")))?;
+            (list.items.as_slice(), name.span())
         }
-        (Some(Unit::Each(_)), None) => Err(err(var.name.span(), "a list of units needs a vector `Real[N]`")),
+    };
+    let Some(i) = index else { return Err(err(span, "a list of units needs a vector `Real[N]`")) };
+    if items.len() != n {
+        return Err(err(span, format!("{} units for {n} components", items.len())));
     }
+    Ok(Some(items[i - 1].clone()))
 }
 
 fn variability(var: &Var) -> syn::Result<Variability> {
@@ -141,7 +144,7 @@ fn scalar_entry(s: &Scalar, lists: &[List], inputs: &[String]) -> syn::Result<To
         Some(e) => quote!(::core::option::Option::Some((#e) as f64)),
         None => quote!(::core::option::Option::None),
     };
-    let unit = opt_str(unit_of(var, s.index)?);
+    let unit = opt_str(unit_of(var, s.index, lists)?);
     if var.display.is_some() && var.unit.is_none() {
         return Err(err(var.name.span(), "a display unit needs a unit"));
     }

@@ -43,6 +43,8 @@ pub enum Variability {
 pub enum Unit {
     Same(LitStr),
     Each(Vec<LitStr>),
+    /// A `let` list, one unit per component.
+    List(Ident),
 }
 
 pub enum Depends {
@@ -239,6 +241,8 @@ impl Var {
                 "unit" => {
                     var.unit = Some(if input.peek(syn::token::Bracket) {
                         Unit::Each(strings(input)?)
+                    } else if input.peek(Ident) {
+                        Unit::List(input.parse()?)
                     } else {
                         Unit::Same(input.parse()?)
                     })

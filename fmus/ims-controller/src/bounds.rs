@@ -4,7 +4,7 @@
 
 /// A moving-mass range [kg] and an external-load range [N] (load in +x; a load resisting extension is
 /// negative).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MassAndLoad {
     pub m_min: f64,
     pub m_max: f64,
@@ -48,22 +48,21 @@ impl MassAndLoad {
     }
 }
 
-/// With `bounds_from_mass_and_load` set, replaces the theta1 and theta3 bounds of `params` by those
-/// derived from the FMU's m_min, m_max, F_min, F_max.
-pub(crate) fn apply(v: &ims_fmu::Values, params: &mut ims_control::ControllerParams) -> Result<(), ims_fmu::ModelError> {
-    use crate::variables::{BOUNDS_FROM_MASS_AND_LOAD, F_MAX, F_MIN, M_MAX, M_MIN};
-    if !v.b(BOUNDS_FROM_MASS_AND_LOAD) {
-        return Ok(());
+/// The control law's parameters, with the theta1 and theta3 bounds derived from m_min, m_max, F_min and
+/// F_max when `bounds_from_mass_and_load` is set.
+pub(crate) fn apply(p: &crate::variables::Parameters) -> Result<ims_control::ControllerParams, ims_fmu::ModelError> {
+    let mut control = p.control;
+    if !p.bounds_from_mass_and_load {
+        return Ok(control);
     }
-    let range = MassAndLoad { m_min: v.r(M_MIN), m_max: v.r(M_MAX), f_min: v.r(F_MIN), f_max: v.r(F_MAX) };
-    let b = range.theta_bounds().map_err(|(name, value, rule)| {
+    let b = p.mass_and_load.theta_bounds().map_err(|(name, value, rule)| {
         ims_fmu::ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {value}: {rule}"))
     })?;
-    params.theta_min[0] = b.theta_min_1;
-    params.theta_max[0] = b.theta_max_1;
-    params.theta_min[2] = b.theta_min_3;
-    params.theta_max[2] = b.theta_max_3;
-    Ok(())
+    control.theta_min[0] = b.theta_min_1;
+    control.theta_max[0] = b.theta_max_1;
+    control.theta_min[2] = b.theta_min_3;
+    control.theta_max[2] = b.theta_max_3;
+    Ok(control)
 }
 
 #[cfg(test)]

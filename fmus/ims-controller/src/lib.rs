@@ -3,7 +3,7 @@
 
 pub mod bounds;
 mod model;
-mod variables;
+pub mod variables;
 
 pub use model::ControllerModel;
 

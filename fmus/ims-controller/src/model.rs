@@ -12,15 +12,13 @@
 //! fmi2Discard before anything is computed.
 
 use ims_control::plausibility::{self, Finding, Monitor, Plausibility};
-use ims_control::{update, ControllerParams, ControllerState, Fault, Measurements, Mode, Outputs, Structure,
-    VelocitySource};
+use ims_control::{update, ControllerParams, ControllerState, Fault, Measurements, Outputs, VelocitySource};
 use ims_fmu::instance::TIME_TOLERANCE;
 use ims_fmu::model::{LOG_EVENTS, LOG_WARNING};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
-use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::variables::*;
+use crate::variables::{read_inputs, read_parameters, write_outputs, Report, VARIABLES};
 
 static INFO: ModelInfo = ModelInfo {
     identifier: "ImsController",
@@ -95,112 +93,23 @@ pub struct ControllerModel {
     initialized: bool,
 }
 
-fn params_from(v: &Values) -> ControllerParams {
-    ControllerParams {
-        T_s: v.r(T_S),
-        v_min: v.r(V_MIN),
-        v_max: v.r(V_MAX),
-        a_min: v.r(A_MIN),
-        a_max: v.r(A_MAX),
-        ff_guard: v.r(FF_GUARD),
-        A1: v.r(A1),
-        A2: v.r(A2),
-        V01: v.r(V01),
-        V02: v.r(V02),
-        x_max: v.r(X_MAX),
-        Ps: v.r(PS),
-        Pt: v.r(PT),
-        kv1: v.r(KV1),
-        kv2: v.r(KV2),
-        P_eps: v.r(P_EPS),
-        dP_min: v.r(DP_MIN),
-        k1: v.r(K1),
-        k2: v.r(K2),
-        ks2: v.r(KS2),
-        k3: v.r(K3),
-        ks3: v.r(KS3),
-        kp2: v.r(KP2),
-        ksp2: v.r(KSP2),
-        w3: v.r(W3),
-        blend_x2: v.r(BLEND_X2),
-        kz1_comp: v.r(KZ1_COMP),
-        lead: v.r(LEAD),
-        gamma: SVector::from([v.r(GAMMA_1), v.r(GAMMA_2), v.r(GAMMA_3), v.r(GAMMA_4), v.r(GAMMA_5), v.r(GAMMA_6)]),
-        gamma_p: SVector::from([v.r(GAMMA_P_1), v.r(GAMMA_P_2)]),
-        theta_min: SVector::from([v.r(THETA_MIN_1), v.r(THETA_MIN_2), v.r(THETA_MIN_3), v.r(THETA_MIN_4), v.r(THETA_MIN_5), v.r(THETA_MIN_6)]),
-        theta_max: SVector::from([v.r(THETA_MAX_1), v.r(THETA_MAX_2), v.r(THETA_MAX_3), v.r(THETA_MAX_4), v.r(THETA_MAX_5), v.r(THETA_MAX_6)]),
-        theta_hat_0: SVector::from([v.r(THETA_HAT_0_1), v.r(THETA_HAT_0_2), v.r(THETA_HAT_0_3), v.r(THETA_HAT_0_4), v.r(THETA_HAT_0_5), v.r(THETA_HAT_0_6)]),
-        theta_p_min: SVector::from([v.r(THETA_P_MIN_1), v.r(THETA_P_MIN_2)]),
-        theta_p_max: SVector::from([v.r(THETA_P_MAX_1), v.r(THETA_P_MAX_2)]),
-        theta_p_hat_0: SVector::from([v.r(THETA_P_HAT_0_1), v.r(THETA_P_HAT_0_2)]),
-        mode: match v.i(MODE) {
-            2 => Mode::C2,
-            3 => Mode::C3,
-            4 => Mode::Baseline,
-            _ => Mode::C1,
-        },
-        structure: match v.i(STRUCTURE) {
-            1 => Structure::DelayRobust,
-            2 => Structure::Printed,
-            _ => Structure::Flow,
-        },
-        velocity_source: if v.i(VELOCITY_SOURCE) == 2 { VelocitySource::Estimated } else { VelocitySource::Input },
-        obs_w: v.r(OBS_W),
-        kx: v.r(KX),
-        lead_ff: v.r(LEAD_FF),
-        kf: v.r(KF),
-        kp_p2: v.r(KP_P2),
-        p2_hold: v.r(P2_HOLD),
-        gamma_kv1: v.r(GAMMA_KV1),
-        gamma_kv2: v.r(GAMMA_KV2),
-        psi_min: v.r(PSI_MIN),
-        psi_max: v.r(PSI_MAX),
-        base_kx: v.r(BASE_KX),
-        base_kp2: v.r(BASE_KP2),
-        base_p2: v.r(BASE_P2),
-        meas_delay: u32::try_from(v.i(MEAS_DELAY)).unwrap_or(u32::MAX),
-        kx_hold: v.r(KX_HOLD),
-        v_sched: v.r(V_SCHED),
-        c_load: v.r(C_LOAD),
-        kf_lead: v.r(KF_LEAD),
-        stroke_margin_lo: v.r(STROKE_MARGIN_LO),
-        stroke_margin_hi: v.r(STROKE_MARGIN_HI),
-        p2_band: v.r(P2_BAND),
-        kf_hold: v.r(KF_HOLD),
-        z1_lp: v.r(Z1_LP),
-    }
-}
-
-fn plausibility_from(v: &Values) -> Plausibility {
+/// The control law's parameters as initialization derives them (theta bounds from mass and load when
+/// asked for), the pressure margin and the plausibility thresholds.
+fn parameters(v: &Values) -> Result<(ControllerParams, f64, Plausibility), ModelError> {
+    let p = read_parameters(v).map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
+    let control = crate::bounds::apply(&p)?;
     // With the velocity estimated inside the controller the x_dot input is ignored, so it is not checked.
-    Plausibility { x_margin: v.r(X_MARGIN), x_dot_max: v.r(X_DOT_MAX), check_x_dot: v.i(VELOCITY_SOURCE) != 2 }
+    let check_x_dot = control.velocity_source != VelocitySource::Estimated;
+    Ok((control, p.P_margin, Plausibility { check_x_dot, ..p.plausibility }))
 }
 
 fn measurements(v: &Values) -> Measurements {
-    Measurements { x: v.r(X), x_dot: v.r(X_DOT), p1: v.r(P1), p2: v.r(P2), x_d: v.r(X_D) }
+    // All inputs are Real: reading them cannot fail.
+    read_inputs(v).unwrap_or_default()
 }
 
-fn write_outputs(v: &mut Values, o: &Outputs, fault: Option<SafeReason>, samples: u64) {
-    v.set_r(U_V1, o.u_v1);
-    v.set_r(U_V2, o.u_v2);
-    v.set_r(X_R, o.x_r);
-    v.set_r(X_R_DOT, o.x_r_dot);
-    v.set_r(X_R_DDOT, o.x_r_ddot);
-    v.set_r(F_HAT, o.f_hat);
-    v.set_r(Z1, o.z1);
-    v.set_r(Z2, o.z2);
-    v.set_r(Z3, o.z3);
-    v.set_r(F_LD, o.f_ld);
-    v.set_r(P2_D, o.p2_d);
-    v.set_r(E_P2, o.e_p2);
-    for (i, th) in o.theta_hat.iter().enumerate() {
-        v.set_r(THETA_HAT_1 + i as u32, *th);
-    }
-    for (i, th) in o.theta_p_hat.iter().enumerate() {
-        v.set_r(THETA_P_HAT_1 + i as u32, *th);
-    }
-    v.set_i(FAULT, fault.map_or(0, SafeReason::code));
-    v.set_i(SAMPLES, i32::try_from(samples).unwrap_or(i32::MAX));
+fn report(v: &mut Values, o: &Outputs, fault: Option<SafeReason>, samples: u64) {
+    write_outputs(v, &Report { control: *o, fault: fault.map_or(0, SafeReason::code), samples });
 }
 
 impl ControllerModel {
@@ -341,7 +250,7 @@ impl ControllerModel {
         self.monitor = monitor;
         self.next += 1;
         self.committed += 1;
-        write_outputs(v, &out, reason, self.committed);
+        report(v, &out, reason, self.committed);
         let mut status = Status::Ok;
         let stroke = self.params.stroke();
         let outside = m.x_d.is_finite() && !stroke.contains(m.x_d);
@@ -401,14 +310,13 @@ impl Model for ControllerModel {
         if self.is_sample_instant(ctx.time) {
             let m = measurements(v);
             let (_, _, out, reason) = self.compute(&m);
-            write_outputs(v, &out, reason, self.committed);
+            report(v, &out, reason, self.committed);
         }
         Ok(())
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let mut params = params_from(v);
-        crate::bounds::apply(v, &mut params)?;
+        let (params, p_margin, plausibility) = parameters(v)?;
         params.validate().map_err(|e| {
             // Vector parameters are separate FMU variables, numbered from 1.
             let name = match e.index {
@@ -417,11 +325,10 @@ impl Model for ControllerModel {
             };
             ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {}: {}", G(e.value), e.rule))
         })?;
-        let plausibility = plausibility_from(v);
-        *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, v.r(P_MARGIN), plausibility, ctx.time) };
+        *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, p_margin, plausibility, ctx.time) };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
         let (_, _, out, reason) = self.compute(&measurements(v));
-        write_outputs(v, &out, reason, 0);
+        report(v, &out, reason, 0);
         Ok(Status::Ok)
     }
 
@@ -434,11 +341,10 @@ impl Model for ControllerModel {
         }
         let p = &self.params;
         // Compare with the parameters as initialization derived them (bounds from mass and load included).
-        let mut expected = params_from(v);
-        if crate::bounds::apply(v, &mut expected).is_err() {
+        let Ok((expected, p_margin, plausibility)) = parameters(v) else {
             return Err("the parameter values give no valid bounds from mass and load".into());
-        }
-        if *p != expected || self.p_margin != v.r(P_MARGIN) || self.plausibility != plausibility_from(v) {
+        };
+        if *p != expected || self.p_margin != p_margin || self.plausibility != plausibility {
             return Err("the controller's parameters differ from the parameter values".into());
         }
         p.validate().map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
@@ -570,14 +476,14 @@ mod tests {
         refused(
             |c| {
                 c.model.params.T_s = 0.0;
-                c.values.set_r(T_S, 0.0);
+                c.values.set_r(crate::variables::vr::T_S, 0.0);
             },
             "'T_s' = 0",
         );
         refused(
             |c| {
                 c.model.params.T_s = 1e-300;
-                c.values.set_r(T_S, 1e-300);
+                c.values.set_r(crate::variables::vr::T_S, 1e-300);
             },
             "'T_s'",
         );
@@ -599,6 +505,9 @@ mod tests {
     #[test]
     fn table_defaults_are_the_control_law_defaults() {
         let v = Values::from_table(&VARIABLES);
-        assert_eq!(params_from(&v), ControllerParams::default());
+        let (control, p_margin, plausibility) = parameters(&v).unwrap();
+        assert_eq!(control, ControllerParams::default());
+        assert_eq!(p_margin, 5e6);
+        assert_eq!(plausibility, Plausibility::default());
     }
 }

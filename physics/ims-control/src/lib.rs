@@ -30,7 +30,7 @@ use nalgebra::{SVector, Vector2};
 use serde::{Deserialize, Serialize};
 
 /// Measurements and reference at one sample.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Measurements {
     /// Piston position x1 [m].
     pub x: f64,
@@ -120,7 +120,7 @@ impl ControllerState {
 }
 
 /// Controller outputs at one sample.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Outputs {
     /// Valve 1 command [-] in [-1, 1] (> 0: chamber 1 to supply), eq. (36).
     pub u_v1: f64,

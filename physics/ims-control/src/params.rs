@@ -49,6 +49,33 @@ pub enum Structure {
     Flow,
 }
 
+/// The integer codes of the enums, as the FMU's `mode`, `structure` and `velocity_source` carry them.
+macro_rules! integer_codes {
+    ($ty:ident { $($code:literal => $variant:ident),* $(,)? }) => {
+        impl TryFrom<i32> for $ty {
+            /// The code that names no variant.
+            type Error = i32;
+            fn try_from(code: i32) -> Result<Self, i32> {
+                match code {
+                    $($code => Ok($ty::$variant),)*
+                    other => Err(other),
+                }
+            }
+        }
+        impl From<$ty> for i32 {
+            fn from(x: $ty) -> i32 {
+                match x {
+                    $($ty::$variant => $code,)*
+                }
+            }
+        }
+    };
+}
+
+integer_codes!(Mode { 1 => C1, 2 => C2, 3 => C3, 4 => Baseline });
+integer_codes!(Structure { 1 => DelayRobust, 2 => Printed, 3 => Flow });
+integer_codes!(VelocitySource { 1 => Input, 2 => Estimated });
+
 /// Everything the control law needs that is not a measurement.
 ///
 /// Field names follow the paper's symbols. `Default` is the delay-robust C1 controller tuned for the
