@@ -3,6 +3,7 @@
 
 mod archive;
 pub mod platform;
+pub mod record;
 pub mod registry;
 pub mod ssp;
 pub mod stamp;

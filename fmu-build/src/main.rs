@@ -30,6 +30,10 @@ struct Args {
     /// Only check that modelDescription/*.xml and docs/parameters.md are up to date; fails if stale.
     #[arg(long)]
     check_descriptions: bool,
+    /// With --write-descriptions: allow released variables to change their value references (or to
+    /// disappear). Importers that stored value references break; say so in the CHANGELOG.
+    #[arg(long)]
+    renumber: bool,
 }
 
 #[derive(Subcommand)]
@@ -143,6 +147,13 @@ fn run(args: Args) -> Result<(), String> {
         return parameter_set(&root, a);
     }
     if args.write_descriptions || args.check_descriptions {
+        let broken = fmu_build::record::check(&root)?;
+        if !broken.is_empty() && !(args.write_descriptions && args.renumber) {
+            return Err(format!(
+                "released value references would change: {}; declare new variables at the end of the list (or pass --renumber with --write-descriptions, and say so in the CHANGELOG)",
+                broken.join("; ")
+            ));
+        }
         let mut stale = Vec::new();
         for (path, content) in descriptions(&root)? {
             let current = std::fs::read_to_string(&path).unwrap_or_default();
