@@ -24,7 +24,7 @@ pub mod pressure;
 pub mod projection;
 pub mod valve;
 
-pub use params::{ControllerParams, Mode, ParamError, ParamInfo, Structure, VelocitySource, PARAM_INFO};
+pub use params::{ControllerParams, Mode, ParamError, Structure, VelocitySource};
 
 use nalgebra::{SVector, Vector2};
 use serde::{Deserialize, Serialize};

@@ -225,15 +225,6 @@ fn c2_does_not_adapt() {
     assert!(s1.theta_hat[2] < c1.theta_hat_0[2], "C1 adapts the load");
 }
 
-#[test]
-fn param_info_lists_existing_fields() {
-    let names: Vec<&str> = ims_control::PARAM_INFO.iter().map(|i| i.name).collect();
-    let json = serde_json::to_value(ControllerParams::default()).unwrap();
-    for n in names {
-        assert!(json.get(n).is_some(), "{n} is not a field");
-    }
-}
-
 /// With `velocity_source = Estimated` the x_dot input changes nothing, in every structure and mode.
 #[test]
 fn estimated_velocity_ignores_the_x_dot_input() {
