@@ -18,10 +18,11 @@ fn fmu(identifier: &str) -> PathBuf {
 #[test]
 fn scenario_runs_in_the_fmi_crate_importer() {
     let import: Fmi2Import = fmi::import::from_path(fmu("ImsScenario")).expect("import ImsScenario.fmu");
+    let outputs = [vr(&import, "x_d"), vr(&import, "x_d_dot"), vr(&import, "F_ext")];
     for case in [1, 2, 3] {
         let c = ims_cases::Case::from_number(case).unwrap();
         let mut inst = import.instantiate_cs(&format!("case{case}"), false, true).expect("instantiate");
-        inst.set_integer(&[0], &[case as i32]).expect("set case");
+        inst.set_integer(&[vr(&import, "case")], &[case as i32]).expect("set case");
         inst.setup_experiment(None, 0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("enter init");
         inst.exit_initialization_mode().expect("exit init");
@@ -33,7 +34,7 @@ fn scenario_runs_in_the_fmi_crate_importer() {
             inst.do_step(t, h, true).expect("step");
             t += h;
             let mut y = [0.0; 3];
-            inst.get_real(&[0, 1, 2], &mut y).expect("get");
+            inst.get_real(&outputs, &mut y).expect("get");
             let r = c.reference((k + 1) as f64 * h);
             worst = worst.max((y[0] - r.x_d).abs()).max((y[1] - r.x_d_dot).abs()).max((y[2] - r.f_ext).abs() / 32e3);
         }
@@ -51,7 +52,7 @@ fn scenario_runs_in_the_fmi_crate_importer() {
 fn scenario_rejects_an_unknown_case_in_the_fmi_crate_importer() {
     let import: Fmi2Import = fmi::import::from_path(fmu("ImsScenario")).expect("import");
     let mut inst = import.instantiate_cs("bad", false, true).expect("instantiate");
-    inst.set_integer(&[0], &[7]).expect("set is accepted; the check comes when initialization ends");
+    inst.set_integer(&[vr(&import, "case")], &[7]).expect("set is accepted; the check comes when initialization ends");
     inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("enter init");
     assert!(inst.exit_initialization_mode().is_err());
