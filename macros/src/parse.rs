@@ -109,8 +109,8 @@ fn docs(input: ParseStream) -> syn::Result<Vec<LitStr>> {
     Ok(doc)
 }
 
-fn causality(word: &Ident) -> Option<Causality> {
-    match word.to_string().as_str() {
+fn causality(word: &str) -> Option<Causality> {
+    match word {
         "input" => Some(Causality::Input),
         "output" => Some(Causality::Output),
         "parameter" => Some(Causality::Parameter),
@@ -118,13 +118,9 @@ fn causality(word: &Ident) -> Option<Causality> {
     }
 }
 
+/// `inputs`, `outputs`, `parameters`: the header of a view.
 fn view_causality(word: &Ident) -> Option<Causality> {
-    match word.to_string().as_str() {
-        "inputs" => Some(Causality::Input),
-        "outputs" => Some(Causality::Output),
-        "parameters" => Some(Causality::Parameter),
-        _ => None,
-    }
+    word.to_string().strip_suffix('s').and_then(causality)
 }
 
 fn strings(input: ParseStream) -> syn::Result<Vec<LitStr>> {
@@ -160,7 +156,7 @@ impl Parse for Input {
                 out.views.push(View { causality: c, generate, path, doc });
                 continue;
             }
-            let Some(causality) = causality(&word) else {
+            let Some(causality) = causality(&word.to_string()) else {
                 return Err(syn::Error::new(
                     word.span(),
                     "expected `input`, `output` or `parameter` (a variable), `inputs:`, `outputs:` or `parameters:` (a view), or `let` (a list)",

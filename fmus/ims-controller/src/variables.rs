@@ -42,8 +42,6 @@ ims_fmu::variables! {
     let THETA_P = ["theta_p1 = beta_e", "theta_p2 = beta_e*Q_v2 deviation"];
     let THETA_P_UNITS = ["Pa", "Pa.m3/s"];
 
-    // Every output depends directly on every input: a sample's outputs are computed from the inputs set
-    // at that instant.
     /// Measured piston position x1 (0 = fully retracted)
     input x: Real = 0.1, unit "m";
     /// Measured piston velocity x2
@@ -54,6 +52,8 @@ ims_fmu::variables! {
     input P2 => p2: Real = 2e6, unit "Pa", display "bar";
     /// Operator reference position x_d; its derivatives are estimated by backward differences
     input x_d: Real = 0.1, unit "m";
+    // Every output depends directly on every input: a sample's outputs are computed from the inputs set
+    // at that instant.
     /// Valve 1 (head side) spool command in [-1, 1]; > 0 connects chamber 1 to supply; eq. (36)
     output u_v1 => control.u_v1: Real discrete, unit "1", depends inputs;
     /// Valve 2 (rod side) spool command in [-1, 1]; > 0 connects chamber 2 to supply; eq. (36)
@@ -144,21 +144,35 @@ ims_fmu::variables! {
     /// Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)
     parameter lead => control.lead: Real = 0.82, unit "1", range 0.0..=5.0;
     /// Adaptation rate Gamma_{i} of theta{i}; 0 freezes it; eq. (19)
-    parameter gamma => control.gamma: Real[6] = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0], unit ["s2/(kg2.m2)", "1/m2", "1/s2", "Pa.s/m3", "Pa.m3/s", "Pa.m3/s"], range 0.0..=1e12;
+    parameter gamma => control.gamma: Real[6] = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0],
+        unit ["s2/(kg2.m2)", "1/m2", "1/s2", "Pa.s/m3", "Pa.m3/s", "Pa.m3/s"],
+        range 0.0..=1e12;
     /// Adaptation rate of the pressure loop's theta_p{i}; eqs. (19), (35)
     parameter gamma_p => control.gamma_p: Real[2] = [0.0, 0.0], unit ["1", "m6/s2"], range 0.0..=1e12;
     /// Lower bound of {THETA}; eq. (19)
-    parameter theta_min => control.theta_min: Real[6] = [1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6], unit THETA_UNITS, range -1e12..=1e12;
+    parameter theta_min => control.theta_min: Real[6] = [1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6],
+        unit THETA_UNITS,
+        range -1e12..=1e12;
     /// Upper bound of {THETA}; eq. (19)
-    parameter theta_max => control.theta_max: Real[6] = [1.0 / 250.0, 20.0, 250.0, 1.5e9, 2e6, 2e6], unit THETA_UNITS, range -1e12..=1e12;
+    parameter theta_max => control.theta_max: Real[6] = [1.0 / 250.0, 20.0, 250.0, 1.5e9, 2e6, 2e6],
+        unit THETA_UNITS,
+        range -1e12..=1e12;
     /// Initial estimate of {THETA} (within its bounds); eq. (19)
-    parameter theta_hat_0 => control.theta_hat_0: Real[6] = [1.0 / 400.0, 5.0, 0.0, 0.8e9, 0.0, 0.0], unit THETA_UNITS, range -1e12..=1e12;
+    parameter theta_hat_0 => control.theta_hat_0: Real[6] = [1.0 / 400.0, 5.0, 0.0, 0.8e9, 0.0, 0.0],
+        unit THETA_UNITS,
+        range -1e12..=1e12;
     /// Lower bound of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_min => control.theta_p_min: Real[2] = [0.5e9, -2e6], unit THETA_P_UNITS, range -1e12..=1e12;
+    parameter theta_p_min => control.theta_p_min: Real[2] = [0.5e9, -2e6],
+        unit THETA_P_UNITS,
+        range -1e12..=1e12;
     /// Upper bound of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_max => control.theta_p_max: Real[2] = [1.5e9, 2e6], unit THETA_P_UNITS, range -1e12..=1e12;
+    parameter theta_p_max => control.theta_p_max: Real[2] = [1.5e9, 2e6],
+        unit THETA_P_UNITS,
+        range -1e12..=1e12;
     /// Initial estimate of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_hat_0 => control.theta_p_hat_0: Real[2] = [0.8e9, 0.0], unit THETA_P_UNITS, range -1e12..=1e12;
+    parameter theta_p_hat_0 => control.theta_p_hat_0: Real[2] = [0.8e9, 0.0],
+        unit THETA_P_UNITS,
+        range -1e12..=1e12;
     /// Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2
     /// = C2 constrained deterministic robust (planner, no estimation or adaptation), 3 = C3 adaptive robust
     /// without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with
