@@ -148,7 +148,8 @@ fn run(args: Args) -> Result<(), String> {
     }
     if args.write_descriptions || args.check_descriptions {
         let broken = fmu_build::record::check(&root)?;
-        if !broken.is_empty() && !(args.write_descriptions && args.renumber) {
+        let allowed = args.write_descriptions && args.renumber;
+        if !broken.is_empty() && !allowed {
             return Err(format!(
                 "released value references would change: {}; declare new variables at the end of the list (or pass --renumber with --write-descriptions, and say so in the CHANGELOG)",
                 broken.join("; ")

@@ -403,7 +403,7 @@ fn call<M: Model>(
                 if bad || n == 0 {
                     expect = if ok { Expect::BadArgument } else { Expect::Illegal };
                     // Past the table, or a variable of another type.
-                    let other = vars.iter().filter(|v| v.var_type() != vt).map(|v| v.vr).nth(rng.below(3) as usize);
+                    let other = vars.iter().filter(|v| v.var_type() != vt).map(|v| v.vr).nth(rng.below(3));
                     vrs.push(match other {
                         Some(vr) if rng.below(2) == 0 => vr,
                         _ => vars.len() as u32 + rng.below(5) as u32,
