@@ -333,6 +333,12 @@ fn causality_and_variability_rules_are_enforced() {
     assert_eq!(fmu.get_real(GAIN).1, 2.0);
     assert_eq!(fmu.set_real(99, 1.0), FMI2_ERROR);
     assert!(fmu.last_error().contains("unknown Real value reference 99"));
+    // Value references are unique across types: another type's reference is refused, naming it.
+    assert_eq!(fmu.set_real(COUNT, 1.0), FMI2_ERROR);
+    assert!(fmu.last_error().contains("value reference 4 is the Integer variable 'count'"), "{}", fmu.last_error());
+    let mut n = 0;
+    assert_eq!(unsafe { f::get_integer::<M>(fmu.c, &U, 1, &mut n) }, FMI2_ERROR);
+    assert!(fmu.last_error().contains("is the Real variable 'u', not a variable of type Integer"), "{}", fmu.last_error());
     // A batch with one bad reference changes nothing.
     let vrs = [U, 42];
     let xs = [5.0, 6.0];
