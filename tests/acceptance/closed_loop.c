@@ -18,7 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2/fmi2FunctionTypes.h"
+#include "fmi2.h"
 
 #ifdef _WIN32
 #include <windows.h>
