@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use ims_controller_fmu::bounds::MassAndLoad;
 use ims_fmu::description::legal;
-use ims_fmu::variables::{Causality, Start, Variable};
+use ims_fmu::variables::Variable;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
@@ -223,19 +223,15 @@ fn for_fmu(spec: &FmuSpec, params: &[Parameter]) -> Result<Vec<Parameter>, Strin
 /// An SSV parameter set.
 pub fn ssv(name: &str, params: &[Parameter]) -> Result<String, String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    let tool = crate::generation_tool();
     let r: XmlResult = (|| {
         start(&mut w)?;
         w.create_element("ssv:ParameterSet")
             .with_attributes([
                 ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
                 ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
-                ("version", "1.0"),
-                ("name", name),
-                ("author", legal::AUTHOR),
-                ("copyright", legal::COPYRIGHT),
-                ("license", legal::LICENSE_NAME),
-                ("generationTool", crate::generation_tool().as_str()),
             ])
+            .with_attributes(root_attributes(name, &tool))
             .write_inner_content(|w| {
                 w.create_element("ssv:Parameters").write_inner_content(|w| {
                     for (pname, value, text) in params {
@@ -259,6 +255,18 @@ pub fn ssv(name: &str, params: &[Parameter]) -> Result<String, String> {
     Ok(finish(w))
 }
 
+/// The version, name and legal metadata every SSP root element carries, after its namespaces.
+fn root_attributes<'a>(name: &'a str, tool: &'a str) -> [(&'a str, &'a str); 6] {
+    [
+        ("version", "1.0"),
+        ("name", name),
+        ("author", legal::AUTHOR),
+        ("copyright", legal::COPYRIGHT),
+        ("license", legal::LICENSE_NAME),
+        ("generationTool", tool),
+    ]
+}
+
 /// The closed loop's connections: (from element, from connector, to element, to connector).
 pub const CONNECTIONS: &[(&str, &str, &str, &str)] = &[
     ("ImsScenario", "x_d", "ImsController", "x_d"),
@@ -274,24 +282,6 @@ pub const CONNECTIONS: &[(&str, &str, &str, &str)] = &[
 /// The communication step of the default experiment [s] (the controller's T_s).
 pub const STEP: f64 = 0.005;
 
-fn kind(v: &Variable) -> &'static str {
-    match v.causality {
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::CalculatedParameter => "calculatedParameter",
-        _ => "parameter",
-    }
-}
-
-fn type_tag(v: &Variable) -> &'static str {
-    match v.start {
-        Start::Integer(_) | Start::NoneInteger => "ssc:Integer",
-        Start::Boolean(_) | Start::NoneBoolean => "ssc:Boolean",
-        Start::String(_) => "ssc:String",
-        _ => "ssc:Real",
-    }
-}
-
 /// SystemStructure.ssd: elements with the connectors that are connected or parameterized, connections,
 /// parameter bindings to resources/<id>.ssv, and the default experiment (libcosim reads the step from
 /// its com.opensimulationplatform annotation).
@@ -299,19 +289,15 @@ pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64) -> Result<String,
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let r: XmlResult = (|| {
         start(&mut w)?;
+        let tool = crate::generation_tool();
         w.create_element("ssd:SystemStructureDescription")
             .with_attributes([
                 ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
                 ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
                 ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
                 ("xmlns:osp", "http://opensimulationplatform.com/SSP/OSPAnnotations"),
-                ("version", "1.0"),
-                ("name", "ImsClosedLoop"),
-                ("author", legal::AUTHOR),
-                ("copyright", legal::COPYRIGHT),
-                ("license", legal::LICENSE_NAME),
-                ("generationTool", crate::generation_tool().as_str()),
             ])
+            .with_attributes(root_attributes("ImsClosedLoop", &tool))
             .write_inner_content(|w| {
                 w.create_element("ssd:System")
                     .with_attributes([
@@ -384,9 +370,9 @@ fn component(w: &mut Xml, spec: &FmuSpec, params: &[Parameter]) -> XmlResult {
                 for v in &used {
                     // The type only; units stay the FMU's (SSD units would need a Units section).
                     w.create_element("ssd:Connector")
-                        .with_attributes([("name", v.name), ("kind", kind(v))])
+                        .with_attributes([("name", v.name), ("kind", v.causality.name())])
                         .write_inner_content(|w| {
-                            w.create_element(type_tag(v)).write_empty()?;
+                            w.create_element(format!("ssc:{}", v.var_type().name())).write_empty()?;
                             Ok::<(), std::io::Error>(())
                         })?;
                 }
@@ -447,6 +433,7 @@ pub fn write_parameter_sets(dir: &Path, sheet: &Datasheet) -> Result<Vec<PathBuf
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ims_fmu::variables::Start;
 
     fn value(set: &[Parameter], name: &str) -> Option<Value> {
         set.iter().find(|(n, _, _)| *n == name).map(|(_, v, _)| v.clone())
