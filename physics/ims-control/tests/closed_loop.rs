@@ -6,6 +6,7 @@ mod common;
 use common::{simulate, Master, Run};
 use ims_cases::Case;
 use ims_control::{ControllerParams, Mode};
+use ims_hydraulics::PlantParams;
 
 const MASTERS: [Master; 2] = [Master::GaussSeidel, Master::Jacobi];
 const LOAD: f64 = -32.0e3;
@@ -46,7 +47,7 @@ fn case1_adaptation_halves_the_tracking_error() {
         let cp = ControllerParams::default();
         let c1 = simulate(Case::One, &cp.with_mode(Mode::C1), master);
         let c2 = simulate(Case::One, &cp.with_mode(Mode::C2), master);
-        let (e1, e2) = (c1.rms_z1(2.0, 7.0), c2.rms_z1(2.0, 7.0));
+        let (e1, e2) = (c1.rms(2.0, 7.0, |s| s.out.z1), c2.rms(2.0, 7.0, |s| s.out.z1));
         let (m1, m2) = (c1.max_abs(2.0, 7.0, |s| s.out.z1), c2.max_abs(2.0, 7.0, |s| s.out.z1));
         eprintln!(
             "{master:?} case 1 RMS z1 [2,7] s: C1 {:.3} mm, C2 {:.3} mm (ratio {:.1}); max |z1|: C1 {:.2} mm, C2 {:.2} mm",
@@ -82,7 +83,7 @@ fn case2_planner_respects_constraints_and_smooths_pressures() {
                 assert!(v3 >= 3.0 * v1, "{master:?} {name} at {t} s: TV C1 {v1}, C3 {v3}");
             }
         }
-        let pp = &c1.plant;
+        let pp = &PlantParams::default();
         let pmin = c1.samples.iter().map(|s| s.p1.min(s.p2)).fold(f64::INFINITY, f64::min);
         let pmax = c1.samples.iter().map(|s| s.p1.max(s.p2)).fold(0.0, f64::max);
         let p3min = c3.samples.iter().map(|s| s.p1.min(s.p2)).fold(f64::INFINITY, f64::min);

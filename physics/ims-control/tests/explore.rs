@@ -15,7 +15,7 @@ fn explore() {
                     println!(
                         "{name} {master:?} {mode:?} case{} rms[2,7]={:.3e} maxv={:.3} fhat_end={:.0} err_end={:.2e} p1[{:.2e},{:.2e}] p2[{:.2e},{:.2e}] faults={}",
                         case.number(),
-                        r.rms_z1(2.0, 7.0),
+                        r.rms(2.0, 7.0, |s| s.out.z1),
                         r.max_abs(0.0, 10.0, |s| s.v),
                         fin.out.f_hat,
                         fin.x - fin.x_d,
@@ -63,7 +63,7 @@ fn sweep_printed() {
             let enter = r.samples.iter().find(|s| s.t >= 2.0 && (s.out.f_hat + 32e3).abs() <= 1600.0).map(|s| s.t);
             let worst = enter.map(|e| r.window(e, 99.0).map(|s| (s.out.f_hat + 32e3).abs() / 32e3).fold(0.0, f64::max));
             let r2 = simulate(Case::One, &cp.with_mode(Mode::C2), Master::GaussSeidel);
-            println!("g3={g3} w3={w3:e}: enter {:?} worst {:?} rms C1 {:.3e} C2 {:.3e} maxv {:.3}", enter.map(|e| e - 2.0), worst, r.rms_z1(2.0, 7.0), r2.rms_z1(2.0, 7.0), r.max_abs(0.0, 9.0, |s| s.v));
+            println!("g3={g3} w3={w3:e}: enter {:?} worst {:?} rms C1 {:.3e} C2 {:.3e} maxv {:.3}", enter.map(|e| e - 2.0), worst, r.rms(2.0, 7.0, |s| s.out.z1), r2.rms(2.0, 7.0, |s| s.out.z1), r.max_abs(0.0, 9.0, |s| s.v));
         }
     }
 }

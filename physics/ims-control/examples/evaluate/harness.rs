@@ -110,13 +110,25 @@ impl Run {
         self.samples.iter().filter(move |s| s.t >= t0 - EPS_T && s.t <= t1 + EPS_T)
     }
 
-    fn rms(&self, t0: f64, t1: f64, f: impl Fn(&Sample) -> f64) -> f64 {
+    /// RMS of `f` over [t0, t1].
+    pub fn rms(&self, t0: f64, t1: f64, f: impl Fn(&Sample) -> f64) -> f64 {
         let (mut s, mut n) = (0.0, 0usize);
         for x in self.window(t0, t1) {
             s += f(x) * f(x);
             n += 1;
         }
         (s / n.max(1) as f64).sqrt()
+    }
+
+    /// Largest |f| over [t0, t1].
+    pub fn max_abs(&self, t0: f64, t1: f64, f: impl Fn(&Sample) -> f64) -> f64 {
+        self.window(t0, t1).map(|s| f(s).abs()).fold(0.0, f64::max)
+    }
+
+    /// Total variation of `f` over [t0, t1].
+    pub fn total_variation(&self, t0: f64, t1: f64, f: impl Fn(&Sample) -> f64) -> f64 {
+        let v: Vec<f64> = self.window(t0, t1).map(f).collect();
+        v.windows(2).map(|w| (w[1] - w[0]).abs()).sum()
     }
 
     /// RMS(x - x_d) with the plant's true x [m].
@@ -147,8 +159,7 @@ impl Run {
     /// TV(u_v1) per second in the final hold [1/s].
     pub fn hold_tv_u1(&self) -> f64 {
         let (t0, t1) = self.hold_window();
-        let u: Vec<f64> = self.window(t0, t1).map(|s| s.out.u_v1).collect();
-        u.windows(2).map(|w| (w[1] - w[0]).abs()).sum::<f64>() / (t1 - t0)
+        self.total_variation(t0, t1, |s| s.out.u_v1) / (t1 - t0)
     }
 
     pub fn holds(&self) -> bool {
