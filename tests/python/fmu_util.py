@@ -96,6 +96,17 @@ class Slave:
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
 
+    def init_refused(self, **params):
+        """Sets `params` and initializes, which must fail; returns the error messages the FMU logged."""
+        self.set(**params)
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        try:
+            self.fmu.exitInitializationMode()
+        except FMICallException:
+            return [m[2] for m in self.messages if m[0] >= 3]
+        raise AssertionError(f"initialization with {params} succeeded")
+
     def close(self):
         try:
             self.fmu.terminate()

@@ -114,13 +114,9 @@ def test_bad_inputs_close_both_valves_and_warn(controller_fmu, bad):
 ])
 def test_impossible_parameters_are_rejected_naming_them(controller_fmu, params, name):
     c = Slave(controller_fmu)
-    c.set(**params)
-    c.fmu.setupExperiment(startTime=0.0)
-    c.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        c.fmu.exitInitializationMode()
-    assert any(name in m[2] for m in c.messages if m[0] >= 3), c.messages
-    c.fmu.freeInstance()
+    errors = c.init_refused(**params)
+    assert any(name in e for e in errors), c.messages
+    c.close()
 
 
 def _fhat_entry(d):

@@ -2,7 +2,6 @@
 import math
 
 import pytest
-from fmpy.fmi1 import FMICallException
 
 from fmu_util import Slave
 
@@ -53,13 +52,9 @@ def test_a_tiny_step_does_not_poison_the_next(plant_fmu):
 ])
 def test_initialization_errors_name_the_culprit_and_its_value(plant_fmu, params, culprit):
     p = Slave(plant_fmu)
-    p.set(**params)
-    p.fmu.setupExperiment(startTime=0.0)
-    p.fmu.enterInitializationMode()
-    with pytest.raises(FMICallException):
-        p.fmu.exitInitializationMode()
-    assert any(culprit in m[2] for m in p.messages if m[0] >= 3), p.messages
-    p.fmu.freeInstance()
+    errors = p.init_refused(**params)
+    assert any(culprit in e for e in errors), p.messages
+    p.close()
 
 
 @pytest.mark.parametrize("params,name", [
@@ -72,14 +67,9 @@ def test_initialization_errors_name_the_culprit_and_its_value(plant_fmu, params,
 ])
 def test_impossible_parameters_are_rejected_naming_them(plant_fmu, params, name):
     p = Slave(plant_fmu)
-    p.set(**params)
-    p.fmu.setupExperiment(startTime=0.0)
-    p.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        p.fmu.exitInitializationMode()
-    errors = [m[2] for m in p.messages if m[0] >= 3]
+    errors = p.init_refused(**params)
     assert any(name.strip("'") in e for e in errors), errors
-    p.fmu.freeInstance()
+    p.close()
 
 
 def test_solver_statistics_are_readable_and_grow(plant_fmu):

@@ -38,12 +38,8 @@ def test_with_stop_time_defined(scenario_fmu):
 @pytest.mark.parametrize("bad", [0, 4, -1])
 def test_unknown_case_is_rejected_when_initialization_ends(scenario_fmu, bad):
     s = Slave(scenario_fmu, logging=True)
-    s.set(case=bad)
-    s.fmu.setupExperiment(startTime=0.0)
-    s.fmu.enterInitializationMode()
-    with pytest.raises(Exception):
-        s.fmu.exitInitializationMode()
-    s.fmu.freeInstance()
+    s.init_refused(case=bad)
+    s.close()
 
 
 def test_default_experiment(scenario_fmu):
