@@ -3,17 +3,12 @@
 //!
 //! Needs `target/fmu/ImsScenario.fmu`: `cargo run --release -p fmu-build` (scripts/test.sh does).
 
-use std::path::PathBuf;
+mod packaged;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiStatus;
-
-fn fmu(identifier: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu").join(format!("{identifier}.fmu"));
-    assert!(p.exists(), "{} is missing: run `cargo run --release -p fmu-build` first", p.display());
-    p
-}
+use packaged::{fmu, vr};
 
 #[test]
 fn scenario_runs_in_the_fmi_crate_importer() {
@@ -56,19 +51,6 @@ fn scenario_rejects_an_unknown_case_in_the_fmi_crate_importer() {
     inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("enter init");
     assert!(inst.exit_initialization_mode().is_err());
-}
-
-/// Value reference of variable `name` from the model description the importer parsed.
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    use fmi::traits::FmiImport;
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
 }
 
 /// Case 1 in closed loop entirely inside the `fmi` importer (a second, independent importer besides

@@ -6,28 +6,11 @@
 //! stroke, and tracking and load estimation are as good in the last ten minutes as in the first.
 //! Needs `target/fmu/*.fmu` (`cargo run --release -p fmu-build`); run in release (scripts/test.sh).
 
-use std::path::PathBuf;
+mod packaged;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-
-fn fmu(identifier: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu").join(format!("{identifier}.fmu"));
-    assert!(p.exists(), "{} is missing: run `cargo run --release -p fmu-build` first", p.display());
-    p
-}
-
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
+use packaged::{fmu, vr};
 
 /// Reference of the repeating 20 s cycle: hold 0.1 m, +0.3 m/s ramp to 0.52 m, hold, ramp back.
 fn x_d(t: f64) -> f64 {
