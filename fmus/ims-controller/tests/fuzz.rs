@@ -54,7 +54,8 @@ impl Stimulus for Wild {
             return EXTREMES[rng.below(EXTREMES.len())];
         }
         match var.causality {
-            Causality::Input => rng.range(-1.0, 1.0) * [1.0, 1.0, 3e7, 3e7, 1.0][var.vr.min(4) as usize],
+            // Pressures up to 30 MPa, positions and velocities up to 1 (m, m/s).
+            Causality::Input => rng.range(-1.0, 1.0) * if var.unit == Some("Pa") { 3e7 } else { 1.0 },
             _ if var.var_type() == VarType::Integer => rng.below(5) as f64,
             _ => rng.range(var.min.unwrap_or(-1e6).max(-1e6), var.max.unwrap_or(1e6).min(1e6)),
         }
