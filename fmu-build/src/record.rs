@@ -8,43 +8,51 @@ use ims_fmu::variables::Variable;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
-/// One recorded variable: name, value reference, type element (`Real`, `Integer`, ...).
+/// One recorded variable: name, value reference, type element (`Real`, `Integer`, ...), causality and
+/// `initial` (empty where the attribute is absent).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Recorded {
     pub name: String,
     pub vr: u32,
     pub ty: String,
+    pub causality: String,
+    pub initial: String,
 }
 
 /// The variables of a modelDescription.xml, in document order.
 pub fn recorded(xml: &str) -> Result<Vec<Recorded>, String> {
     let mut reader = Reader::from_str(xml);
     let mut out = Vec::new();
-    let mut open: Option<(String, u32)> = None;
+    let mut open: Option<Recorded> = None;
     loop {
         match reader.read_event().map_err(|e| format!("modelDescription.xml: {e}"))? {
             Event::Start(e) | Event::Empty(e) => {
                 let tag = String::from_utf8_lossy(e.name().as_ref()).into_owned();
                 if tag == "ScalarVariable" {
                     let (mut name, mut vr) = (None, None);
+                    // FMI's default causality is local.
+                    let (mut causality, mut initial) = ("local".to_string(), String::new());
                     for a in e.attributes() {
                         let a = a.map_err(|e| format!("modelDescription.xml: {e}"))?;
                         let value = a.unescape_value().map_err(|e| format!("modelDescription.xml: {e}"))?.into_owned();
                         match a.key.as_ref() {
                             b"name" => name = Some(value),
                             b"valueReference" => vr = value.parse::<u32>().ok(),
+                            b"causality" => causality = value,
+                            b"initial" => initial = value,
                             _ => {}
                         }
                     }
                     match (name, vr) {
-                        (Some(n), Some(r)) => open = Some((n, r)),
+                        (Some(name), Some(vr)) => open = Some(Recorded { name, vr, ty: String::new(), causality, initial }),
                         _ => return Err("a ScalarVariable without a name or a valid valueReference".into()),
                     }
-                } else if let Some((name, vr)) = open.take() {
+                } else if let Some(mut var) = open.take() {
                     if matches!(tag.as_str(), "Real" | "Integer" | "Boolean" | "String" | "Enumeration") {
-                        out.push(Recorded { name, vr, ty: tag });
+                        var.ty = tag;
+                        out.push(var);
                     } else {
-                        open = Some((name, vr));
+                        open = Some(var);
                     }
                 }
             }
@@ -99,10 +107,8 @@ mod tests {
     #[test]
     fn reads_names_references_and_types() {
         let r = recorded(XML).unwrap();
-        assert_eq!(r, vec![
-            Recorded { name: "u".into(), vr: 0, ty: "Real".into() },
-            Recorded { name: "n".into(), vr: 1, ty: "Integer".into() },
-        ]);
+        let short: Vec<_> = r.iter().map(|v| (v.name.as_str(), v.vr, v.ty.as_str(), v.causality.as_str(), v.initial.as_str())).collect();
+        assert_eq!(short, [("u", 0, "Real", "input", ""), ("n", 1, "Integer", "output", "")]);
     }
 
     #[test]

@@ -2,13 +2,13 @@
 //! 1-based positions in ModelVariables, Outputs lists every output in order, dependencies name inputs,
 //! and InitialUnknowns lists exactly the outputs whose initial value is calculated.
 
+use fmu_build::record::recorded;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 
+/// The Unknowns of ModelStructure: (index, dependencies) of Outputs, indices of InitialUnknowns.
 #[derive(Default)]
 struct Parsed {
-    /// (name, causality, initial) in document order.
-    vars: Vec<(String, String, String)>,
     outputs: Vec<(usize, Option<Vec<usize>>)>,
     initial_unknowns: Vec<usize>,
 }
@@ -24,11 +24,6 @@ fn parse(xml: &str) -> Parsed {
     loop {
         match reader.read_event().unwrap() {
             Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
-                b"ScalarVariable" => p.vars.push((
-                    attr(&e, b"name").unwrap(),
-                    attr(&e, b"causality").unwrap_or_else(|| "local".into()),
-                    attr(&e, b"initial").unwrap_or_default(),
-                )),
                 b"Outputs" | b"InitialUnknowns" | b"Derivatives" => section = String::from_utf8_lossy(e.name().as_ref()).into_owned(),
                 b"Unknown" => {
                     let index: usize = attr(&e, b"index").unwrap().parse().unwrap();
@@ -56,25 +51,28 @@ fn model_structure_indices_point_at_the_right_variables() {
     for f in fmu_build::registry::FMUS {
         let xml = std::fs::read_to_string(root.join("modelDescription").join(format!("{}.xml", f.identifier))).unwrap();
         let p = parse(&xml);
+        // The variables in document order, read by the record of released value references.
+        let vars: Vec<(String, String, String)> =
+            recorded(&xml).unwrap().into_iter().map(|v| (v.name, v.causality, v.initial)).collect();
         let id = f.identifier;
-        let outputs: Vec<usize> = (1..=p.vars.len()).filter(|&i| p.vars[i - 1].1 == "output").collect();
+        let outputs: Vec<usize> = (1..=vars.len()).filter(|&i| vars[i - 1].1 == "output").collect();
         assert!(!outputs.is_empty(), "{id}");
         assert_eq!(p.outputs.iter().map(|o| o.0).collect::<Vec<_>>(), outputs, "{id}: Outputs lists every output, in order");
         for (index, deps) in &p.outputs {
             let deps = deps.as_ref().unwrap_or_else(|| panic!("{id}: output {index} states its dependencies"));
             let table = &(f.variables)()[index - 1];
-            assert_eq!(table.name, p.vars[index - 1].0, "{id}: index {index} is the table's variable");
+            assert_eq!(table.name, vars[index - 1].0, "{id}: index {index} is the table's variable");
             for d in deps {
-                assert_eq!(p.vars[d - 1].1, "input", "{id}: output '{}' depends on '{}'", p.vars[index - 1].0, p.vars[d - 1].0);
+                assert_eq!(vars[d - 1].1, "input", "{id}: output '{}' depends on '{}'", vars[index - 1].0, vars[d - 1].0);
             }
             let expected: Vec<String> = match table.dependencies {
                 ims_fmu::variables::Dependencies::None => vec![],
                 ims_fmu::variables::Dependencies::On(names) => names.iter().map(|n| n.to_string()).collect(),
             };
-            let named: Vec<String> = deps.iter().map(|d| p.vars[d - 1].0.clone()).collect();
+            let named: Vec<String> = deps.iter().map(|d| vars[d - 1].0.clone()).collect();
             assert_eq!(named, expected, "{id}: dependencies of '{}'", table.name);
         }
-        let calculated: Vec<usize> = outputs.iter().copied().filter(|&i| p.vars[i - 1].2 != "exact").collect();
+        let calculated: Vec<usize> = outputs.iter().copied().filter(|&i| vars[i - 1].2 != "exact").collect();
         assert_eq!(p.initial_unknowns, calculated, "{id}: InitialUnknowns");
     }
 }
