@@ -66,7 +66,7 @@ fn refuse_inputs(v: &Values, i: &PlantInputs) -> Result<(), String> {
     Ok(())
 }
 
-/// The validated parameters' physics part, or an error naming the parameter.
+/// The parameters as the view holds them (validated later), or an error naming a variable it cannot hold.
 fn parameters(v: &Values) -> Result<Parameters, ModelError> {
     read_parameters(v).map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))
 }

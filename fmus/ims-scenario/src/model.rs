@@ -34,10 +34,10 @@ impl Scenario {
         write_outputs(v, &case.reference(t));
     }
 
-    /// The case the `case` parameter names, if it is one.
-    fn case_of(v: &Values) -> Result<Case, i32> {
-        let n = read_parameters(v).map_or(i32::MIN, |p| p.case);
-        Case::from_number(n.into()).ok_or(n)
+    /// The case the `case` parameter names, or why it names none.
+    fn case_of(v: &Values) -> Result<Case, String> {
+        let n = read_parameters(v).map_err(|e| e.to_string())?.case;
+        Case::from_number(n.into()).ok_or_else(|| format!("parameter 'case' = {n}: the scenario knows cases 1, 2 and 3 only"))
     }
 
     fn case(&self) -> Option<Case> {
@@ -64,8 +64,7 @@ impl Model for Scenario {
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let case = Self::case_of(v)
-            .map_err(|n| ModelError::error(format!("parameter 'case' = {n}: the scenario knows cases 1, 2 and 3 only")))?;
+        let case = Self::case_of(v).map_err(ModelError::error)?;
         self.case = Some(case.number());
         Self::write_outputs(case, ctx.time, v);
         Ok(Status::Ok)
