@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The whole test suite, from a fresh clone: installs what is missing (scripts/setup.sh), builds and
+# The whole test suite, from a fresh clone: installs what is missing (scripts/setup.sh --all), builds and
 # packages the three FMUs for every platform (linux64 with a glibc 2.17 floor, win64, aarch64-linux) and
 # the SSP, checks that the no_std control law builds for a Cortex-M4F, runs the Rust tests of every crate
 # and the Python tests that drive the packaged FMUs through fmpy, the native runner (tools/ims-runner),
@@ -8,7 +8,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 
-bash scripts/setup.sh
+bash scripts/setup.sh --all
 echo "[test] building and packaging the FMUs for every platform (target/fmu)"
 cargo run --release --locked -q -p fmu-build -- --all-platforms
 echo "[test] the no_std control law for a Cortex-M4F (thumbv7em-none-eabihf)"

@@ -8,19 +8,18 @@ asserted here.
 import math
 import os
 import re
-import shutil
 import subprocess
 
 import pytest
 
 from conftest import ROOT
+from external import require
 
 CRATE = ROOT / "embedded" / "ims-control-m4"
 
 
 def test_cortex_m4f_benchmark_runs_and_its_count_is_calibrated():
-    if shutil.which("qemu-system-arm") is None:
-        pytest.fail("qemu-system-arm is missing (scripts/setup.sh installs it)")
+    require("qemu-system-arm")
     env = dict(os.environ, CARGO_TARGET_DIR=str(ROOT / "target" / "embedded"))
     # Not --locked: the crate has its own Cargo.lock, which follows ims-control's dependencies as they change.
     r = subprocess.run(["cargo", "run", "--release", "-q"], cwd=CRATE, env=env, capture_output=True, text=True,

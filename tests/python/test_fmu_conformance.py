@@ -12,6 +12,7 @@ from fmpy import extract
 from fmpy.validation import validate_fmu
 
 from conftest import FMU_DIR, ROOT
+from external import require
 from fmu_util import Slave
 
 FMUS = ["ImsScenario", "ImsPlant", "ImsController"]
@@ -71,8 +72,8 @@ def test_archive_layout_and_committed_description(fmu):
 def test_description_is_stamped_with_the_commit_and_its_date(fmu):
     with zipfile.ZipFile(fmu) as z:
         xml = z.read("modelDescription.xml").decode()
-    head = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
-    date = subprocess.run(["git", "log", "-1", "--format=%cd", "--date=format-local:%Y-%m-%dT%H:%M:%SZ"], cwd=ROOT,
+    head = subprocess.run([require("git"), "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+    date = subprocess.run([require("git"), "log", "-1", "--format=%cd", "--date=format-local:%Y-%m-%dT%H:%M:%SZ"], cwd=ROOT,
                           capture_output=True, text=True, check=True, env={"TZ": "UTC", "PATH": "/usr/bin:/bin"}).stdout
     m = re.search(r'generationTool="ims-fmu fmu-build ([0-9.]+) \(commit ([0-9a-f]{40})(-dirty)?\)"', xml)
     assert m, "generationTool lacks the version or the commit"
@@ -93,7 +94,7 @@ def test_fmpy_simulate_with_no_options_runs_without_a_warning(fmu, tmp_path):
 
 
 def test_sha256sums_match_the_released_files():
-    r = subprocess.run(["sha256sum", "-c", "SHA256SUMS"], cwd=FMU_DIR, capture_output=True, text=True)
+    r = subprocess.run([require("sha256sum"), "-c", "SHA256SUMS"], cwd=FMU_DIR, capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr
     listed = {line.split()[1] for line in (FMU_DIR / "SHA256SUMS").read_text().splitlines()}
     assert {f"{f}.fmu" for f in FMUS} | {"ImsClosedLoop.ssp"} <= listed
@@ -107,7 +108,7 @@ def _library(fmu, tmp_path):
 
 def test_every_fmi2_function_is_exported(fmu, tmp_path):
     so = _library(fmu, tmp_path)
-    out = subprocess.run(["nm", "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([require("nm"), "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
     exported = {line.split()[-1] for line in out.splitlines() if " T " in line}
     missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]
     assert missing == []
@@ -115,7 +116,7 @@ def test_every_fmi2_function_is_exported(fmu, tmp_path):
 
 def test_ldd_finds_every_dependency(fmu, tmp_path):
     so = _library(fmu, tmp_path)
-    out = subprocess.run(["ldd", str(so)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run([require("ldd"), str(so)], capture_output=True, text=True, check=True).stdout
     assert "not found" not in out
     libs = {line.split()[0] for line in out.splitlines() if line.strip()}
     allowed = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "/lib64/ld-linux", "libpthread.so",

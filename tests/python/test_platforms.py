@@ -27,6 +27,7 @@ from fmpy import read_model_description
 
 from conftest import FMU_DIR, ROOT
 from test_fmu_conformance import COMMON, COSIM
+from external import require
 
 REL_TOL = 1e-9
 IDENTS = {"scenario": "ImsScenario", "controller": "ImsController", "plant": "ImsPlant"}
@@ -40,7 +41,7 @@ SRC = ROOT / "tests" / "acceptance"
 REQUIRE = os.environ.get("IMS_REQUIRE_ALL_PLATFORMS") == "1"
 # platform dir -> (compiler, extra flags, executable name, library extension)
 PLATFORMS = {
-    "linux64": ("gcc", ["-ldl"], "closed_loop", "so"),
+    "linux64": ("cc", ["-ldl"], "closed_loop", "so"),
     "win64": ("x86_64-w64-mingw32-gcc", [], "closed_loop.exe", "dll"),
     "aarch64-linux": ("aarch64-linux-gnu-gcc", ["-ldl"], "closed_loop_aarch64", "so"),
 }
@@ -50,6 +51,11 @@ def _missing(what):
     if REQUIRE:
         pytest.fail(what)
     pytest.skip(what)
+
+
+def _tool(name):
+    """The command's path; missing, a failure under IMS_REQUIRE_ALL_PLATFORMS and a skip otherwise."""
+    return require(name, skip=not REQUIRE)
 
 
 @pytest.fixture(scope="module")
@@ -67,8 +73,7 @@ def unpacked(tmp_path_factory):
 
 def _compile(platform):
     cc, flags, exe, _ = PLATFORMS[platform]
-    if shutil.which(cc) is None:
-        _missing(f"{cc} is not installed (scripts/setup.sh installs it)")
+    cc = require(cc) if platform == "linux64" else _tool(cc)
     BUILD.mkdir(parents=True, exist_ok=True)
     out = BUILD / exe
     subprocess.run([cc, "-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", str(out),
@@ -156,17 +161,15 @@ def _wine_env():
                WINEDLLOVERRIDES="bcryptprimitives=n,b;mscoree=;mshtml=")
     env.pop("DISPLAY", None)
     if not (prefix / "system.reg").exists():
-        subprocess.run(["wineboot", "--init"], env=env, capture_output=True, timeout=300, check=True)
+        subprocess.run([_tool("wineboot"), "--init"], env=env, capture_output=True, timeout=300, check=True)
     return env
 
 
 def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory):
-    wine = shutil.which("wine") or shutil.which("wine64")
-    if wine is None:
-        _missing("wine is not installed (scripts/setup.sh installs wine64)")
+    wine = _tool("wine")
     exe = _compile("win64")
     # The ProcessPrng stand-in, beside the harness only (see tests/acceptance/wine/bcryptprimitives.c).
-    subprocess.run(["x86_64-w64-mingw32-gcc", "-O2", "-shared", "-o", str(unpacked / "bcryptprimitives.dll"),
+    subprocess.run([_tool("x86_64-w64-mingw32-gcc"), "-O2", "-shared", "-o", str(unpacked / "bcryptprimitives.dll"),
                     str(SRC / "wine" / "bcryptprimitives.c")], check=True)
     shutil.copy(exe, unpacked / exe.name)
     cfg = _config(unpacked, "win64", unpacked / "win64.cfg")
@@ -174,16 +177,14 @@ def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory):
     try:
         _run([wine, exe.name, cfg.name, "win64.csv"], unpacked, env=env)
     finally:
-        subprocess.run(["wineserver", "-k"], env=env, capture_output=True, timeout=60)
+        subprocess.run([_tool("wineserver"), "-k"], env=env, capture_output=True, timeout=60)
     diffs = _relative_differences(linux_trajectory, _read(unpacked / "win64.csv"))
     _record("win64 (wine)", diffs)
     assert all(d < REL_TOL for d in diffs.values()), diffs
 
 
 def test_aarch64_binaries_under_qemu_match_linux(unpacked, linux_trajectory):
-    qemu = shutil.which("qemu-aarch64") or shutil.which("qemu-aarch64-static")
-    if qemu is None:
-        _missing("qemu-user is not installed (scripts/setup.sh installs it)")
+    qemu = _tool("qemu-aarch64")
     exe = _compile("aarch64-linux")
     cfg = _config(unpacked, "aarch64-linux", unpacked / "aarch64.cfg")
     _run([qemu, "-L", "/usr/aarch64-linux-gnu", str(exe), str(cfg), "aarch64.csv"], unpacked)
@@ -193,9 +194,9 @@ def test_aarch64_binaries_under_qemu_match_linux(unpacked, linux_trajectory):
 
 
 def _elf_needed_and_glibc(so):
-    dyn = subprocess.run(["readelf", "-dW", str(so)], capture_output=True, text=True, check=True).stdout
+    dyn = subprocess.run([_tool("readelf"), "-dW", str(so)], capture_output=True, text=True, check=True).stdout
     needed = sorted(line.split("[")[1].rstrip("]") for line in dyn.splitlines() if "(NEEDED)" in line)
-    syms = subprocess.run(["readelf", "-VW", str(so)], capture_output=True, text=True, check=True).stdout
+    syms = subprocess.run([_tool("readelf"), "-VW", str(so)], capture_output=True, text=True, check=True).stdout
     versions = {tuple(int(x) for x in tok.split("_")[1].split(".")) for tok in syms.split()
                 if tok.startswith("GLIBC_") and tok[6:7].isdigit()}
     return needed, max(versions) if versions else None
@@ -218,7 +219,7 @@ def test_win64_dll_needs_only_system_dlls_and_exports_fmi2(unpacked, ident):
     dll = unpacked / ident / "binaries" / "win64" / f"{ident}.dll"
     if not dll.exists():
         _missing(f"{ident}.fmu has no binaries/win64")
-    dump = subprocess.run(["x86_64-w64-mingw32-objdump", "-p", str(dll)], capture_output=True, text=True,
+    dump = subprocess.run([_tool("x86_64-w64-mingw32-objdump"), "-p", str(dll)], capture_output=True, text=True,
                           check=True).stdout
     dlls = {line.split(":")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line}
     system = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "bcryptprimitives.dll", "advapi32.dll", "userenv.dll",
