@@ -11,8 +11,9 @@ use crate::instance::{check_parameter_ranges, Core, Phase};
 use crate::model::Model;
 
 const MAGIC: &[u8; 8] = b"IMSFMU2S";
-/// Bumped whenever the layout of any model's state changes (3: one value slot per value reference).
-pub const FORMAT_VERSION: u16 = 3;
+/// Bumped whenever the layout of any model's state changes (3: one value slot per value reference; 4: the
+/// controller's state split into the shared part and the state of the law in use).
+pub const FORMAT_VERSION: u16 = 4;
 const CHECK_LEN: usize = 8;
 
 fn checksum(bytes: &[u8]) -> [u8; CHECK_LEN] {

@@ -5,7 +5,7 @@
 use std::f64::consts::FRAC_PI_4;
 use std::path::{Path, PathBuf};
 
-use ims_controller_fmu::bounds::MassAndLoad;
+use ims_control::bounds::MassAndLoad;
 use ims_fmu::description::legal;
 use ims_fmu::variables::Variable;
 use quick_xml::events::{BytesDecl, Event};

@@ -22,8 +22,26 @@ fn changed(x: &Value) -> Vec<Value> {
     }
 }
 
-/// For each field of the sub-struct `get(base)`: a parameter set with only that field changed survives
-/// `write` then `read`.
+/// The paths of the leaf fields of `x`, descending into nested structs (a law's gains).
+fn leaves(x: &Value, path: &mut Vec<String>, out: &mut Vec<Vec<String>>) {
+    match x {
+        Value::Object(fields) => {
+            for (key, item) in fields {
+                path.push(key.clone());
+                leaves(item, path, out);
+                path.pop();
+            }
+        }
+        _ => out.push(path.clone()),
+    }
+}
+
+fn at<'a>(x: &'a mut Value, path: &[String]) -> &'a mut Value {
+    path.iter().fold(x, |x, key| &mut x[key.as_str()])
+}
+
+/// For each leaf field of the sub-struct `get(base)`: a parameter set with only that field changed
+/// survives `write` then `read`.
 fn every_field_is_declared<P: Clone + PartialEq + std::fmt::Debug, S: Serialize + DeserializeOwned>(
     values: &Values,
     read: fn(&Values) -> Result<P, ViewError>,
@@ -32,14 +50,16 @@ fn every_field_is_declared<P: Clone + PartialEq + std::fmt::Debug, S: Serialize 
     set: fn(&mut P, S),
 ) -> usize {
     let base = read(values).unwrap();
-    let json = serde_json::to_value(get(&base)).unwrap();
-    let fields = json.as_object().unwrap();
-    for (key, x) in fields {
-        let sub = changed(x)
+    let mut json = serde_json::to_value(get(&base)).unwrap();
+    let mut paths = Vec::new();
+    leaves(&json, &mut Vec::new(), &mut paths);
+    for path in &paths {
+        let key = path.join(".");
+        let sub = changed(at(&mut json, path))
             .into_iter()
             .find_map(|c| {
                 let mut j = json.clone();
-                j[key.as_str()] = c;
+                *at(&mut j, path) = c;
                 serde_json::from_value::<S>(j).ok()
             })
             .unwrap_or_else(|| panic!("no other value for field '{key}'"));
@@ -50,7 +70,7 @@ fn every_field_is_declared<P: Clone + PartialEq + std::fmt::Debug, S: Serialize 
         write(&mut v, &p);
         assert_eq!(read(&v).unwrap(), p, "field '{key}' is not carried by a declared variable");
     }
-    fields.len()
+    paths.len()
 }
 
 #[test]

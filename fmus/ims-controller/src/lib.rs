@@ -1,7 +1,6 @@
 //! ImsController.fmu: the constrained adaptive robust controller (crate `ims-control`) as a sampled-data
 //! FMI 2.0 co-simulation slave.
 
-pub mod bounds;
 mod model;
 pub mod variables;
 

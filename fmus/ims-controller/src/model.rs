@@ -11,8 +11,8 @@
 //! Bounded work: a step that would need more than [`MAX_UPDATES_PER_STEP`] updates is refused with
 //! fmi2Discard before anything is computed.
 
-use ims_control::plausibility::{self, Finding, Monitor, Plausibility};
-use ims_control::{update, ControllerParams, ControllerState, Fault, Measurements, Outputs, VelocitySource};
+use ims_control::plausibility::{self, Monitor, Plausibility};
+use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs, VelocitySource};
 use ims_fmu::instance::TIME_TOLERANCE;
 use ims_fmu::model::{LOG_EVENTS, LOG_WARNING};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
@@ -45,32 +45,10 @@ const SAMPLE_TOLERANCE: f64 = 1e-6;
 /// of wall time); a longer step is refused with fmi2Discard before anything is computed.
 pub const MAX_UPDATES_PER_STEP: u64 = 100_000;
 
-/// Why both valves were closed at a sample.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-enum SafeReason {
-    NonFiniteInput,
-    NonFiniteInternal,
-    ImplausiblePressure,
-    Implausible(Finding),
-}
-
-impl SafeReason {
-    fn code(self) -> i32 {
-        match self {
-            SafeReason::NonFiniteInput => 1,
-            SafeReason::NonFiniteInternal => 2,
-            SafeReason::ImplausiblePressure => 3,
-            SafeReason::Implausible(f) => f.code(),
-        }
-    }
-}
-
 /// ImsController's state beyond the variable values.
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct ControllerModel {
     params: ControllerParams,
-    /// Pressures outside [-P_margin, Ps + P_margin] are implausible [Pa].
-    p_margin: f64,
     /// Thresholds of the plausibility checks.
     plausibility: Plausibility,
     /// Control-law state; None until the first sample.
@@ -94,13 +72,20 @@ pub struct ControllerModel {
 }
 
 /// The control law's parameters as initialization derives them (theta bounds from mass and load when
-/// asked for), the pressure margin and the plausibility thresholds.
-fn parameters(v: &Values) -> Result<(ControllerParams, f64, Plausibility), ModelError> {
+/// asked for) and the plausibility thresholds.
+fn parameters(v: &Values) -> Result<(ControllerParams, Plausibility), ModelError> {
     let p = read_parameters(v).map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
-    let control = crate::bounds::apply(&p)?;
+    let control = if p.bounds_from_mass_and_load {
+        let b = p.mass_and_load.theta_bounds().map_err(|(name, value, rule)| {
+            ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {value}: {rule}"))
+        })?;
+        b.applied_to(&p.control)
+    } else {
+        p.control
+    };
     // With the velocity estimated inside the controller the x_dot input is ignored, so it is not checked.
     let check_x_dot = control.velocity_source != VelocitySource::Estimated;
-    Ok((control, p.P_margin, Plausibility { check_x_dot, ..p.plausibility }))
+    Ok((control, Plausibility { check_x_dot, ..p.plausibility }))
 }
 
 fn measurements(v: &Values) -> Measurements {
@@ -108,15 +93,14 @@ fn measurements(v: &Values) -> Measurements {
     read_inputs(v).unwrap_or_default()
 }
 
-fn report(v: &mut Values, o: &Outputs, fault: Option<SafeReason>, samples: u64) {
-    write_outputs(v, &Report { control: *o, fault: fault.map_or(0, SafeReason::code), samples });
+fn report(v: &mut Values, o: &Outputs, samples: u64) {
+    write_outputs(v, &Report { control: *o, fault: o.fault.map_or(0, |f| f.code()), samples });
 }
 
 impl ControllerModel {
-    fn from_params(params: ControllerParams, p_margin: f64, plausibility: Plausibility, t0: f64) -> Self {
+    fn from_params(params: ControllerParams, plausibility: Plausibility, t0: f64) -> Self {
         ControllerModel {
             params,
-            p_margin,
             plausibility,
             state: None,
             monitor: Monitor::default(),
@@ -146,9 +130,9 @@ impl ControllerModel {
         (t - self.instant(self.next)).abs() <= self.eps(t)
     }
 
-    /// The control law at the next sample with measurements `m`: new state, monitor, outputs and
-    /// fault, without committing anything.
-    fn compute(&self, m: &Measurements) -> (ControllerState, Monitor, Outputs, Option<SafeReason>) {
+    /// The control law at the next sample with measurements `m`: new state, monitor and outputs (with
+    /// the fault, if any), without committing anything.
+    fn compute(&self, m: &Measurements) -> (ControllerState, Monitor, Outputs) {
         // velocity_source = 2 ignores the x_dot input entirely: whatever it holds (NaN included) is not used.
         let ignored;
         let m = if self.params.velocity_source == VelocitySource::Estimated {
@@ -158,99 +142,30 @@ impl ControllerModel {
             m
         };
         let base = self.state.unwrap_or_else(|| ControllerState::new(&self.params, m));
-        let finite = [m.x, m.x_dot, m.p1, m.p2, m.x_d].iter().all(|x| x.is_finite());
-        let (monitor, finding) = if finite {
-            plausibility::check(&self.params, &self.plausibility, &self.monitor, m)
-        } else {
-            (self.monitor, None)
-        };
-        let (lo, hi) = (-self.p_margin, self.params.Ps + self.p_margin);
-        let out_of_range = [m.p1, m.p2].iter().any(|p| p.is_finite() && !(lo..=hi).contains(p));
-        let reason = if !finite {
-            None
-        } else if out_of_range {
-            Some(SafeReason::ImplausiblePressure)
-        } else {
-            finding.map(SafeReason::Implausible)
-        };
-        if let Some(r) = reason {
-            // Safe state: both valves closed, the control law's state left as it was.
-            return (base, monitor, Outputs::safe(&base, Fault::NonFiniteInput), Some(r));
+        // Non-finite measurements are the control law's own fault (code 1).
+        if m.is_finite() {
+            let (monitor, fault) = plausibility::check(&self.params, &self.plausibility, &self.monitor, m);
+            if let Some(f) = fault {
+                // Safe state: both valves closed, the control law's state left as it was.
+                return (base, monitor, Outputs::safe(&self.params, &base, f));
+            }
+            let (next, out) = update(&self.params, &base, m);
+            return (if out.fault.is_some() { base } else { next }, monitor, out);
         }
-        let (next, out) = update(&self.params, &base, m);
-        match out.fault {
-            Some(Fault::NonFiniteInput) => (base, monitor, out, Some(SafeReason::NonFiniteInput)),
-            Some(Fault::NonFiniteInternal) => (base, monitor, out, Some(SafeReason::NonFiniteInternal)),
-            None => (next, monitor, out, None),
-        }
-    }
-
-    fn describe(&self, reason: SafeReason, m: &Measurements) -> String {
-        let p = &self.params;
-        let q = &self.plausibility;
-        let closed = "both valves closed until a plausible sample";
-        match reason {
-            SafeReason::NonFiniteInput => format!(
-                "inputs x = {}, x_dot = {}, P1 = {}, P2 = {}, x_d = {} include a non-finite value: {closed}",
-                G(m.x),
-                G(m.x_dot),
-                G(m.p1),
-                G(m.p2),
-                G(m.x_d)
-            ),
-            SafeReason::NonFiniteInternal => format!("a non-finite value appeared inside the control law: {closed}"),
-            SafeReason::ImplausiblePressure => format!(
-                "measured pressures P1 = {} Pa, P2 = {} Pa lie outside the plausible range [{}, {}] Pa (likely cause: a failed pressure sensor or a wrong scale): {closed}",
-                G(m.p1),
-                G(m.p2),
-                G(-self.p_margin),
-                G(p.Ps + self.p_margin)
-            ),
-            SafeReason::Implausible(Finding::PositionOutsideStroke { x }) => format!(
-                "input 'x' = {} m lies outside the stroke [0, {}] m by more than x_margin = {} m (likely cause: a position sensor offset, a wrong scale or a wrong x_max): {closed}",
-                G(x),
-                G(p.x_max),
-                G(q.x_margin)
-            ),
-            SafeReason::Implausible(Finding::PositionInMillimetres { x, rate: 0.0 }) => format!(
-                "input 'x' = {} m lies outside the stroke [0, {}] m, while {} mm would lie inside it (likely cause: the position is in mm, not m): {closed}",
-                G(x),
-                G(p.x_max),
-                G(x)
-            ),
-            SafeReason::Implausible(Finding::PositionInMillimetres { x, rate }) => format!(
-                "input 'x' = {} m moved at {} m/s since the previous sample, faster than x_dot_max = {} m/s (likely cause: the position is in mm, not m, or the sensor jumped): {closed}",
-                G(x),
-                G(rate),
-                G(q.x_dot_max)
-            ),
-            SafeReason::Implausible(Finding::Velocity { x_dot }) => format!(
-                "input 'x_dot' = {} m/s exceeds x_dot_max = {} m/s in magnitude (likely cause: the velocity is in mm/s, or a failed sensor): {closed}",
-                G(x_dot),
-                G(q.x_dot_max)
-            ),
-            SafeReason::Implausible(Finding::PressureUnit { p1, p2, peak, unit }) => format!(
-                "inputs 'P1' = {}, 'P2' = {} (at most {} over the last {} s) are far below any working level in Pa with Ps = {} Pa (likely cause: the pressures are in {}, not in absolute Pa): {closed}",
-                G(p1),
-                G(p2),
-                G(peak),
-                G(plausibility::UNIT_WINDOW),
-                G(p.Ps),
-                unit.name()
-            ),
-        }
+        let (_, out) = update(&self.params, &base, m);
+        (base, self.monitor, out)
     }
 
     /// Commits the sample at `next` with the held inputs; returns Warning while in a fault or when a
     /// warning was logged.
     fn commit(&mut self, v: &mut Values, ctx: &mut Context) -> Status {
         let m = measurements(v);
-        let (state, monitor, out, reason) = self.compute(&m);
+        let (state, monitor, out) = self.compute(&m);
         self.state = Some(state);
         self.monitor = monitor;
         self.next += 1;
         self.committed += 1;
-        report(v, &out, reason, self.committed);
+        report(v, &out, self.committed);
         let mut status = Status::Ok;
         let stroke = self.params.stroke();
         let outside = m.x_d.is_finite() && !stroke.contains(m.x_d);
@@ -268,12 +183,12 @@ impl ControllerModel {
         if m.x_d.is_finite() {
             self.clamping = outside;
         }
-        match reason {
-            Some(r) => {
-                if self.fault != Some(r.code()) {
-                    ctx.log.log(Status::Warning, LOG_WARNING, &self.describe(r, &m));
+        match out.fault {
+            Some(f) => {
+                if self.fault != Some(f.code()) {
+                    ctx.log.log(Status::Warning, LOG_WARNING, &f.display_with(G).to_string());
                 }
-                self.fault = Some(r.code());
+                self.fault = Some(f.code());
                 Status::Warning
             }
             None => {
@@ -299,7 +214,7 @@ impl Model for ControllerModel {
 
     fn new() -> Self {
         let params = ControllerParams::default();
-        ControllerModel::from_params(params, 5e6, Plausibility::default(), 0.0)
+        ControllerModel::from_params(params, Plausibility::default(), 0.0)
     }
 
     fn calculate(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), ModelError> {
@@ -309,14 +224,14 @@ impl Model for ControllerModel {
         }
         if self.is_sample_instant(ctx.time) {
             let m = measurements(v);
-            let (_, _, out, reason) = self.compute(&m);
-            report(v, &out, reason, self.committed);
+            let (_, _, out) = self.compute(&m);
+            report(v, &out, self.committed);
         }
         Ok(())
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let (params, p_margin, plausibility) = parameters(v)?;
+        let (params, plausibility) = parameters(v)?;
         params.validate().map_err(|e| {
             // Vector parameters are separate FMU variables, numbered from 1.
             let name = match e.index {
@@ -325,10 +240,10 @@ impl Model for ControllerModel {
             };
             ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {}: {}", G(e.value), e.rule))
         })?;
-        *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, p_margin, plausibility, ctx.time) };
+        *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, plausibility, ctx.time) };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
-        let (_, _, out, reason) = self.compute(&measurements(v));
-        report(v, &out, reason, 0);
+        let (_, _, out) = self.compute(&measurements(v));
+        report(v, &out, 0);
         Ok(Status::Ok)
     }
 
@@ -341,10 +256,10 @@ impl Model for ControllerModel {
         }
         let p = &self.params;
         // Compare with the parameters as initialization derived them (bounds from mass and load included).
-        let Ok((expected, p_margin, plausibility)) = parameters(v) else {
+        let Ok((expected, plausibility)) = parameters(v) else {
             return Err("the parameter values give no valid bounds from mass and load".into());
         };
-        if *p != expected || self.p_margin != p_margin || self.plausibility != plausibility {
+        if *p != expected || self.plausibility != plausibility {
             return Err("the controller's parameters differ from the parameter values".into());
         }
         p.validate().map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
@@ -369,22 +284,12 @@ impl Model for ControllerModel {
         }
         match &self.state {
             None if self.next != 0 => Err("no control-law state after the first sample".into()),
-            Some(s) if s.k > self.committed => {
-                Err(format!("the control law counts {} updates, more than the {} committed", s.k, self.committed))
-            }
-            Some(s) => {
-                let finite = s.x_r.iter().chain(s.theta_hat.iter()).chain(s.theta_p_hat.iter()).all(|x| x.is_finite())
-                    && [s.xr_ddot_prev, s.xd_prev, s.xd_dot_prev, s.p2d_prev].iter().all(|x| x.is_finite());
-                if !finite {
-                    return Err("the control-law state holds a non-finite value".into());
-                }
-                let inside = (0..6).all(|i| s.theta_hat[i] >= p.theta_min[i] && s.theta_hat[i] <= p.theta_max[i])
-                    && (0..2).all(|i| s.theta_p_hat[i] >= p.theta_p_min[i] && s.theta_p_hat[i] <= p.theta_p_max[i]);
-                if !inside {
-                    return Err("an estimate lies outside its bounds [theta_min, theta_max]".into());
-                }
-                Ok(())
-            }
+            Some(s) if s.samples() > self.committed => Err(format!(
+                "the control law counts {} updates, more than the {} committed",
+                s.samples(),
+                self.committed
+            )),
+            Some(s) => s.check(p).map_err(String::from),
             None => Ok(()),
         }
     }
@@ -494,7 +399,7 @@ mod tests {
         refused(
             |c| {
                 if let Some(s) = c.model.state.as_mut() {
-                    s.theta_hat[2] = f64::NAN;
+                    s.common.obs.d = f64::NAN;
                 }
             },
             "non-finite",
@@ -505,9 +410,9 @@ mod tests {
     #[test]
     fn table_defaults_are_the_control_law_defaults() {
         let v = Values::from_table(&VARIABLES);
-        let (control, p_margin, plausibility) = parameters(&v).unwrap();
+        let (control, plausibility) = parameters(&v).unwrap();
         assert_eq!(control, ControllerParams::default());
-        assert_eq!(p_margin, 5e6);
+        assert_eq!(plausibility.p_margin, 5e6);
         assert_eq!(plausibility, Plausibility::default());
     }
 }

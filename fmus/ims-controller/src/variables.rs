@@ -5,15 +5,12 @@
 use ims_control::plausibility::Plausibility;
 use ims_control::{ControllerParams, Outputs};
 
-use crate::bounds::MassAndLoad;
+use ims_control::bounds::MassAndLoad;
 
 /// What fmi2ExitInitializationMode reads: the control law's parameters and the FMU's own.
-#[allow(non_snake_case)]
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Parameters {
     pub control: ControllerParams,
-    /// Measured pressures outside [-P_margin, Ps + P_margin] are implausible [Pa].
-    pub P_margin: f64,
     /// Thresholds of the plausibility checks (`check_x_dot` follows `velocity_source`, see the model).
     pub plausibility: Plausibility,
     /// Mass and load ranges the theta bounds may be derived from.
@@ -119,36 +116,36 @@ ims_fmu::variables! {
     parameter dP_min => control.dP_min: Real = 2e5, unit "Pa", display "bar", range 1e3..=1e7;
     /// Margin (a difference): measured absolute pressures outside [-P_margin, Ps + P_margin] are
     /// implausible: both valves close and the step returns fmi2Warning
-    parameter P_margin => P_margin: Real = 5e6, unit "Pa", display "bar", range 0.0..=1e8;
+    parameter P_margin => plausibility.p_margin: Real = 5e6, unit "Pa", display "bar", range 0.0..=1e8;
     /// Position-error gain; eq. (20)
-    parameter k1 => control.k1: Real = 25.0, unit "1/s", range 0.0..=1e3;
+    parameter k1 => control.arc.k1: Real = 25.0, unit "1/s", range 0.0..=1e3;
     /// Velocity-error gain, F_Lds1 = -k2*z2/theta1_min; eq. (23)
-    parameter k2 => control.k2: Real = 20.0, unit "1/s", range 0.0..=1e3;
+    parameter k2 => control.arc.k2: Real = 20.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of F_Lds2 = -ks2*z2; eq. (24)
-    parameter ks2 => control.ks2: Real = 0.0, unit "N.s/m", range 0.0..=1e6;
+    parameter ks2 => control.arc.ks2: Real = 0.0, unit "N.s/m", range 0.0..=1e6;
     /// Force-error gain; eq. (27)
-    parameter k3 => control.k3: Real = 14.0, unit "1/s", range 0.0..=1e3;
+    parameter k3 => control.arc.k3: Real = 14.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of Q_v1ds2 = -ks3*z3; eq. (28)
-    parameter ks3 => control.ks3: Real = 0.0, unit "m3/(s.N)", range 0.0..=1e-3;
+    parameter ks3 => control.arc.ks3: Real = 0.0, unit "m3/(s.N)", range 0.0..=1e-3;
     /// Pressure-error gain of valve 2; eq. (33)
-    parameter kp2 => control.kp2: Real = 20.0, unit "1/s", range 0.0..=1e3;
+    parameter kp2 => control.arc.kp2: Real = 20.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of Q_v2ds2; eq. (34)
-    parameter ksp2 => control.ksp2: Real = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-6;
+    parameter ksp2 => control.arc.ksp2: Real = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-6;
     /// Weight of phi3*z3 in tau3 = tau2 + w3*phi3*z3 (printed structure only); eq. (29)
-    parameter w3 => control.w3: Real = 0.0, unit "m/(s.N)", range 0.0..=1.0;
+    parameter w3 => control.arc.w3: Real = 0.0, unit "m/(s.N)", range 0.0..=1.0;
     /// Delay-robust structure: share of the measured velocity in valve 1's flow compensation (the rest is
     /// the planned velocity)
-    parameter blend_x2 => control.blend_x2: Real = 0.3, unit "1", range 0.0..=1.0;
+    parameter blend_x2 => control.arc.blend_x2: Real = 0.3, unit "1", range 0.0..=1.0;
     /// Delay-robust structure: position-error term in valve 1's flow-compensation velocity
-    parameter kz1_comp => control.kz1_comp: Real = 16.0, unit "1/s", range 0.0..=1e3;
+    parameter kz1_comp => control.arc.kz1_comp: Real = 16.0, unit "1/s", range 0.0..=1e3;
     /// Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)
-    parameter lead => control.lead: Real = 0.82, unit "1", range 0.0..=5.0;
+    parameter lead => control.arc.lead: Real = 0.82, unit "1", range 0.0..=5.0;
     /// Adaptation rate Gamma_{i} of theta{i}; 0 freezes it; eq. (19)
-    parameter gamma => control.gamma: Real[6] = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0],
+    parameter gamma => control.arc.gamma: Real[6] = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0],
         unit ["s2/(kg2.m2)", "1/m2", "1/s2", "Pa.s/m3", "Pa.m3/s", "Pa.m3/s"],
         range 0.0..=1e12;
     /// Adaptation rate of the pressure loop's theta_p{i}; eqs. (19), (35)
-    parameter gamma_p => control.gamma_p: Real[2] = [0.0, 0.0], unit ["1", "m6/s2"], range 0.0..=1e12;
+    parameter gamma_p => control.arc.gamma_p: Real[2] = [0.0, 0.0], unit ["1", "m6/s2"], range 0.0..=1e12;
     /// Lower bound of {THETA}; eq. (19)
     parameter theta_min => control.theta_min: Real[6] = [1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6],
         unit THETA_UNITS,
@@ -162,15 +159,15 @@ ims_fmu::variables! {
         unit THETA_UNITS,
         range -1e12..=1e12;
     /// Lower bound of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_min => control.theta_p_min: Real[2] = [0.5e9, -2e6],
+    parameter theta_p_min => control.arc.theta_p_min: Real[2] = [0.5e9, -2e6],
         unit THETA_P_UNITS,
         range -1e12..=1e12;
     /// Upper bound of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_max => control.theta_p_max: Real[2] = [1.5e9, 2e6],
+    parameter theta_p_max => control.arc.theta_p_max: Real[2] = [1.5e9, 2e6],
         unit THETA_P_UNITS,
         range -1e12..=1e12;
     /// Initial estimate of the pressure loop's {THETA_P}; eqs. (32)-(35)
-    parameter theta_p_hat_0 => control.theta_p_hat_0: Real[2] = [0.8e9, 0.0],
+    parameter theta_p_hat_0 => control.arc.theta_p_hat_0: Real[2] = [0.8e9, 0.0],
         unit THETA_P_UNITS,
         range -1e12..=1e12;
     /// Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2
@@ -223,32 +220,32 @@ ims_fmu::variables! {
     parameter obs_w => control.obs_w: Real = 100.0, unit "rad/s", range 1.0..=1e3;
     /// Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x -
     /// x_r)
-    parameter kx => control.kx: Real = 25.0, unit "1/s", range 0.0..=1e3;
+    parameter kx => control.flow.kx: Real = 25.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay
-    parameter lead_ff => control.lead_ff: Real = 1.0, unit "1", range 0.0..=5.0;
+    parameter lead_ff => control.flow.lead_ff: Real = 1.0, unit "1", range 0.0..=5.0;
     /// Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot +
     /// b*x_r_dot - F_hat
-    parameter kf => control.kf: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kf => control.flow.kf: Real = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)
-    parameter kp_p2 => control.kp_p2: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kp_p2 => control.flow.kp_p2: Real = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps
-    parameter p2_hold => control.p2_hold: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
+    parameter p2_hold => control.flow.p2_hold: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
     /// Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt =
     /// -gamma_kv1*z1*v_ff); 0 freezes it at 1
-    parameter gamma_kv1 => control.gamma_kv1: Real = 1000.0, unit "1/m2", range 0.0..=1e6;
+    parameter gamma_kv1 => control.flow.gamma_kv1: Real = 1000.0, unit "1/m2", range 0.0..=1e6;
     /// Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt =
     /// gamma_kv2*e_p2*v_ff); 0 freezes it at 1
-    parameter gamma_kv2 => control.gamma_kv2: Real = 1e-6, unit "1/(Pa.m)", range 0.0..=1e-3;
+    parameter gamma_kv2 => control.flow.gamma_kv2: Real = 1e-6, unit "1/(Pa.m)", range 0.0..=1e-3;
     /// Lower bound of the flow-gain corrections psi = kv_assumed/kv_true
-    parameter psi_min => control.psi_min: Real = 0.5, unit "1", range 0.01..=1.0;
+    parameter psi_min => control.flow.psi_min: Real = 0.5, unit "1", range 0.01..=1.0;
     /// Upper bound of the flow-gain corrections psi = kv_assumed/kv_true
-    parameter psi_max => control.psi_max: Real = 2.0, unit "1", range 1.0..=100.0;
+    parameter psi_max => control.flow.psi_max: Real = 2.0, unit "1", range 1.0..=100.0;
     /// Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)
-    parameter base_kx => control.base_kx: Real = 16.0, unit "1/s", range 0.0..=1e3;
+    parameter base_kx => control.baseline.kx: Real = 16.0, unit "1/s", range 0.0..=1e3;
     /// Mode 4 baseline: rod-pressure loop gain of valve 2
-    parameter base_kp2 => control.base_kp2: Real = 50.0, unit "1/s", range 0.0..=1e3;
+    parameter base_kp2 => control.baseline.kp2: Real = 50.0, unit "1/s", range 0.0..=1e3;
     /// Mode 4 baseline: fixed rod-pressure reference, absolute
-    parameter base_p2 => control.base_p2: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
+    parameter base_p2 => control.baseline.p2: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
     /// Piston velocity: 1 = the x_dot input, 2 = estimated inside the controller from x and the measured
     /// pressure force (the x_dot input is then ignored)
     parameter velocity_source => control.velocity_source: Integer = 1, range 1..=2;
@@ -257,20 +254,20 @@ ims_fmu::variables! {
     parameter meas_delay => control.meas_delay: Integer = 0, range 0..=8;
     /// Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned
     /// speed >= v_sched), because closed valves give the hydraulic mode no damping
-    parameter kx_hold => control.kx_hold: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kx_hold => control.flow.kx_hold: Real = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: planned speed from which the full position gain kx applies
-    parameter v_sched => control.v_sched: Real = 0.05, unit "m/s", range 1e-4..=10.0;
+    parameter v_sched => control.flow.v_sched: Real = 0.05, unit "m/s", range 1e-4..=10.0;
     /// Structure 3: share of the load-change compressibility volume fed forward,
     /// c_load*V1/(beta*A1)*dF_hat/dt
-    parameter c_load => control.c_load: Real = 0.0, unit "1", range 0.0..=2.0;
+    parameter c_load => control.flow.c_load: Real = 0.0, unit "1", range 0.0..=2.0;
     /// Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))
-    parameter kf_lead => control.kf_lead: Real = 0.25, unit "1", range 0.0..=5.0;
+    parameter kf_lead => control.flow.kf_lead: Real = 0.25, unit "1", range 0.0..=5.0;
     /// Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is
     /// kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply
-    parameter p2_band => control.p2_band: Real = 3e5, unit "Pa", display "bar", range 1e3..=1e8;
+    parameter p2_band => control.flow.p2_band: Real = 3e5, unit "Pa", display "bar", range 1e3..=1e8;
     /// Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold
-    parameter kf_hold => control.kf_hold: Real = 2.0, unit "1/s", range 0.0..=1e3;
+    parameter kf_hold => control.flow.kf_hold: Real = 2.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the
     /// position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant
-    parameter z1_lp => control.z1_lp: Real = 100.0, unit "rad/s", range 0.0..=1e4;
+    parameter z1_lp => control.flow.z1_lp: Real = 100.0, unit "rad/s", range 0.0..=1e4;
 }

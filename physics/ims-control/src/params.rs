@@ -6,6 +6,10 @@
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+pub use crate::law::arc::ArcGains;
+pub use crate::law::baseline::BaselineGains;
+pub use crate::law::flow::FlowGains;
+
 /// Which comparative controller of the paper's Section 4 is run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Mode {
@@ -19,6 +23,18 @@ pub enum Mode {
     /// through the static orifice inversion plus P position feedback (`base_kx`), valve 2 = P loop on a
     /// fixed rod pressure `base_p2` (`base_kp2`) plus rod-flow feedforward. No model, no adaptation.
     Baseline,
+}
+
+impl Mode {
+    /// Whether the planner runs (all but C3, which follows x_d with differenced derivatives).
+    pub fn plans(self) -> bool {
+        self != Mode::C3
+    }
+
+    /// Whether the estimates adapt (all but C2, which keeps `theta_hat_0` and the datasheet flow gains).
+    pub fn adapts(self) -> bool {
+        self != Mode::C2
+    }
 }
 
 /// Where the controller takes the piston velocity from.
@@ -78,8 +94,9 @@ integer_codes!(VelocitySource { 1 => Input, 2 => Estimated });
 
 /// Everything the control law needs that is not a measurement.
 ///
-/// Field names follow the paper's symbols. `Default` is the delay-robust C1 controller tuned for the
-/// project's default plant (bore 90 mm, rod 64.8 mm, 400 kg, 20 MPa supply).
+/// Field names follow the paper's symbols. `Default` is C1 with the observer-based flow law
+/// (`Structure::Flow`), tuned for the project's default plant (bore 90 mm, rod 64.8 mm, 400 kg, 20 MPa
+/// supply). Each law's gains are in its own struct.
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerParams {
@@ -118,36 +135,6 @@ pub struct ControllerParams {
     pub P_eps: f64,
     /// Pressure-drop floor dP_min [Pa] under the square root of the valve inversion (36).
     pub dP_min: f64,
-    /// Position-error gain k1 [1/s], eq. (20).
-    pub k1: f64,
-    /// Velocity-error gain k2 [1/s], eq. (23); F_Lds1 = -k2*z2/theta1_min.
-    pub k2: f64,
-    /// Linear robust gain ks2 [N*s/m] of F_Lds2 = -ks2*z2, eq. (24) (conditions (i), (ii) hold for
-    /// ks2 >= h2^2/(4*eps2*theta1_min)).
-    pub ks2: f64,
-    /// Force-error gain k3 [1/s], eq. (27); Q_v1ds1 = -V1/(A1*theta4_min)*k3*z3.
-    pub k3: f64,
-    /// Linear robust gain ks3 [m^3/(s*N)] of Q_v1ds2 = -ks3*z3, eq. (28).
-    pub ks3: f64,
-    /// Pressure-error gain k_p2 [1/s], eq. (33); Q_v2ds1 = k_p2*V2/theta_beta_min*e_p2.
-    pub kp2: f64,
-    /// Linear robust gain ksp2 [m^3/(s*Pa)] of Q_v2ds2 = ksp2*e_p2 (flow out of chamber 2), eq. (34).
-    pub ksp2: f64,
-    /// Weight w3 [(m/s)/N per unit of phi3] of the force-step part in tau3 = tau2 + w3*phi3*z3,
-    /// eq. (29). The paper's unweighted sum lets the z3 part dominate by ~1e4 (Printed only).
-    pub w3: f64,
-    /// DelayRobust only: share of the measured velocity in valve 1's flow compensation [-];
-    /// the rest is the planned velocity xr_dot.
-    pub blend_x2: f64,
-    /// DelayRobust only: position feedback in valve 1's flow-compensation velocity [1/s]
-    /// (v_comp1 = blend*x2 + (1-blend)*xr_dot - kz1_comp*z1 + lead*T*xr_ddot).
-    pub kz1_comp: f64,
-    /// DelayRobust only: lead of the compensated velocity, in samples [-] (lead*T*xr_ddot).
-    pub lead: f64,
-    /// Adaptation rates Gamma = diag(...) of theta, eq. (19) [units of theta_i^2 per unit of tau_i].
-    pub gamma: SVector<f64, 6>,
-    /// Adaptation rates Gamma_p = diag(...) of theta_p, eq. (19) applied to (35).
-    pub gamma_p: SVector<f64, 2>,
     /// Lower bounds theta_min of theta = [1/m, b/m, F_n/m, beta_e, beta_e*Q1~, beta_e*Q2~],
     /// units [1/kg, 1/s, m/s^2, Pa, Pa*m^3/s, Pa*m^3/s].
     pub theta_min: SVector<f64, 6>,
@@ -155,12 +142,6 @@ pub struct ControllerParams {
     pub theta_max: SVector<f64, 6>,
     /// Initial estimate theta_hat(0), same units as `theta_min`.
     pub theta_hat_0: SVector<f64, 6>,
-    /// Lower bounds of theta_p = [beta_e, beta_e*Q~_v2n] [Pa, Pa*m^3/s], eq. (32).
-    pub theta_p_min: SVector<f64, 2>,
-    /// Upper bounds of theta_p [Pa, Pa*m^3/s].
-    pub theta_p_max: SVector<f64, 2>,
-    /// Initial estimate theta_p_hat(0) [Pa, Pa*m^3/s].
-    pub theta_p_hat_0: SVector<f64, 2>,
     /// Comparative controller C1/C2/C3.
     pub mode: Mode,
     /// Loop structure (paper as printed, delay-robust backstepping, or observer-based flow control).
@@ -171,64 +152,20 @@ pub struct ControllerParams {
     pub stroke_margin_lo: f64,
     /// Distance of the usable stroke's upper end from the extended end stop x = x_max [m].
     pub stroke_margin_hi: f64,
-    // ---- Velocity source, load observer, flow structure and mode-4 baseline (one block) ----
     /// Velocity used by the law: the `x_dot` input or the observer's estimate.
     pub velocity_source: VelocitySource,
     /// Bandwidth of the load/velocity observer [rad/s]: its poles sit at exp(-obs_w*T) (triple with
     /// an estimated velocity, double with a measured one).
     pub obs_w: f64,
-    /// Flow structure: position gain [1/s] of valve 1's velocity command xr_dot + lead + kx*(x_r - x).
-    pub kx: f64,
-    /// Flow structure: lead of the planned velocity in samples [-] (lead_ff*T*xr_ddot offsets the
-    /// sample-and-hold).
-    pub lead_ff: f64,
-    /// Flow structure: force-error gain [1/s]; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L), with
-    /// F_Ld = m*xr_ddot + b*xr_dot - F_hat.
-    pub kf: f64,
-    /// Flow structure: rod-pressure loop gain [1/s]; valve 2 adds kp_p2*V2/beta*(P2 - P2d) outflow.
-    pub kp_p2: f64,
-    /// Flow structure: rod pressure held by valve 2 [Pa], raised when chamber 1 would fall below P_eps.
-    pub p2_hold: f64,
-    /// Flow structure: adaptation rate of valve 1's flow-gain correction [1/m^2]
-    /// (d psi1/dt = -gamma_kv1*z1*v_ff).
-    pub gamma_kv1: f64,
-    /// Flow structure: adaptation rate of valve 2's flow-gain correction [1/(Pa*m)]
-    /// (d psi2/dt = gamma_kv2*(P2 - P2d)*v_ff).
-    pub gamma_kv2: f64,
-    /// Lower bound of the flow-gain corrections psi = kv_assumed/kv_true [-].
-    pub psi_min: f64,
-    /// Upper bound of the flow-gain corrections [-].
-    pub psi_max: f64,
-    /// Mode 4 baseline: position gain [1/s].
-    pub base_kx: f64,
-    /// Mode 4 baseline: rod-pressure loop gain [1/s].
-    pub base_kp2: f64,
-    /// Mode 4 baseline: fixed rod-pressure reference [Pa].
-    pub base_p2: f64,
-    /// Known measurement delay [samples] (0..=MAX_MEAS_DELAY): the position feedback of the Flow
-    /// structure and of mode 4 compares the measured x with the plan of that many samples earlier.
+    /// Known measurement delay [samples] (0..=MAX_MEAS_DELAY): the position feedback of the flow law
+    /// and of mode 4 compares the measured x with the plan of that many samples earlier.
     pub meas_delay: u32,
-    /// Flow structure: position gain at rest [1/s]; the gain blends from kx_hold (planned speed 0) to
-    /// kx (planned speed >= v_sched). At rest the valves are closed and give the hydraulic mode no
-    /// damping, so the position loop must be softer there than in motion.
-    pub kx_hold: f64,
-    /// Flow structure: planned speed above which the full position gain kx applies [m/s].
-    pub v_sched: f64,
-    /// Flow structure: share of the load-change compressibility volume fed forward [-]: valve 1 adds
-    /// c_load*V1/(beta*A1)*dF_hat/dt (the oil that a changing load squeezes out of chamber 1).
-    pub c_load: f64,
-    /// Flow structure: lead of the force-error term in samples [-]: it acts on
-    /// z3 + kf_lead*(F_L(k) - F_L(k-1)), offsetting part of the sampling delay at the hydraulic mode.
-    pub kf_lead: f64,
-    /// Flow structure: pressure error at which the rod-pressure gain has doubled [Pa]; the gain is
-    /// kp_p2*(1 + |P2 - P2d|/p2_band): small (noise-level) errors see a soft loop, large ones (a chamber
-    /// near cavitation or supply) a stiff one.
-    pub p2_band: f64,
-    /// Flow structure: force-error gain at rest [1/s]; blends to kf with the planned speed like kx_hold.
-    pub kf_hold: f64,
-    /// Flow structure: corner of a first-order low-pass on the position error fed back [rad/s]
-    /// (0 = none); it lowers the position loop's gain at the hydraulic mode.
-    pub z1_lp: f64,
+    /// Gains of the adaptive robust backstepping law (structures 1 and 2).
+    pub arc: ArcGains,
+    /// Gains of the observer-based flow law (structure 3, the default).
+    pub flow: FlowGains,
+    /// Gains of the practitioner's baseline (mode 4).
+    pub baseline: BaselineGains,
 }
 
 /// Largest supported `meas_delay` [samples].
@@ -240,7 +177,7 @@ pub const A1_DEFAULT: f64 = core::f64::consts::FRAC_PI_4 * 0.090 * 0.090;
 pub const A2_DEFAULT: f64 = A1_DEFAULT - core::f64::consts::FRAC_PI_4 * 0.0648 * 0.0648;
 
 impl Default for ControllerParams {
-    /// The delay-robust C1 controller (meets every closed-loop target under both master schemes).
+    /// C1 with the flow law (meets every closed-loop target under both master schemes).
     fn default() -> Self {
         ControllerParams {
             T_s: 5e-3,
@@ -260,51 +197,19 @@ impl Default for ControllerParams {
             kv2: 1.78e-6,
             P_eps: 1.5e6,
             dP_min: 2e5,
-            k1: 25.0,
-            k2: 20.0,
-            ks2: 0.0,
-            k3: 14.0,
-            ks3: 0.0,
-            kp2: 20.0,
-            ksp2: 0.0,
-            w3: 0.0,
-            blend_x2: 0.3,
-            kz1_comp: 16.0,
-            lead: 0.82,
-            gamma: SVector::<f64, 6>::from([0.0, 0.0, 4500.0, 0.0, 0.0, 0.0]),
-            gamma_p: SVector::<f64, 2>::from([0.0, 0.0]),
             theta_min: SVector::<f64, 6>::from([1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6]),
             theta_max: SVector::<f64, 6>::from([1.0 / 250.0, 20.0, 250.0, 1.5e9, 2e6, 2e6]),
             theta_hat_0: SVector::<f64, 6>::from([1.0 / 400.0, 2000.0 / 400.0, 0.0, 0.8e9, 0.0, 0.0]),
-            theta_p_min: SVector::<f64, 2>::from([0.5e9, -2e6]),
-            theta_p_max: SVector::<f64, 2>::from([1.5e9, 2e6]),
-            theta_p_hat_0: SVector::<f64, 2>::from([0.8e9, 0.0]),
             mode: Mode::C1,
             structure: Structure::Flow,
             stroke_margin_lo: STROKE_MARGIN_DEFAULT,
             stroke_margin_hi: STROKE_MARGIN_DEFAULT,
             velocity_source: VelocitySource::Input,
             obs_w: 100.0,
-            kx: 25.0,
-            lead_ff: 1.0,
-            kf: 10.0,
-            kp_p2: 10.0,
-            p2_hold: 3.1e6,
-            gamma_kv1: 1000.0,
-            gamma_kv2: 1e-6,
-            psi_min: 0.5,
-            psi_max: 2.0,
-            base_kx: 16.0,
-            base_kp2: 50.0,
-            base_p2: 3.1e6,
             meas_delay: 0,
-            kx_hold: 10.0,
-            v_sched: 0.05,
-            c_load: 0.0,
-            kf_lead: 0.25,
-            p2_band: 3e5,
-            kf_hold: 2.0,
-            z1_lp: 100.0,
+            arc: ArcGains::default(),
+            flow: FlowGains::default(),
+            baseline: BaselineGains::default(),
         }
     }
 }
@@ -316,18 +221,7 @@ impl ControllerParams {
     /// The paper's structure as printed (misprints fixed), with gains tuned for a Gauss-Seidel master
     /// (no computation delay). Unstable with one sample of delay; see the crate README.
     pub fn printed() -> Self {
-        ControllerParams {
-            structure: Structure::Printed,
-            k1: 13.7,
-            k2: 56.9,
-            k3: 51.8,
-            kp2: 20.3,
-            w3: 1e-10,
-            // The printed structure's load-step transient (predicted acceleration wrong by F/m) makes
-            // the estimate overshoot by > 10 % at the delay-robust rate 4500; 300 keeps it within 5 %.
-            gamma: SVector::<f64, 6>::from([0.0, 0.0, 300.0, 0.0, 0.0, 0.0]),
-            ..ControllerParams::default()
-        }
+        ControllerParams { structure: Structure::Printed, arc: ArcGains::printed(), ..ControllerParams::default() }
     }
 
     /// The usable stroke of the planner, [stroke_margin_lo, x_max - stroke_margin_hi] [m].
@@ -367,7 +261,7 @@ fn err(name: &'static str, value: f64, rule: &'static str) -> ParamError {
     ParamError { name, index: None, value, rule }
 }
 
-fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result<(), ParamError> {
+pub(crate) fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result<(), ParamError> {
     if ok && value.is_finite() {
         Ok(())
     } else if !value.is_finite() {
@@ -377,7 +271,7 @@ fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result
     }
 }
 
-fn check_vec<const N: usize>(
+pub(crate) fn check_vec<const N: usize>(
     name: &'static str,
     v: &SVector<f64, N>,
     pred: impl Fn(usize, f64) -> bool,
@@ -417,19 +311,7 @@ impl ControllerParams {
         check(p.kv2 > 0.0, "kv2", p.kv2, "must be > 0")?;
         check(p.P_eps > p.Pt && p.P_eps < p.Ps, "P_eps", p.P_eps, "must be in (Pt, Ps)")?;
         check(p.dP_min > 0.0, "dP_min", p.dP_min, "must be > 0")?;
-        check(p.k1 > 0.0, "k1", p.k1, "must be > 0")?;
-        check(p.k2 > 0.0, "k2", p.k2, "must be > 0")?;
-        check(p.ks2 >= 0.0, "ks2", p.ks2, "must be >= 0")?;
-        check(p.k3 > 0.0, "k3", p.k3, "must be > 0")?;
-        check(p.ks3 >= 0.0, "ks3", p.ks3, "must be >= 0")?;
-        check(p.kp2 > 0.0, "kp2", p.kp2, "must be > 0")?;
-        check(p.ksp2 >= 0.0, "ksp2", p.ksp2, "must be >= 0")?;
-        check(p.w3 >= 0.0, "w3", p.w3, "must be >= 0")?;
-        check((0.0..=1.0).contains(&p.blend_x2), "blend_x2", p.blend_x2, "must be in [0, 1]")?;
-        check(p.kz1_comp >= 0.0, "kz1_comp", p.kz1_comp, "must be >= 0")?;
-        check(p.lead >= 0.0, "lead", p.lead, "must be >= 0")?;
-        check_vec("gamma", &p.gamma, |_, g| g >= 0.0, "must be >= 0")?;
-        check_vec("gamma_p", &p.gamma_p, |_, g| g >= 0.0, "must be >= 0")?;
+        p.arc.validate()?;
         check_vec("theta_max", &p.theta_max, |i, x| x >= p.theta_min[i], "must be >= theta_min")?;
         // The model divides by theta1 and theta4: their lower bounds must be positive.
         check_vec("theta_min", &p.theta_min, |i, x| i != 0 && i != 3 || x > 0.0, "theta1, theta4 bounds must be > 0")?;
@@ -439,35 +321,12 @@ impl ControllerParams {
             |i, x| x >= p.theta_min[i] && x <= p.theta_max[i],
             "must lie in [theta_min, theta_max]",
         )?;
-        check_vec("theta_p_max", &p.theta_p_max, |i, x| x >= p.theta_p_min[i], "must be >= theta_p_min")?;
-        check_vec("theta_p_min", &p.theta_p_min, |i, x| i != 0 || x > 0.0, "theta_beta bound must be > 0")?;
+        p.arc.validate_theta_p()?;
         check(p.obs_w > 0.0 && p.obs_w * p.T_s < 20.0, "obs_w", p.obs_w, "must be > 0 and < 20/T_s")?;
-        check(p.kx >= 0.0, "kx", p.kx, "must be >= 0")?;
-        check(p.lead_ff >= 0.0, "lead_ff", p.lead_ff, "must be >= 0")?;
-        check(p.kf >= 0.0, "kf", p.kf, "must be >= 0")?;
-        check(p.kp_p2 >= 0.0, "kp_p2", p.kp_p2, "must be >= 0")?;
-        check(p.p2_hold > p.Pt && p.p2_hold < p.Ps, "p2_hold", p.p2_hold, "must be in (Pt, Ps)")?;
-        check(p.gamma_kv1 >= 0.0, "gamma_kv1", p.gamma_kv1, "must be >= 0")?;
-        check(p.gamma_kv2 >= 0.0, "gamma_kv2", p.gamma_kv2, "must be >= 0")?;
-        check(p.psi_min > 0.0 && p.psi_min <= 1.0, "psi_min", p.psi_min, "must be in (0, 1]")?;
-        check(p.psi_max >= 1.0, "psi_max", p.psi_max, "must be >= 1")?;
-        check(p.base_kx >= 0.0, "base_kx", p.base_kx, "must be >= 0")?;
-        check(p.base_kp2 >= 0.0, "base_kp2", p.base_kp2, "must be >= 0")?;
+        p.flow.validate(p)?;
+        p.baseline.validate(p)?;
         check(p.meas_delay as usize <= MAX_MEAS_DELAY, "meas_delay", p.meas_delay as f64, "must be in 0..=8")?;
-        check(p.kx_hold >= 0.0, "kx_hold", p.kx_hold, "must be >= 0")?;
-        check(p.v_sched > 0.0, "v_sched", p.v_sched, "must be > 0")?;
-        check((0.0..=2.0).contains(&p.c_load), "c_load", p.c_load, "must be in [0, 2]")?;
-        check(p.kf_lead >= 0.0, "kf_lead", p.kf_lead, "must be >= 0")?;
-        check(p.p2_band > 0.0, "p2_band", p.p2_band, "must be > 0")?;
-        check(p.kf_hold >= 0.0, "kf_hold", p.kf_hold, "must be >= 0")?;
-        check(p.z1_lp >= 0.0, "z1_lp", p.z1_lp, "must be >= 0")?;
-        check(p.base_p2 > p.Pt && p.base_p2 < p.Ps, "base_p2", p.base_p2, "must be in (Pt, Ps)")?;
-        check_vec(
-            "theta_p_hat_0",
-            &p.theta_p_hat_0,
-            |i, x| x >= p.theta_p_min[i] && x <= p.theta_p_max[i],
-            "must lie in [theta_p_min, theta_p_max]",
-        )?;
+        p.arc.validate_theta_p_hat_0()?;
         check(p.stroke_margin_lo >= 0.0, "stroke_margin_lo", p.stroke_margin_lo, "must be >= 0")?;
         check(p.stroke_margin_hi >= 0.0, "stroke_margin_hi", p.stroke_margin_hi, "must be >= 0")?;
         check(

@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{ControllerParams, Measurements};
+use crate::{ControllerParams, Fault, Measurements};
 
 /// Thresholds of the checks.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -17,13 +17,15 @@ pub struct Plausibility {
     pub x_margin: f64,
     /// A speed above x_dot_max is implausible, measured or implied by two successive positions [m/s].
     pub x_dot_max: f64,
+    /// Pressures outside [-p_margin, Ps + p_margin] are implausible [Pa].
+    pub p_margin: f64,
     /// Whether the x_dot input is used (and so checked); false when the velocity comes from elsewhere.
     pub check_x_dot: bool,
 }
 
 impl Default for Plausibility {
     fn default() -> Self {
-        Plausibility { x_margin: X_MARGIN_DEFAULT, x_dot_max: X_DOT_MAX_DEFAULT, check_x_dot: true }
+        Plausibility { x_margin: X_MARGIN_DEFAULT, x_dot_max: X_DOT_MAX_DEFAULT, p_margin: P_MARGIN_DEFAULT, check_x_dot: true }
     }
 }
 
@@ -32,6 +34,9 @@ pub const X_MARGIN_DEFAULT: f64 = 0.02;
 /// Default of [`Plausibility::x_dot_max`] [m/s]: twice the fastest retraction the default valves can
 /// drive (~2.6 m/s with an assisting load), ten times the planner's limit.
 pub const X_DOT_MAX_DEFAULT: f64 = 5.0;
+/// Default of [`Plausibility::p_margin`] [Pa]: a quarter of the default supply pressure beyond either end
+/// of [0, Ps], far outside sensor noise and pressure peaks of a working circuit.
+pub const P_MARGIN_DEFAULT: f64 = 5e6;
 /// Length of the window over which low pressure levels reveal a unit error [s].
 pub const UNIT_WINDOW: f64 = 0.05;
 /// Both pressures staying below this fraction of Ps in Pa for [`UNIT_WINDOW`] means another unit:
@@ -70,32 +75,6 @@ impl PressureUnit {
     }
 }
 
-/// An implausible measurement, with the value that showed it.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Finding {
-    /// x outside [-x_margin, x_max + x_margin], and x/1000 outside [0, x_max] too.
-    PositionOutsideStroke { x: f64 },
-    /// x looks like millimetres: outside the stroke while x/1000 lies in [0, x_max], or moving faster between
-    /// two samples than x_dot_max allows (`rate` [m/s] in the units received).
-    PositionInMillimetres { x: f64, rate: f64 },
-    /// |x_dot| above x_dot_max.
-    Velocity { x_dot: f64 },
-    /// Both pressures stayed below the unit level for the whole window; `peak` is the largest |P|.
-    PressureUnit { p1: f64, p2: f64, peak: f64, unit: PressureUnit },
-}
-
-impl Finding {
-    /// The `fault` output code of this finding (codes 1-3 belong to the control law's own checks).
-    pub fn code(&self) -> i32 {
-        match self {
-            Finding::PositionOutsideStroke { .. } => 4,
-            Finding::Velocity { .. } => 5,
-            Finding::PressureUnit { .. } => 6,
-            Finding::PositionInMillimetres { .. } => 7,
-        }
-    }
-}
-
 /// Samples the unit window spans at sample time `t_s` (at least one).
 pub fn unit_window_samples(t_s: f64) -> u32 {
     let n = libm::ceil(UNIT_WINDOW / t_s - 1e-9);
@@ -123,8 +102,8 @@ fn pressure_unit(peak: f64, p: &ControllerParams) -> PressureUnit {
 }
 
 /// Checks one sample's finite measurements `m` (non-finite ones are the control law's business) and
-/// returns the monitor for the next sample and what is implausible, if anything.
-pub fn check(p: &ControllerParams, q: &Plausibility, mon: &Monitor, m: &Measurements) -> (Monitor, Option<Finding>) {
+/// returns the monitor for the next sample and the fault (codes 3-7), if any.
+pub fn check(p: &ControllerParams, q: &Plausibility, mon: &Monitor, m: &Measurements) -> (Monitor, Option<Fault>) {
     let mut next = *mon;
     next.x_prev = if m.x.is_finite() { Some(m.x) } else { mon.x_prev };
     let level = p.Ps * UNIT_LEVEL;
@@ -137,28 +116,33 @@ pub fn check(p: &ControllerParams, q: &Plausibility, mon: &Monitor, m: &Measurem
         next.low_peak = 0.0;
     }
 
-    let inside = |x: f64| x >= -q.x_margin && x <= p.x_max + q.x_margin;
+    let (lo, hi) = (-q.p_margin, p.Ps + q.p_margin);
+    if [m.p1, m.p2].iter().any(|x| !(lo..=hi).contains(x)) {
+        return (next, Some(Fault::PressureRange { p1: m.p1, p2: m.p2, lo, hi }));
+    }
+    let (x_max, x_margin, x_dot_max) = (p.x_max, q.x_margin, q.x_dot_max);
+    let inside = |x: f64| x >= -x_margin && x <= x_max + x_margin;
     if !inside(m.x) {
         let mm = m.x / 1000.0;
-        let finding = if (0.0..=p.x_max).contains(&mm) {
-            Finding::PositionInMillimetres { x: m.x, rate: 0.0 }
+        let fault = if (0.0..=x_max).contains(&mm) {
+            Fault::PositionInMillimetres { x: m.x, rate: 0.0, x_max, x_dot_max }
         } else {
-            Finding::PositionOutsideStroke { x: m.x }
+            Fault::PositionOutsideStroke { x: m.x, x_max, x_margin }
         };
-        return (next, Some(finding));
+        return (next, Some(fault));
     }
     if let Some(x_prev) = mon.x_prev {
         let rate = (m.x - x_prev) / p.T_s;
-        if libm::fabs(rate) > q.x_dot_max {
-            return (next, Some(Finding::PositionInMillimetres { x: m.x, rate }));
+        if libm::fabs(rate) > x_dot_max {
+            return (next, Some(Fault::PositionInMillimetres { x: m.x, rate, x_max, x_dot_max }));
         }
     }
-    if q.check_x_dot && libm::fabs(m.x_dot) > q.x_dot_max {
-        return (next, Some(Finding::Velocity { x_dot: m.x_dot }));
+    if q.check_x_dot && libm::fabs(m.x_dot) > x_dot_max {
+        return (next, Some(Fault::Velocity { x_dot: m.x_dot, x_dot_max }));
     }
     if next.low_run >= unit_window_samples(p.T_s) {
         let unit = pressure_unit(next.low_peak, p);
-        return (next, Some(Finding::PressureUnit { p1: m.p1, p2: m.p2, peak: next.low_peak, unit }));
+        return (next, Some(Fault::PressureUnit { p1: m.p1, p2: m.p2, peak: next.low_peak, unit, ps: p.Ps }));
     }
     (next, None)
 }
@@ -171,7 +155,7 @@ mod tests {
         Measurements { x, x_dot, p1, p2, x_d: 0.1 }
     }
 
-    fn run(m: impl Fn(usize) -> Measurements, n: usize) -> Option<(usize, Finding)> {
+    fn run(m: impl Fn(usize) -> Measurements, n: usize) -> Option<(usize, Fault)> {
         let p = ControllerParams::default();
         let q = Plausibility::default();
         let mut mon = Monitor::default();
@@ -191,7 +175,7 @@ mod tests {
             let (k, f) = run(|k| meas(0.1, 0.0, (6e6 + 1e4 * k as f64) * scale, 0.2e6 * scale), 100).unwrap();
             assert!(k + 1 <= 20, "detected after {} samples", k + 1);
             match f {
-                Finding::PressureUnit { unit: u, .. } => assert!(u.name().contains(unit), "{scale}: {u:?}"),
+                Fault::PressureUnit { unit: u, .. } => assert!(u.name().contains(unit), "{scale}: {u:?}"),
                 other => panic!("{other:?}"),
             }
         }
@@ -206,11 +190,11 @@ mod tests {
 
     #[test]
     fn millimetres_and_implausible_motion_are_caught_at_once() {
-        assert!(matches!(run(|_| meas(100.0, 0.0, 2e6, 2e6), 5), Some((0, Finding::PositionInMillimetres { .. }))));
-        assert!(matches!(run(|_| meas(-5.0, 0.0, 2e6, 2e6), 5), Some((0, Finding::PositionOutsideStroke { .. }))));
-        assert!(matches!(run(|_| meas(0.3, 1e6, 2e6, 2e6), 5), Some((0, Finding::Velocity { .. }))));
+        assert!(matches!(run(|_| meas(100.0, 0.0, 2e6, 2e6), 5), Some((0, Fault::PositionInMillimetres { .. }))));
+        assert!(matches!(run(|_| meas(-5.0, 0.0, 2e6, 2e6), 5), Some((0, Fault::PositionOutsideStroke { .. }))));
+        assert!(matches!(run(|_| meas(0.3, 1e6, 2e6, 2e6), 5), Some((0, Fault::Velocity { .. }))));
         // Parked 0.3 mm from the stop, read in mm: in range until it moves at 0.05 m/s (50 mm/s).
         let f = run(|k| meas(if k < 10 { 0.3 } else { 0.3 + 0.25 * (k - 10) as f64 }, 0.0, 2e6, 2e6), 50);
-        assert!(matches!(f, Some((11, Finding::PositionInMillimetres { .. }))), "{f:?}");
+        assert!(matches!(f, Some((11, Fault::PositionInMillimetres { .. }))), "{f:?}");
     }
 }

@@ -131,13 +131,13 @@ fn defaults_validate_and_each_rule_names_its_parameter() {
         (ControllerParams { kv1: f64::INFINITY, ..d() }, "kv1", None),
         (ControllerParams { kv2: -1.0, ..d() }, "kv2", None),
         (ControllerParams { P_eps: 25e6, ..d() }, "P_eps", None),
-        (ControllerParams { k2: -1.0, ..d() }, "k2", None),
+        ({ let mut p = d(); p.arc.k2 = -1.0; p }, "k2", None),
         (ControllerParams { ff_guard: 1.0, ..d() }, "ff_guard", None),
         ({ let mut p = d(); p.theta_max[2] = p.theta_min[2] - 1.0; p }, "theta_max", Some(2)),
         ({ let mut p = d(); p.theta_hat_0[3] = 2e9; p }, "theta_hat_0", Some(3)),
         ({ let mut p = d(); p.theta_min[0] = 0.0; p }, "theta_min", Some(0)),
-        ({ let mut p = d(); p.gamma[4] = -1.0; p }, "gamma", Some(4)),
-        ({ let mut p = d(); p.theta_p_hat_0[0] = 0.1e9; p }, "theta_p_hat_0", Some(0)),
+        ({ let mut p = d(); p.arc.gamma[4] = -1.0; p }, "gamma", Some(4)),
+        ({ let mut p = d(); p.arc.theta_p_hat_0[0] = 0.1e9; p }, "theta_p_hat_0", Some(0)),
     ];
     for (p, name, index) in cases {
         let e = p.validate().expect_err(name);
@@ -159,7 +159,7 @@ fn update_is_pure_and_deterministic() {
     assert_eq!(a, b);
     assert_eq!(s0, copy);
     assert_ne!(a.0, s0, "the returned state advances");
-    assert_eq!(a.0.k, 1);
+    assert_eq!(a.0.samples(), 1);
 }
 
 #[test]
@@ -174,15 +174,17 @@ fn non_finite_input_or_state_gives_safe_output_and_keeps_state() {
         let (s, o) = update(&c, &s0, &bad);
         assert_eq!(s, s0);
         assert_eq!((o.u_v1, o.u_v2), (0.0, 0.0));
-        assert_eq!(o.fault, Some(Fault::NonFiniteInput));
+        assert_eq!(o.fault.map(|f| f.code()), Some(1));
+        assert!(matches!(o.fault, Some(Fault::NonFiniteInput(m)) if m.x == bad.x && m.x_d.is_finite() == bad.x_d.is_finite()));
         assert!(o.f_hat.is_finite() && o.x_r.is_finite());
     }
     let mut corrupt = s0;
-    corrupt.theta_hat[0] = f64::NAN;
+    corrupt.common.obs.d = f64::NAN;
     let (s, o) = update(&c, &corrupt, &some_meas());
     assert_eq!(o.fault, Some(Fault::NonFiniteInternal));
     assert_eq!((o.u_v1, o.u_v2), (0.0, 0.0));
-    assert!(s.theta_hat[0].is_nan(), "state returned unchanged");
+    assert!(s.common.obs.d.is_nan(), "state returned unchanged");
+    assert_eq!(s.check(&c), Err("the planner or observer state holds a non-finite value"));
     assert!(o.theta_hat.iter().all(|v| v.is_finite()));
 }
 
@@ -215,14 +217,15 @@ fn c2_does_not_adapt() {
     for _ in 0..50 {
         s = update(&c, &s, &Measurements { x_dot: -0.3, ..some_meas() }).0;
     }
-    assert_eq!(s.theta_hat, c.theta_hat_0);
-    assert_eq!(s.theta_p_hat, c.theta_p_hat_0);
+    let (theta_hat, theta_p_hat) = s.estimates(&c);
+    assert_eq!(theta_hat, <[f64; 6]>::from(c.theta_hat_0));
+    assert_eq!(theta_p_hat, <[f64; 2]>::from(c.arc.theta_p_hat_0));
     let c1 = c.with_mode(Mode::C1);
     let mut s1 = ControllerState::new(&c1, &some_meas());
     for _ in 0..50 {
         s1 = update(&c1, &s1, &Measurements { x_dot: -0.3, ..some_meas() }).0;
     }
-    assert!(s1.theta_hat[2] < c1.theta_hat_0[2], "C1 adapts the load");
+    assert!(s1.estimates(&c1).0[2] < c1.theta_hat_0[2], "C1 adapts the load");
 }
 
 /// With `velocity_source = Estimated` the x_dot input changes nothing, in every structure and mode.

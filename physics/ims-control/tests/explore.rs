@@ -36,8 +36,8 @@ fn explore() {
 fn trace() {
     let which = std::env::var("TRACE").unwrap_or_default();
     let mut cp = if which.contains("printed") { ControllerParams::printed() } else { ControllerParams::default() };
-    if let Ok(w) = std::env::var("W3") { cp.w3 = w.parse().unwrap(); }
-    if let Ok(w) = std::env::var("G3") { cp.gamma[2] = w.parse().unwrap(); }
+    if let Ok(w) = std::env::var("W3") { cp.arc.w3 = w.parse().unwrap(); }
+    if let Ok(w) = std::env::var("G3") { cp.arc.gamma[2] = w.parse().unwrap(); }
     let mode = if which.contains("C2") { Mode::C2 } else if which.contains("C3") { Mode::C3 } else { Mode::C1 };
     let case = if which.contains("case2") { Case::Two } else if which.contains("case3") { Case::Three } else { Case::One };
     let master = if which.contains("jac") { Master::Jacobi } else { Master::GaussSeidel };
@@ -57,8 +57,8 @@ fn sweep_printed() {
     for g3 in [300.0, 600.0, 1000.0, 1500.0, 2500.0, 4500.0] {
         for w3 in [0.0, 3e-11, 1e-10, 3e-10] {
             let mut cp = ControllerParams::printed();
-            cp.gamma[2] = g3;
-            cp.w3 = w3;
+            cp.arc.gamma[2] = g3;
+            cp.arc.w3 = w3;
             let r = simulate(Case::One, &cp, Master::GaussSeidel);
             let enter = r.samples.iter().find(|s| s.t >= 2.0 && (s.out.f_hat + 32e3).abs() <= 1600.0).map(|s| s.t);
             let worst = enter.map(|e| r.window(e, 99.0).map(|s| (s.out.f_hat + 32e3).abs() / 32e3).fold(0.0, f64::max));

@@ -4,7 +4,8 @@
 //! chamber-2 dynamics read P2_dot = theta_beta/V2*(A2*x2 - Q_v2) - theta_Q/V2 (eq. (32) with its
 //! misprint A2*x1 corrected to A2*x2).
 
-use crate::params::{ControllerParams, Structure};
+use super::Variant;
+use crate::params::ControllerParams;
 use nalgebra::SVector;
 
 /// Desired rod-side pressure P2d [Pa], eq. (31) as corrected.
@@ -34,32 +35,43 @@ pub struct PressureLoop {
     pub phi_p2: SVector<f64, 2>,
 }
 
+/// What the pressure loop reads at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PressureInputs {
+    /// P2d [Pa], eq. (31).
+    pub p2_d: f64,
+    /// dP2d/dt [Pa/s].
+    pub p2d_dot: f64,
+    /// Measured position x1 [m].
+    pub x1: f64,
+    /// Measured (or estimated) velocity x2 [m/s].
+    pub x2: f64,
+    /// Measured rod pressure x4 = P2 [Pa].
+    pub p2: f64,
+    /// Planned velocity xr_dot [m/s].
+    pub xr_dot: f64,
+    /// Planned acceleration xr_ddot [m/s^2].
+    pub xr_ddot: f64,
+    /// Printed or delay-robust flow compensation.
+    pub variant: Variant,
+}
+
 /// The pressure loop, eqs. (32)-(35).
 ///
-/// `p2d_dot` is dP2d/dt [Pa/s] (the caller differences P2d). `xr_dot`, `xr_ddot` are the planned
-/// velocity and acceleration, used by the DelayRobust flow compensation.
-#[allow(clippy::too_many_arguments)]
-pub fn pressure_loop(
-    p: &ControllerParams,
-    thp: &SVector<f64, 2>,
-    p2_d: f64,
-    p2d_dot: f64,
-    x1: f64,
-    x2: f64,
-    p2: f64,
-    xr_dot: f64,
-    xr_ddot: f64,
-) -> PressureLoop {
-    let (_, v2) = crate::motion::volumes(p, x1);
+/// The caller differences P2d into `p2d_dot`; the planned velocity and acceleration feed the delay-robust
+/// flow compensation.
+pub fn pressure_loop(p: &ControllerParams, thp: &SVector<f64, 2>, i: &PressureInputs) -> PressureLoop {
+    let PressureInputs { p2_d, p2d_dot, x1, x2, p2, xr_dot, xr_ddot, variant } = *i;
+    let (_, v2) = crate::common::volumes(p, x1);
     let e_p2 = p2 - p2_d;
     // Printed: measured velocity (eq. 33). DelayRobust: planned velocity with a lead; with one sample
     // of delay the measured-velocity term destabilizes the rod side when extending near the rod end.
-    let v_comp = match p.structure {
-        Structure::Printed => x2,
-        Structure::DelayRobust | Structure::Flow => xr_dot + p.lead * p.T_s * xr_ddot,
+    let v_comp = match variant {
+        Variant::Printed => x2,
+        Variant::DelayRobust => xr_dot + p.arc.lead * p.T_s * xr_ddot,
     };
     let q_v2da = -thp[1] / thp[0] + p.A2 * v_comp - v2 / thp[0] * p2d_dot;
-    let q_v2ds = (p.kp2 * v2 / p.theta_p_min[0] + p.ksp2) * e_p2;
+    let q_v2ds = (p.arc.kp2 * v2 / p.arc.theta_p_min[0] + p.arc.ksp2) * e_p2;
     let phi_p2 = SVector::<f64, 2>::from([(p.A2 * x2 - q_v2da) / v2, -1.0 / v2]);
     PressureLoop { p2_d, e_p2, q_v2da, q_v2d: q_v2da + q_v2ds, phi_p2 }
 }

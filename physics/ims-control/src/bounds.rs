@@ -1,6 +1,9 @@
 //! Adaptation bounds from physical quantities: theta1 = 1/m and theta3 = F_n/m (eq. (19)) from a
 //! moving-mass range in kg and a load range in N, so an integrator never converts to 1/kg and m/s2 by
-//! hand. Used by the FMU (parameter `bounds_from_mass_and_load`) and by fmu-build's parameter-set writer.
+//! hand. Used by ImsController (parameter `bounds_from_mass_and_load`) and by fmu-build's parameter-set
+//! writer.
+
+use crate::ControllerParams;
 
 /// A moving-mass range [kg] and an external-load range [N] (load in +x; a load resisting extension is
 /// negative).
@@ -48,21 +51,16 @@ impl MassAndLoad {
     }
 }
 
-/// The control law's parameters, with the theta1 and theta3 bounds derived from m_min, m_max, F_min and
-/// F_max when `bounds_from_mass_and_load` is set.
-pub(crate) fn apply(p: &crate::variables::Parameters) -> Result<ims_control::ControllerParams, ims_fmu::ModelError> {
-    let mut control = p.control;
-    if !p.bounds_from_mass_and_load {
-        return Ok(control);
+impl ThetaBounds {
+    /// `p` with these bounds of theta1 and theta3.
+    pub fn applied_to(&self, p: &ControllerParams) -> ControllerParams {
+        let mut out = *p;
+        out.theta_min[0] = self.theta_min_1;
+        out.theta_max[0] = self.theta_max_1;
+        out.theta_min[2] = self.theta_min_3;
+        out.theta_max[2] = self.theta_max_3;
+        out
     }
-    let b = p.mass_and_load.theta_bounds().map_err(|(name, value, rule)| {
-        ims_fmu::ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {value}: {rule}"))
-    })?;
-    control.theta_min[0] = b.theta_min_1;
-    control.theta_max[0] = b.theta_max_1;
-    control.theta_min[2] = b.theta_min_3;
-    control.theta_max[2] = b.theta_max_3;
-    Ok(control)
 }
 
 #[cfg(test)]
@@ -72,7 +70,7 @@ mod tests {
     #[test]
     fn the_default_ranges_give_the_default_theta_bounds() {
         let b = MassAndLoad { m_min: 250.0, m_max: 600.0, f_min: -62.5e3, f_max: 62.5e3 }.theta_bounds().unwrap();
-        let d = ims_control::ControllerParams::default();
+        let d = ControllerParams::default();
         assert_eq!(b.theta_min_1, d.theta_min[0]);
         assert_eq!(b.theta_max_1, d.theta_max[0]);
         assert_eq!(b.theta_min_3, d.theta_min[2]);

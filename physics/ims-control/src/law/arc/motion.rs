@@ -4,21 +4,10 @@
 //! position error into a desired hydraulic force F_Ld; Step 2 turns the force error into the desired
 //! flow into chamber 1, Q_v1d.
 
-use crate::params::{ControllerParams, Structure};
+use super::Variant;
+use crate::common::Trajectory;
+use crate::params::ControllerParams;
 use nalgebra::SVector;
-
-/// Planned trajectory at one sample, as seen by the motion loop.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Trajectory {
-    /// x_r [m].
-    pub x_r: f64,
-    /// xr_dot [m/s].
-    pub xr_dot: f64,
-    /// xr_ddot [m/s^2].
-    pub xr_ddot: f64,
-    /// xr_dddot (jerk) [m/s^3], needed by dF_Ld/dt|reference in eq. (26).
-    pub xr_dddot: f64,
-}
 
 /// Results of Step 1 (motion tracking), eqs. (20)-(25).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,14 +45,14 @@ pub fn step1(
     p2: f64,
 ) -> Step1 {
     let z1 = x1 - r.x_r;
-    let x_2eq = r.xr_dot - p.k1 * z1;
+    let x_2eq = r.xr_dot - p.arc.k1 * z1;
     let z2 = x2 - x_2eq;
     // d/dt x_2eq = xr_ddot - k1*(x2 - xr_dot)
-    let x_2eq_dot = r.xr_ddot - p.k1 * (x2 - r.xr_dot);
+    let x_2eq_dot = r.xr_ddot - p.arc.k1 * (x2 - r.xr_dot);
     let f_l = p1 * p.A1 - p2 * p.A2;
     let f_lda = (th[1] * x2 - th[2] + x_2eq_dot) / th[0];
     // F_Lds1 = -k2*z2/theta1_min (eq. 23) and the linear robust term F_Lds2 = -ks2*z2 (eq. 24).
-    let k_z2 = p.k2 / p.theta_min[0] + p.ks2;
+    let k_z2 = p.arc.k2 / p.theta_min[0] + p.arc.ks2;
     let f_lds = -k_z2 * z2;
     let phi2 = SVector::<f64, 6>::from([f_lda, -x2, 1.0, 0.0, 0.0, 0.0]);
     Step1 {
@@ -75,23 +64,15 @@ pub fn step1(
         f_lds,
         f_ld: f_lda + f_lds,
         phi2,
-        df_dx1: -k_z2 * p.k1,
-        df_dx2: (th[1] - p.k1) / th[0] - k_z2,
+        df_dx1: -k_z2 * p.arc.k1,
+        df_dx2: (th[1] - p.arc.k1) / th[0] - k_z2,
     }
-}
-
-/// Chamber volumes V1, V2 [m^3] (eq. 2), floored at a tenth of the dead volumes so a position
-/// measurement beyond the stroke cannot flip their sign.
-pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
-    let v1 = (p.V01 + p.A1 * x1).max(0.1 * p.V01);
-    let v2 = (p.V02 + p.A2 * (p.x_max - x1)).max(0.1 * p.V02);
-    (v1, v2)
 }
 
 /// dF_Ld/dt|reference: derivative of F_Ld along the planned trajectory with the states frozen [N/s].
 pub fn df_ld_dt_reference(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory) -> f64 {
-    let k_z2 = p.k2 / p.theta_min[0] + p.ks2;
-    (r.xr_dddot + p.k1 * r.xr_ddot) / th[0] + k_z2 * (r.xr_ddot + p.k1 * r.xr_dot)
+    let k_z2 = p.arc.k2 / p.theta_min[0] + p.arc.ks2;
+    (r.xr_dddot + p.arc.k1 * r.xr_ddot) / th[0] + k_z2 * (r.xr_ddot + p.arc.k1 * r.xr_dot)
 }
 
 /// dF_Ld/dtheta_hat . theta_hat_dot [N/s] (only theta1..theta3 enter F_Ld; F_Lds1 uses theta1_min).
@@ -130,20 +111,22 @@ pub struct Step2Inputs {
     pub df_adapt: f64,
     /// dF_Ld/dt|reference [N/s].
     pub df_ref: f64,
+    /// Printed or delay-robust flow compensation.
+    pub variant: Variant,
 }
 
 /// Step 2, eqs. (26)-(30).
 pub fn step2(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, s1: &Step1, i: &Step2Inputs) -> Step2 {
-    let (v1, v2) = volumes(p, i.x1);
+    let (v1, v2) = crate::common::volumes(p, i.x1);
     let z3 = s1.f_l - s1.f_ld;
     let x2 = i.x2;
     // Velocity used by the flow compensation. Printed: the measured x2 (eq. 27). DelayRobust: a blend
     // leaning on the planned velocity plus a lead, because with one sample of delay the measured
     // velocity term acts as a damper of rate ~1.5*T*omega_h^2, beyond the sampled-loop limit 2/T.
-    let (v_comp, predicted) = match p.structure {
-        Structure::Printed => (x2, s1.df_dx2 * (th[0] * s1.f_l - th[1] * x2 + th[2])),
-        Structure::DelayRobust | Structure::Flow => (
-            p.blend_x2 * x2 + (1.0 - p.blend_x2) * r.xr_dot - p.kz1_comp * s1.z1 + p.lead * p.T_s * r.xr_ddot,
+    let (v_comp, predicted) = match i.variant {
+        Variant::Printed => (x2, s1.df_dx2 * (th[0] * s1.f_l - th[1] * x2 + th[2])),
+        Variant::DelayRobust => (
+            p.arc.blend_x2 * x2 + (1.0 - p.arc.blend_x2) * r.xr_dot - p.arc.kz1_comp * s1.z1 + p.arc.lead * p.T_s * r.xr_ddot,
             // The predicted-acceleration term is wrong by F/m until F_hat converges; dropped.
             0.0,
         ),
@@ -154,7 +137,7 @@ pub fn step2(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, s1: &St
     let k_xx = (p.A1 * c1 + p.A2 * c2) * th[3];
     let q_v1da = (k_xx * v_comp - c2 * th[3] * i.q_v2d - c1 * th[4] - c2 * th[5] + df_ldc - th[0] * s1.z2)
         / (c1 * th[3]);
-    let q_v1ds = -(v1_over_a1_beta_min(p, v1) * p.k3 + p.ks3) * z3;
+    let q_v1ds = -(v1_over_a1_beta_min(p, v1) * p.arc.k3 + p.arc.ks3) * z3;
     let q_v1d = q_v1da + q_v1ds;
     let phi3 = SVector::<f64, 6>::from([
         s1.z2 - s1.df_dx2 * s1.f_l,

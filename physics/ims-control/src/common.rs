@@ -1,0 +1,161 @@
+//! What every law shares at a sample: the reference's backward differences, the constrained planner
+//! (Section 3.1) and the load/velocity observer. The law then turns the planned motion into valve commands.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+use crate::observer::Observer;
+use crate::params::{ControllerParams, Mode, VelocitySource, MAX_MEAS_DELAY};
+use crate::{planner, Measurements};
+
+/// Planned trajectory at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trajectory {
+    /// x_r [m].
+    pub x_r: f64,
+    /// xr_dot [m/s].
+    pub xr_dot: f64,
+    /// xr_ddot [m/s^2].
+    pub xr_ddot: f64,
+    /// xr_dddot (jerk) [m/s^3], needed by dF_Ld/dt|reference in eq. (26).
+    pub xr_dddot: f64,
+}
+
+/// State of the shared part: plain data, serializable, copyable.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Common {
+    /// Planner state [x_r, xr_dot] at the coming sample [m, m/s], eq. (8).
+    pub x_r: Vector2<f64>,
+    /// Planned acceleration of the previous sample [m/s^2] (for the jerk in dF_Ld/dt).
+    pub xr_ddot_prev: f64,
+    /// Previous reference sample x_d(k-1) [m] (backward differences).
+    pub xd_prev: f64,
+    /// Previous differenced reference velocity xd_dot(k-1) [m/s].
+    pub xd_dot_prev: f64,
+    /// Number of completed samples.
+    pub k: u64,
+    /// Load/velocity observer ([`crate::observer`]).
+    pub obs: Observer,
+    /// Planned positions of the last samples, newest first [m] (compared with a delayed measurement).
+    pub x_r_hist: [f64; MAX_MEAS_DELAY + 1],
+}
+
+/// What the shared part hands to the law at one sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Whether this is the first sample (differences are zero there).
+    pub first: bool,
+    /// The planned motion.
+    pub traj: Trajectory,
+    /// The measurements, with x_dot taken from the observer when `velocity_source` = Estimated.
+    pub m: Measurements,
+    /// The planned position at the instant the position measurement was taken [m] (`meas_delay`).
+    pub x_r_meas: f64,
+    /// The observer's load estimate after this sample [N].
+    pub f_obs: f64,
+    /// Hydraulic force F_L = P1*A1 - P2*A2 of the previous sample [N].
+    pub f_l_prev: f64,
+}
+
+/// Chamber volumes V1, V2 [m^3] (eq. 2), floored at a tenth of the dead volumes so a position
+/// measurement beyond the stroke cannot flip their sign.
+pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
+    let v1 = (p.V01 + p.A1 * x1).max(0.1 * p.V01);
+    let v2 = (p.V02 + p.A2 * (p.x_max - x1)).max(0.1 * p.V02);
+    (v1, v2)
+}
+
+fn limits(p: &ControllerParams) -> planner::Limits {
+    planner::Limits { t_s: p.T_s, v_min: p.v_min, v_max: p.v_max, a_min: p.a_min, a_max: p.a_max, ff_guard: p.ff_guard }
+}
+
+impl Common {
+    /// At the first sample: the planner starts at the measured position and (clipped) velocity, and the
+    /// difference memories at the first x_d, so neither creates a jump.
+    pub fn new(p: &ControllerParams, first: &Measurements) -> Self {
+        let fin = |v: f64| if v.is_finite() { v } else { 0.0 };
+        let v0 = match p.velocity_source {
+            VelocitySource::Input => fin(first.x_dot),
+            VelocitySource::Estimated => 0.0,
+        };
+        let x_r = match p.mode {
+            Mode::C3 => Vector2::new(fin(first.x_d), 0.0),
+            _ => Vector2::new(fin(first.x), v0.clamp(p.v_min, p.v_max)),
+        };
+        let f_l = fin(first.p1) * p.A1 - fin(first.p2) * p.A2;
+        Common {
+            x_r,
+            xr_ddot_prev: 0.0,
+            xd_prev: fin(first.x_d),
+            xd_dot_prev: 0.0,
+            k: 0,
+            obs: Observer::new(p, fin(first.x), v0, f_l),
+            x_r_hist: [x_r[0]; MAX_MEAS_DELAY + 1],
+        }
+    }
+
+    /// The shared part of one sample with finite measurements `m` (x_d inside the usable stroke): the
+    /// next shared state and what the law reads. `None` if a value is not finite.
+    pub fn step(&self, p: &ControllerParams, m: &Measurements) -> Option<(Common, Sample)> {
+        let t = p.T_s;
+        // Reference derivatives by backward differences (the only reference input is x_d).
+        let first = self.k == 0;
+        let xd_dot = if first { 0.0 } else { (m.x_d - self.xd_prev) / t };
+        let xd_ddot = if first { 0.0 } else { (xd_dot - self.xd_dot_prev) / t };
+
+        // Planned trajectory (C1, C2, mode 4) or the raw reference (C3).
+        let (x_r, xr_dot, xr_ddot, x_r_next) = if p.mode.plans() {
+            let xr = planner::into_stroke(&p.stroke(), self.x_r);
+            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, m.x_d, xd_dot, xd_ddot)?;
+            (xr[0], xr[1], st.xr_ddot, st.next)
+        } else {
+            (m.x_d, xd_dot, xd_ddot, Vector2::new(m.x_d, xd_dot))
+        };
+        let xr_dddot = if first { 0.0 } else { (xr_ddot - self.xr_ddot_prev) / t };
+        let traj = Trajectory { x_r, xr_dot, xr_ddot, xr_dddot };
+
+        // The observer runs in every mode: it supplies the velocity when there is no velocity sensor.
+        let obs = self.obs.step(p, m.x, m.x_dot, m.p1 * p.A1 - m.p2 * p.A2);
+        let m = Measurements {
+            x_dot: match p.velocity_source {
+                VelocitySource::Input => m.x_dot,
+                VelocitySource::Estimated => obs.v,
+            },
+            ..*m
+        };
+        let mut x_r_hist = self.x_r_hist;
+        x_r_hist.rotate_right(1);
+        x_r_hist[0] = x_r;
+        let finite = [x_r, xr_dot, xr_ddot, xr_dddot, x_r_next[0], x_r_next[1], obs.x, obs.v, obs.d]
+            .iter()
+            .all(|v| v.is_finite());
+        if !finite {
+            return None;
+        }
+        let next = Common {
+            x_r: x_r_next,
+            xr_ddot_prev: xr_ddot,
+            xd_prev: m.x_d,
+            xd_dot_prev: xd_dot,
+            k: self.k.saturating_add(1),
+            obs,
+            x_r_hist,
+        };
+        let x_r_meas = x_r_hist[(p.meas_delay as usize).min(MAX_MEAS_DELAY)];
+        let sample = Sample { first, traj, m, x_r_meas, f_obs: obs.f_hat(p), f_l_prev: self.obs.f_l_prev };
+        Some((next, sample))
+    }
+
+    /// Invariants of a restored shared state.
+    pub fn check(&self) -> Result<(), &'static str> {
+        let finite = self.x_r.iter().chain(self.x_r_hist.iter()).all(|x| x.is_finite())
+            && [self.xr_ddot_prev, self.xd_prev, self.xd_dot_prev, self.obs.x, self.obs.v, self.obs.d, self.obs.f_l_prev]
+                .iter()
+                .all(|x| x.is_finite());
+        if finite {
+            Ok(())
+        } else {
+            Err("the planner or observer state holds a non-finite value")
+        }
+    }
+}

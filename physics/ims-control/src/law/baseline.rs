@@ -1,0 +1,111 @@
+//! The practitioner's baseline (mode 4): what a commissioning engineer would set up without a model.
+//! The same planner; valve 1 = planned-velocity feedforward through the static orifice inversion plus P
+//! position feedback; valve 2 = P loop on a fixed rod pressure plus rod-flow feedforward. No load model,
+//! no adaptation; the observer's load estimate is reported as a diagnostic only.
+
+use serde::{Deserialize, Serialize};
+
+use crate::common::{volumes, Sample};
+use super::Law;
+use crate::observer::mechanics;
+use crate::params::{check, ControllerParams, ParamError};
+use crate::{valve, Outputs};
+
+/// Gains of the baseline.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BaselineGains {
+    /// Position gain [1/s] of valve 1's velocity command xr_dot - kx*(x - x_r) (FMU `base_kx`).
+    pub kx: f64,
+    /// Rod-pressure loop gain [1/s]; valve 2 adds kp2*V2/beta*(P2 - p2) outflow (FMU `base_kp2`).
+    pub kp2: f64,
+    /// Fixed rod-pressure reference [Pa] (FMU `base_p2`).
+    pub p2: f64,
+}
+
+impl Default for BaselineGains {
+    fn default() -> Self {
+        BaselineGains { kx: 16.0, kp2: 50.0, p2: 3.1e6 }
+    }
+}
+
+impl BaselineGains {
+    /// Checks every field against the cylinder's pressures.
+    pub fn validate(&self, p: &ControllerParams) -> Result<(), ParamError> {
+        check(self.kx >= 0.0, "base_kx", self.kx, "must be >= 0")?;
+        check(self.kp2 >= 0.0, "base_kp2", self.kp2, "must be >= 0")?;
+        check(self.p2 > p.Pt && self.p2 < p.Ps, "base_p2", self.p2, "must be in (Pt, Ps)")?;
+        Ok(())
+    }
+}
+
+/// The baseline keeps only the last load estimate it reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BaselineState {
+    /// The observer's load estimate as theta3_hat = F_hat/m [m/s^2] (a diagnostic; not used by the law).
+    pub theta3_hat: f64,
+}
+
+impl BaselineState {
+    /// Before the first sample: the initial estimate theta_hat_0[2].
+    pub fn new(p: &ControllerParams) -> Self {
+        BaselineState { theta3_hat: p.theta_hat_0[2] }
+    }
+}
+
+impl Law for BaselineState {
+    fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
+        match self.theta3_hat {
+            t if !t.is_finite() => Err("the control-law state holds a non-finite value"),
+            t if t < p.theta_min[2] || t > p.theta_max[2] => Err("an estimate lies outside its bounds [theta_min, theta_max]"),
+            _ => Ok(()),
+        }
+    }
+
+    fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
+        let g = &p.baseline;
+        let (m, r) = (&c.m, &c.traj);
+        let beta = p.theta_hat_0[3];
+        let (mass, b) = mechanics(p);
+        let (_, v2) = volumes(p, m.x);
+        let z1 = m.x - c.x_r_meas;
+        let v_ff = r.xr_dot;
+        let f_l = m.p1 * p.A1 - m.p2 * p.A2;
+        // The force a model-based law would ask for, without a load term (a diagnostic here).
+        let f_ld = mass * r.xr_ddot + b * r.xr_dot;
+        let z3 = f_l - f_ld;
+        let q1 = p.A1 * (v_ff - g.kx * z1);
+        let p2_d = g.p2.min(p.Ps - p.dP_min);
+        let e_p2 = m.p2 - p2_d;
+        let q2_out = p.A2 * v_ff + g.kp2 * v2 / beta * e_p2;
+        let u_v1 = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min);
+        let u_v2 = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
+        let th1 = p.theta_hat_0[0];
+        let theta3_hat = (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]);
+        let f_hat = theta3_hat / th1;
+        let z2 = m.x_dot - (r.xr_dot - p.flow.kx * z1);
+        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2].iter().all(|v| v.is_finite());
+        if !ok {
+            return None;
+        }
+        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
+        theta_hat[2] = theta3_hat;
+        let out = Outputs {
+            u_v1,
+            u_v2,
+            x_r: r.x_r,
+            x_r_dot: r.xr_dot,
+            x_r_ddot: r.xr_ddot,
+            f_hat,
+            z1,
+            z2,
+            z3,
+            f_ld,
+            p2_d,
+            e_p2,
+            theta_hat,
+            theta_p_hat: p.arc.theta_p_hat_0.into(),
+            fault: None,
+        };
+        Some((BaselineState { theta3_hat }, out))
+    }
+}

@@ -1,0 +1,226 @@
+//! Observer-based flow control (`structure = 3`, the default).
+//!
+//! Valve 1 commands a flow, not a force: the planned velocity (with a lead over the sample-and-hold) plus
+//! position feedback, plus a force-error term on the measured pressure force. No term feeds back a
+//! measured or differentiated velocity, so the lightly damped hydraulic mode (omega_h ~ 240 rad/s, close
+//! to the 628 rad/s Nyquist limit at 5 ms) sees only the low loop gain of a position loop, also with
+//! several samples of loop delay. Valve 2 holds the rod pressure P2d with a P loop plus the rod-flow
+//! feedforward A2*xr_dot. Each valve's flow gain is corrected by an adapted factor psi_i (kv_assumed/kv_true)
+//! so that a valve whose real gain differs from its datasheet does not leave a velocity or pressure offset.
+//! The load estimate comes from the observer on the measured pressure force ([`crate::observer`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::common::{volumes, Sample};
+use super::Law;
+use crate::observer::mechanics;
+use crate::params::{check, ControllerParams, ParamError};
+use crate::{valve, Outputs};
+
+/// Gains of the flow law.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlowGains {
+    /// position gain [1/s] of valve 1's velocity command xr_dot + lead + kx*(x_r - x).
+    pub kx: f64,
+    /// lead of the planned velocity in samples [-] (lead_ff*T*xr_ddot offsets the
+    /// sample-and-hold).
+    pub lead_ff: f64,
+    /// force-error gain [1/s]; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L), with
+    /// F_Ld = m*xr_ddot + b*xr_dot - F_hat.
+    pub kf: f64,
+    /// rod-pressure loop gain [1/s]; valve 2 adds kp_p2*V2/beta*(P2 - P2d) outflow.
+    pub kp_p2: f64,
+    /// rod pressure held by valve 2 [Pa], raised when chamber 1 would fall below P_eps.
+    pub p2_hold: f64,
+    /// adaptation rate of valve 1's flow-gain correction [1/m^2]
+    /// (d psi1/dt = -gamma_kv1*z1*v_ff).
+    pub gamma_kv1: f64,
+    /// adaptation rate of valve 2's flow-gain correction [1/(Pa*m)]
+    /// (d psi2/dt = gamma_kv2*(P2 - P2d)*v_ff).
+    pub gamma_kv2: f64,
+    /// Lower bound of the flow-gain corrections psi = kv_assumed/kv_true [-].
+    pub psi_min: f64,
+    /// Upper bound of the flow-gain corrections [-].
+    pub psi_max: f64,
+    /// position gain at rest [1/s]; the gain blends from kx_hold (planned speed 0) to
+    /// kx (planned speed >= v_sched). At rest the valves are closed and give the hydraulic mode no
+    /// damping, so the position loop must be softer there than in motion.
+    pub kx_hold: f64,
+    /// planned speed above which the full position gain kx applies [m/s].
+    pub v_sched: f64,
+    /// share of the load-change compressibility volume fed forward [-]: valve 1 adds
+    /// c_load*V1/(beta*A1)*dF_hat/dt (the oil that a changing load squeezes out of chamber 1).
+    pub c_load: f64,
+    /// lead of the force-error term in samples [-]: it acts on
+    /// z3 + kf_lead*(F_L(k) - F_L(k-1)), offsetting part of the sampling delay at the hydraulic mode.
+    pub kf_lead: f64,
+    /// pressure error at which the rod-pressure gain has doubled [Pa]; the gain is
+    /// kp_p2*(1 + |P2 - P2d|/p2_band): small (noise-level) errors see a soft loop, large ones (a chamber
+    /// near cavitation or supply) a stiff one.
+    pub p2_band: f64,
+    /// force-error gain at rest [1/s]; blends to kf with the planned speed like kx_hold.
+    pub kf_hold: f64,
+    /// corner of a first-order low-pass on the position error fed back [rad/s]
+    /// (0 = none); it lowers the position loop's gain at the hydraulic mode.
+    pub z1_lp: f64,
+}
+
+impl Default for FlowGains {
+    fn default() -> Self {
+        FlowGains {
+            kx: 25.0,
+            lead_ff: 1.0,
+            kf: 10.0,
+            kp_p2: 10.0,
+            p2_hold: 3.1e6,
+            gamma_kv1: 1000.0,
+            gamma_kv2: 1e-6,
+            psi_min: 0.5,
+            psi_max: 2.0,
+            kx_hold: 10.0,
+            v_sched: 0.05,
+            c_load: 0.0,
+            kf_lead: 0.25,
+            p2_band: 3e5,
+            kf_hold: 2.0,
+            z1_lp: 100.0,
+        }
+    }
+}
+
+impl FlowGains {
+    /// Checks every field against the cylinder's pressures; the error names the first offending parameter.
+    pub fn validate(&self, p: &ControllerParams) -> Result<(), ParamError> {
+        let g = self;
+        check(g.kx >= 0.0, "kx", g.kx, "must be >= 0")?;
+        check(g.lead_ff >= 0.0, "lead_ff", g.lead_ff, "must be >= 0")?;
+        check(g.kf >= 0.0, "kf", g.kf, "must be >= 0")?;
+        check(g.kp_p2 >= 0.0, "kp_p2", g.kp_p2, "must be >= 0")?;
+        check(g.p2_hold > p.Pt && g.p2_hold < p.Ps, "p2_hold", g.p2_hold, "must be in (Pt, Ps)")?;
+        check(g.gamma_kv1 >= 0.0, "gamma_kv1", g.gamma_kv1, "must be >= 0")?;
+        check(g.gamma_kv2 >= 0.0, "gamma_kv2", g.gamma_kv2, "must be >= 0")?;
+        check(g.psi_min > 0.0 && g.psi_min <= 1.0, "psi_min", g.psi_min, "must be in (0, 1]")?;
+        check(g.psi_max >= 1.0, "psi_max", g.psi_max, "must be >= 1")?;
+        check(g.kx_hold >= 0.0, "kx_hold", g.kx_hold, "must be >= 0")?;
+        check(g.v_sched > 0.0, "v_sched", g.v_sched, "must be > 0")?;
+        check((0.0..=2.0).contains(&g.c_load), "c_load", g.c_load, "must be in [0, 2]")?;
+        check(g.kf_lead >= 0.0, "kf_lead", g.kf_lead, "must be >= 0")?;
+        check(g.p2_band > 0.0, "p2_band", g.p2_band, "must be > 0")?;
+        check(g.kf_hold >= 0.0, "kf_hold", g.kf_hold, "must be >= 0")?;
+        check(g.z1_lp >= 0.0, "z1_lp", g.z1_lp, "must be >= 0")?;
+        Ok(())
+    }
+}
+
+/// The flow law's own state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct FlowState {
+    /// Load estimate as theta3_hat = F_hat/m [m/s^2], within [theta_min_3, theta_max_3], eq. (19).
+    pub theta3_hat: f64,
+    /// Flow-gain corrections psi = kv_assumed/kv_true of valve 1 and valve 2 [-].
+    pub psi: [f64; 2],
+    /// Low-passed position error [m].
+    pub z1_f: f64,
+}
+
+impl FlowState {
+    /// The initial estimate theta_hat_0[2], no flow-gain correction.
+    pub fn new(p: &ControllerParams) -> Self {
+        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0 }
+    }
+
+}
+
+impl Law for FlowState {
+    /// One sample. C2 has no load estimate (theta3_hat stays) and no flow-gain adaptation.
+    fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
+        let estimate = p.mode.adapts();
+        let g = &p.flow;
+        let (m, r) = (&c.m, &c.traj);
+        let t = p.T_s;
+        let th1 = p.theta_hat_0[0];
+        let theta3_hat = if estimate { (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]) } else { self.theta3_hat };
+        let f_hat = theta3_hat / th1;
+        let f_hat_prev = self.theta3_hat / th1;
+
+        // Gains blend from their values at rest to those in motion with the planned speed.
+        let w = (libm::fabs(r.xr_dot) / g.v_sched).min(1.0);
+        let kx = g.kx_hold + w * (g.kx - g.kx_hold);
+        let kf = g.kf_hold + w * (g.kf - g.kf_hold);
+        let beta = p.theta_hat_0[3];
+        let (mass, b) = mechanics(p);
+        let (v1, v2) = volumes(p, m.x);
+        // The measured x is meas_delay samples old: compare it with the plan of that sample.
+        let z1 = m.x - c.x_r_meas;
+        let v_ff = r.xr_dot + g.lead_ff * t * r.xr_ddot;
+        let f_l = m.p1 * p.A1 - m.p2 * p.A2;
+        let f_ld = mass * r.xr_ddot + b * r.xr_dot - f_hat;
+        let z3 = f_l - f_ld;
+        // Optional low-pass of the fed-back position error (exact discretization of a first-order lag).
+        let z1_f = if g.z1_lp > 0.0 {
+            let a = libm::exp(-g.z1_lp * t);
+            a * self.z1_f + (1.0 - a) * z1
+        } else {
+            z1
+        };
+        // Flow into chamber 1: velocity command through A1, and the oil volume that moves F_L towards F_Ld.
+        let q1 = p.A1 * (v_ff - kx * z1_f)
+            - v1 / (beta * p.A1) * (kf * (z3 + g.kf_lead * (f_l - c.f_l_prev)) + g.c_load * (f_hat - f_hat_prev) / t);
+        // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps.
+        let p2_need = (p.P_eps * p.A1 - f_ld) / p.A2;
+        let p2_d = g.p2_hold.max(p2_need).min(p.Ps - p.dP_min);
+        let e_p2 = m.p2 - p2_d;
+        let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
+        let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2;
+        let u_v1 = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
+        let u_v2 = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
+        let psi = if estimate {
+            // Valve 1 short of flow shows as a position error against the planned motion; valve 2 short of
+            // flow as a rod pressure off its reference in the direction of the flow.
+            let s1 = self.psi[0] - t * g.gamma_kv1 * z1 * v_ff;
+            let s2 = self.psi[1] + t * g.gamma_kv2 * e_p2 * v_ff;
+            [s1.clamp(g.psi_min, g.psi_max), s2.clamp(g.psi_min, g.psi_max)]
+        } else {
+            self.psi
+        };
+        let z2 = m.x_dot - (r.xr_dot - g.kx * z1);
+        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2, psi[0], psi[1], z1_f].iter().all(|v| v.is_finite());
+        if !ok {
+            return None;
+        }
+        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
+        theta_hat[2] = theta3_hat;
+        let out = Outputs {
+            u_v1,
+            u_v2,
+            x_r: r.x_r,
+            x_r_dot: r.xr_dot,
+            x_r_ddot: r.xr_ddot,
+            f_hat,
+            z1,
+            z2,
+            z3,
+            f_ld,
+            p2_d,
+            e_p2,
+            theta_hat,
+            theta_p_hat: p.arc.theta_p_hat_0.into(),
+            fault: None,
+        };
+        Some((FlowState { theta3_hat, psi, z1_f }, out))
+    }
+
+    /// Finite, the estimate inside its bounds, psi inside its bounds.
+    fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
+        if !(self.theta3_hat.is_finite() && self.psi.iter().all(|x| x.is_finite()) && self.z1_f.is_finite()) {
+            return Err("the control-law state holds a non-finite value");
+        }
+        if !(self.theta3_hat >= p.theta_min[2] && self.theta3_hat <= p.theta_max[2]) {
+            return Err("an estimate lies outside its bounds [theta_min, theta_max]");
+        }
+        if !self.psi.iter().all(|x| *x >= p.flow.psi_min && *x <= p.flow.psi_max) {
+            return Err("a flow-gain correction psi lies outside [psi_min, psi_max]");
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,108 @@
+//! The control laws, one type each: what a law does with the shared part of a sample
+//! ([`crate::common::Sample`]: the planned motion, the measurements, the observer's estimate).
+//!
+//! - [`arc`]: the paper's adaptive robust backstepping (`structure` 2 as printed, 1 delay-robust);
+//! - [`flow`]: observer-based flow control (`structure` 3, the default);
+//! - [`baseline`]: the practitioner's planner + P + feedforward (`mode` 4).
+//!
+//! `mode` 1-3 pick what adapts and whether the planner runs; `structure` picks the law of modes 1-3.
+
+pub mod arc;
+pub mod baseline;
+pub mod flow;
+
+use serde::{Deserialize, Serialize};
+
+use crate::common::Sample;
+use crate::params::{ControllerParams, Mode, Structure};
+use crate::Outputs;
+
+/// A control law's own state, stepped once per sample.
+pub trait Law: Sized {
+    /// The law's next state and the outputs of this sample; `None` if a value is not finite.
+    fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)>;
+    /// Invariants of a restored state.
+    fn check(&self, p: &ControllerParams) -> Result<(), &'static str>;
+}
+
+/// Which law the parameters select.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    Arc,
+    Flow,
+    Baseline,
+}
+
+impl Kind {
+    /// Mode 4 is the baseline; modes 1-3 run the law of `structure`.
+    pub fn of(p: &ControllerParams) -> Kind {
+        match (p.mode, p.structure) {
+            (Mode::Baseline, _) => Kind::Baseline,
+            (_, Structure::Printed | Structure::DelayRobust) => Kind::Arc,
+            (_, Structure::Flow) => Kind::Flow,
+        }
+    }
+}
+
+/// The state of the law in use.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum LawState {
+    Arc(arc::ArcState),
+    Flow(flow::FlowState),
+    Baseline(baseline::BaselineState),
+}
+
+impl LawState {
+    /// The initial state of the law that `p` selects.
+    pub fn new(p: &ControllerParams) -> Self {
+        match Kind::of(p) {
+            Kind::Arc => LawState::Arc(arc::ArcState::new(p)),
+            Kind::Flow => LawState::Flow(flow::FlowState::new(p)),
+            Kind::Baseline => LawState::Baseline(baseline::BaselineState::new(p)),
+        }
+    }
+
+    /// Which law this state belongs to.
+    pub fn kind(&self) -> Kind {
+        match self {
+            LawState::Arc(_) => Kind::Arc,
+            LawState::Flow(_) => Kind::Flow,
+            LawState::Baseline(_) => Kind::Baseline,
+        }
+    }
+
+    /// One sample of the law this state belongs to.
+    pub fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
+        match self {
+            LawState::Arc(s) => s.step(p, c).map(|(s, o)| (LawState::Arc(s), o)),
+            LawState::Flow(s) => s.step(p, c).map(|(s, o)| (LawState::Flow(s), o)),
+            LawState::Baseline(s) => s.step(p, c).map(|(s, o)| (LawState::Baseline(s), o)),
+        }
+    }
+
+    /// Invariants of a restored state, the law among them.
+    pub fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
+        if self.kind() != Kind::of(p) {
+            return Err("the control-law state belongs to another law than mode and structure select");
+        }
+        match self {
+            LawState::Arc(s) => s.check(p),
+            LawState::Flow(s) => s.check(p),
+            LawState::Baseline(s) => s.check(p),
+        }
+    }
+
+    /// The estimates as the outputs show them: theta_hat and theta_p_hat.
+    pub fn estimates(&self, p: &ControllerParams) -> ([f64; 6], [f64; 2]) {
+        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
+        let theta_p_hat: [f64; 2] = p.arc.theta_p_hat_0.into();
+        match self {
+            LawState::Arc(s) => (s.theta_hat.into(), s.theta_p_hat.into()),
+            LawState::Flow(flow::FlowState { theta3_hat, .. })
+            | LawState::Baseline(baseline::BaselineState { theta3_hat }) => {
+                theta_hat[2] = *theta3_hat;
+                (theta_hat, theta_p_hat)
+            }
+        }
+    }
+}
