@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{23d34faf-9336-c25e-5907-5152a69b061a}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{a0cac8c7-4066-1bc0-eeb6-df70b7791ea4}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.1.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -76,6 +76,9 @@
     </Unit>
     <Unit name="1/(Pa.m)">
       <BaseUnit kg="-1" s="2"/>
+    </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -449,6 +452,12 @@
     </ScalarVariable>
     <ScalarVariable name="z1_lp" valueReference="120" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="dp_meter_out" valueReference="121" description="Structure 3: pressure margin of the meter-out chamber above what its fully open valve needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa/s" min="0" max="1000000000000" start="20000000"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -44,6 +44,7 @@ pub const UNITS: &[UnitDef] = &[
     u("1", 0, 0, 0),
     u("rad/s", 0, 0, -1),
     u("1/(Pa.m)", -1, 0, 2),
+    u("Pa/s", 1, -1, -3),
 ];
 
 pub fn find(name: &str) -> Option<&'static UnitDef> {

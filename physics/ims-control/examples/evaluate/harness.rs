@@ -63,8 +63,22 @@ pub fn sensing(name: &str) -> SensorParams {
 
 /// Runs `case` to its stop time with the controller's T_s as the master step.
 pub fn simulate(case: Case, cp: &ControllerParams, pp: &PlantParams, master: Master, sp: &SensorParams, seed: u64) -> Run {
+    simulate_with(case, &|t| case.reference(t), cp, pp, master, sp, seed)
+}
+
+/// Runs `case`'s length with the reference and load of `reference(t)` (another load on a case's
+/// trajectory, say).
+pub fn simulate_with(
+    case: Case,
+    reference: &dyn Fn(f64) -> ims_cases::Reference,
+    cp: &ControllerParams,
+    pp: &PlantParams,
+    master: Master,
+    sp: &SensorParams,
+    seed: u64,
+) -> Run {
     let t_s = cp.T_s;
-    let r0 = case.reference(0.0);
+    let r0 = reference(0.0);
     let mut plant = Plant::new(PlantState::initial(pp, r0.f_ext).expect("plant initial state"));
     let tol = Tolerance::scaled(DEFAULT_TOLERANCE, pp);
     let mut sensor = Sensor::new(*sp, seed).expect("sensor");
@@ -78,7 +92,7 @@ pub fn simulate(case: Case, cp: &ControllerParams, pp: &PlantParams, master: Mas
     let (mut faults, mut plant_error) = (0, false);
     for k in 0..=n {
         let t = k as f64 * t_s;
-        let r = case.reference(t);
+        let r = reference(t);
         let now = if k == 0 { m0 } else { meas(sensor.sample(truth(&plant.state), t_s).expect("sensor"), r.x_d) };
         let used = match master {
             Master::GaussSeidel => now,

@@ -63,6 +63,13 @@ pub struct FlowGains {
     /// corner of a first-order low-pass on the position error fed back [rad/s]
     /// (0 = none); it lowers the position loop's gain at the hydraulic mode.
     pub z1_lp: f64,
+    /// Pressure margin of the meter-out chamber [Pa] above what its valve needs fully open to pass the
+    /// planned flow to tank: the rod-pressure reference is raised until chamber 1 (retracting) or chamber
+    /// 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so the meter-out valve keeps authority
+    /// whatever the load's sign.
+    pub dp_meter_out: f64,
+    /// Fastest fall of the rod-pressure reference [Pa/s] (0 = no limit).
+    pub p2_fall: f64,
 }
 
 impl Default for FlowGains {
@@ -84,6 +91,8 @@ impl Default for FlowGains {
             p2_band: 3e5,
             kf_hold: 2.0,
             z1_lp: 100.0,
+            dp_meter_out: 0.5e6,
+            p2_fall: 20e6,
         }
     }
 }
@@ -108,8 +117,17 @@ impl FlowGains {
         check(g.p2_band > 0.0, "p2_band", g.p2_band, "must be > 0")?;
         check(g.kf_hold >= 0.0, "kf_hold", g.kf_hold, "must be >= 0")?;
         check(g.z1_lp >= 0.0, "z1_lp", g.z1_lp, "must be >= 0")?;
+        check(g.p2_fall >= 0.0, "p2_fall", g.p2_fall, "must be >= 0")?;
+        check(g.dp_meter_out >= 0.0, "dp_meter_out", g.dp_meter_out, "must be >= 0")?;
         Ok(())
     }
+}
+
+/// Pressure a meter-out chamber needs [Pa] to pass `q` [m^3/s] to tank through its fully open valve (true
+/// gain kv/psi), plus the margin `dp_meter_out`.
+fn meter_out(q: f64, psi: f64, kv: f64, pt: f64, g: &FlowGains) -> f64 {
+    let r = q * psi / kv;
+    pt + r * r + g.dp_meter_out
 }
 
 /// The flow law's own state.
@@ -121,12 +139,14 @@ pub struct FlowState {
     pub psi: [f64; 2],
     /// Low-passed position error [m].
     pub z1_f: f64,
+    /// Rod-pressure reference of the previous sample [Pa] (its fall is rate-limited).
+    pub p2_d: f64,
 }
 
 impl FlowState {
     /// The initial estimate theta_hat_0[2], no flow-gain correction.
     pub fn new(p: &ControllerParams) -> Self {
-        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0 }
+        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0, p2_d: f64::NAN }
     }
 
 }
@@ -166,9 +186,18 @@ impl Law for FlowState {
         // Flow into chamber 1: velocity command through A1, and the oil volume that moves F_L towards F_Ld.
         let q1 = p.A1 * (v_ff - kx * z1_f)
             - v1 / (beta * p.A1) * (kf * (z3 + g.kf_lead * (f_l - c.f_l_prev)) + g.c_load * (f_hat - f_hat_prev) / t);
-        // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps.
-        let p2_need = (p.P_eps * p.A1 - f_ld) / p.A2;
-        let p2_d = g.p2_hold.max(p2_need).min(p.Ps - p.dP_min);
+        // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps or, when
+        // retracting, below what valve 1 needs to meter the head-side oil out to tank. Extending, chamber 2
+        // is the meter-out side and needs the same for valve 2.
+        let p1_min = if v_ff < 0.0 { p.P_eps.max(meter_out(p.A1 * v_ff, self.psi[0], p.kv1, p.Pt, g)) } else { p.P_eps };
+        let p2_need = (p1_min * p.A1 - f_ld) / p.A2;
+        let p2_out = if v_ff > 0.0 { meter_out(p.A2 * v_ff, self.psi[1], p.kv2, p.Pt, g) } else { 0.0 };
+        let p2_d = g.p2_hold.max(p2_need).max(p2_out).min(p.Ps - p.dP_min);
+        // A falling reference lets the rod chamber bleed no faster than p2_fall: a sudden drop (the first
+        // sample after a start at a high pressure, a load that lets go) would accelerate the piston faster
+        // than valve 1 can refill chamber 1. The first sample starts from the measured P2.
+        let p2_prev = if c.first { m.p2 } else { self.p2_d };
+        let p2_d = if g.p2_fall > 0.0 { p2_d.max(p2_prev - g.p2_fall * t) } else { p2_d };
         let e_p2 = m.p2 - p2_d;
         let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2;
@@ -207,12 +236,14 @@ impl Law for FlowState {
             theta_p_hat: p.arc.theta_p_hat_0.into(),
             fault: None,
         };
-        Some((FlowState { theta3_hat, psi, z1_f }, out))
+        Some((FlowState { theta3_hat, psi, z1_f, p2_d }, out))
     }
 
     /// Finite, the estimate inside its bounds, psi inside its bounds.
     fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
-        if !(self.theta3_hat.is_finite() && self.psi.iter().all(|x| x.is_finite()) && self.z1_f.is_finite()) {
+        // p2_d is NaN only before the first sample.
+        let p2_ok = self.p2_d.is_finite() || self.p2_d.is_nan();
+        if !(self.theta3_hat.is_finite() && self.psi.iter().all(|x| x.is_finite()) && self.z1_f.is_finite() && p2_ok) {
             return Err("the control-law state holds a non-finite value");
         }
         if !(self.theta3_hat >= p.theta_min[2] && self.theta3_hat <= p.theta_max[2]) {
