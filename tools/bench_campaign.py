@@ -27,12 +27,10 @@ import sys
 import tempfile
 import time
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-
-from ims_batch import backends  # noqa: E402
-from ims_batch import campaign as C  # noqa: E402
-from ims_batch import spec as S  # noqa: E402
-from ims_cosim import run  # noqa: E402
+from ims_batch import backends
+from ims_batch import campaign as C
+from ims_batch import spec as S
+from ims_cosim import run
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU_DIR = ROOT / "target" / "fmu"

@@ -1,11 +1,6 @@
 """The main job's results table fits 120 columns and keeps every word of every cell."""
-import sys
-
-from conftest import ROOT
-
-sys.path.insert(0, str(ROOT / "tools"))
-from ims_cosim.metrics import Claim  # noqa: E402
-from reproduce import TABLE_WIDTH, fit_table  # noqa: E402
+from ims_cosim.metrics import Claim
+from ims_cosim.reproduce import TABLE_WIDTH, fit_table
 
 
 def test_a_wide_table_is_wrapped_into_120_columns_without_losing_words():

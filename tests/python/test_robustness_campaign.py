@@ -15,7 +15,7 @@ import sys
 
 import pytest
 
-import robustness as R
+from ims_batch import robustness as R
 from ims_cosim import robust_metrics as RM
 
 

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-import robustness as R
+from ims_batch import robustness as R
 
 
 def _noise_free(cfg):

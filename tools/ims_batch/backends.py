@@ -21,25 +21,37 @@ import time
 
 import numpy as np
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
+from . import paths
+
 RUNNERS = ("native", "fmpy")
 MEASURED = ["x_meas", "x_dot_meas", "P1_meas", "P2_meas"]
 
 
 def native_binary():
-    """Path of the ims-runner binary: $IMS_RUNNER, else the workspace's release build."""
-    return pathlib.Path(os.environ.get("IMS_RUNNER", ROOT / "target" / "release" / "ims-runner"))
+    """Path of the ims-runner binary: $IMS_RUNNER; from a checkout the workspace's release build; else the
+    binary installed with the package (the wheel puts it beside the interpreter's scripts)."""
+    if "IMS_RUNNER" in os.environ:
+        return pathlib.Path(os.environ["IMS_RUNNER"])
+    root = paths.checkout_root()
+    if root is not None:
+        return root / "target" / "release" / paths.RUNNER_NAME
+    return paths.installed_runner() or pathlib.Path(paths.RUNNER_NAME)
 
 
 def build_native(log=print):
-    """Builds the ims-runner binary if it is missing or older than its sources (cargo decides)."""
-    if "IMS_RUNNER" in os.environ:
-        if not native_binary().exists():
-            raise FileNotFoundError(f"IMS_RUNNER={native_binary()} does not exist")
-        return native_binary()
+    """The ims-runner binary, ready: from a checkout built if it is missing or older than its sources (cargo
+    decides); from an installed package the wheel's binary, which must exist."""
+    binary = native_binary()
+    if "IMS_RUNNER" in os.environ or paths.checkout_root() is None:
+        if not binary.is_file():
+            raise FileNotFoundError(f"the native runner {binary} does not exist"
+                                    + (" (IMS_RUNNER)" if "IMS_RUNNER" in os.environ else
+                                       ": reinstall the ims-fmu-tools wheel, which carries it"))
+        return binary
     log("[campaign] building the native runner (cargo build --release -p ims-runner)")
-    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "ims-runner"], cwd=ROOT, check=True)
-    return native_binary()
+    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "ims-runner"], cwd=paths.checkout_root(),
+                   check=True)
+    return binary
 
 
 class NativeProcess:
@@ -104,7 +116,8 @@ def _native(fmu_dir):
         p = _NATIVE.get(key)
         if p is None or not p.alive():
             if not native_binary().exists():
-                raise FileNotFoundError(f"{native_binary()} is missing: `cargo build --release -p ims-runner`")
+                raise FileNotFoundError(f"the native runner {native_binary()} is missing (a checkout builds it with "
+                                        f"`cargo build --release -p ims-runner`; the wheel installs it)")
             p = _NATIVE[key] = NativeProcess(native_binary(), fmu_dir)
     return p
 

@@ -11,52 +11,18 @@ import math
 import os
 import pathlib
 import sys
+import threading
 import time
 
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from . import backends
+from . import backends, fmus, paths, worker
 from . import metrics as MET
 from . import spec as S
 
-TOOLS = pathlib.Path(__file__).resolve().parents[1]
-FMU_DIR = TOOLS.parent / "target" / "fmu"
-
-
-def _row(index, result, metric_names, window):
-    row = {"run": index, "status": result["status"], "error": result["error"] or "",
-           "messages": "\n".join(result.get("messages", []))}
-    vals = {m: None for m in metric_names}
-    if result["status"] == "ok":
-        try:
-            vals = MET.compute(metric_names, result["signals"], window)
-            bad = [m for m, v in vals.items() if isinstance(v, float) and not math.isfinite(v)]
-            if bad:
-                row["status"], row["error"] = "error", f"metrics not finite: {', '.join(bad)}"
-        except Exception as e:  # noqa: BLE001 - a run whose metrics fail is a failed run
-            row["status"], row["error"] = "error", f"metrics: {type(e).__name__}: {e}"
-            vals = {m: None for m in metric_names}
-    row.update(vals)
-    return row, result["seconds"]
-
-
-def task(runner, indices, configs, fmu_dir, metric_names, window):
-    """One Dask task: runs a batch, returns ([row per run], [seconds per run]). Never raises for a run:
-    if the runner itself dies, the batch is retried run by run so only the culprit fails."""
-    try:
-        results = backends.run_batch(runner, configs, fmu_dir)
-    except Exception:  # noqa: BLE001
-        results = []
-        for cfg in configs:
-            try:
-                results += backends.run_batch(runner, [cfg], fmu_dir)
-            except Exception as e:  # noqa: BLE001
-                results.append({"status": "error", "error": f"{type(e).__name__}: {e}", "seconds": 0.0,
-                                "signals": {}, "messages": []})
-    rows, secs = zip(*(_row(i, r, metric_names, window) for i, r in zip(indices, results)))
-    return list(rows), list(secs)
+FMU_DIR = paths.default_fmu_dir()
 
 
 def _schema(spec):
@@ -69,62 +35,125 @@ def _schema(spec):
     return pa.schema(fields, metadata={"spec": spec.text, "window": json.dumps(list(spec.window))})
 
 
-def client_for(workers=None, scheduler=None):
+def security(tls_ca_file=None, tls_cert=None, tls_key=None):
+    """distributed's Security for a tls:// scheduler from certificate files, or None (then the client takes
+    Dask's configuration, e.g. distributed.comm.tls.* or DASK_DISTRIBUTED__COMM__TLS__* variables)."""
+    if not (tls_ca_file or tls_cert or tls_key):
+        return None
+    from distributed.security import Security
+
+    missing = [n for n, v in (("--tls-ca-file", tls_ca_file), ("--tls-cert", tls_cert), ("--tls-key", tls_key))
+               if not v]
+    if missing:
+        raise ValueError(f"TLS needs the CA, the client certificate and its key: {', '.join(missing)} missing")
+    return Security(tls_ca_file=str(tls_ca_file), tls_client_cert=str(tls_cert), tls_client_key=str(tls_key),
+                    require_encryption=True)
+
+
+def client_for(workers=None, scheduler=None, sec=None):
     """(client, cluster or None): the given scheduler, else a LocalCluster of `workers` processes."""
     from dask.distributed import Client, LocalCluster
 
     if scheduler:
-        return Client(scheduler), None
-    # Worker processes import this package: put tools/ on their path.
-    path = os.environ.get("PYTHONPATH", "")
-    if str(TOOLS) not in path.split(os.pathsep):
-        os.environ["PYTHONPATH"] = os.pathsep.join([str(TOOLS)] + ([path] if path else []))
+        return Client(scheduler, security=sec) if sec is not None else Client(scheduler), None
     cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
                            dashboard_address=None, silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
 
-def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_dir=FMU_DIR, batch_size=None,
-            progress=True, log=print):
-    """Runs every run of `spec`; writes out_dir/runs.parquet and out_dir/campaign.json; returns the table."""
+class _Losses:
+    """The scheduler's remove-worker events of a campaign: workers lost and the tasks they held, which the
+    scheduler runs again elsewhere (Dask's own retry; a task is given up after
+    distributed.scheduler.allowed-failures deaths of its worker)."""
+
+    def __init__(self, log):
+        self.log, self.events, self._lock = log, [], threading.Lock()
+
+    def __call__(self, event):
+        _, msg = event
+        if not isinstance(msg, dict) or msg.get("action") != "remove-worker" or msg.get("expected"):
+            return
+        held = sorted(str(k) for k in msg.get("processing-tasks", ()))
+        with self._lock:
+            self.events.append({"worker": msg.get("worker"), "tasks": held})
+        self.log(f"[campaign] worker {msg.get('worker')} lost while it held {len(held)} task(s); "
+                 f"they are retried on the other workers")
+
+    @property
+    def retried(self):
+        with self._lock:
+            return sum(len(e["tasks"]) for e in self.events)
+
+
+def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
+    """Submits the batches, collects every run's row exactly once; returns (rows, run seconds, losses)."""
     from dask.distributed import as_completed
 
+    n = len(runs)
+    [bundle] = client.scatter([fmus.bundle(fmu_dir)], broadcast=True, hash=False)
+    losses = _Losses(log)
+    client.subscribe_topic("all", losses)
+    futures, pending = [], {}
+    for start in range(0, n, batch):
+        idx = list(range(start, min(n, start + batch)))
+        futures.append(client.submit(worker.task, runner, idx, [runs[i][1] for i in idx], bundle, spec.metrics,
+                                     spec.window, pure=False))
+        pending[futures[-1].key] = idx
+    rows, run_seconds = [None] * n, []
+    done = as_completed(futures)
+    del futures
+    for fut in done:
+        idx = pending.pop(fut.key)
+        try:
+            part, secs = fut.result()
+        except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the batch's runs are failed rows
+            part = [worker._row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
+                    for i in idx]
+            secs = []
+        fut.release()   # the result is here: a worker lost from now on costs no recomputation
+        for r in part:
+            if rows[r["run"]] is not None:
+                raise RuntimeError(f"run {r['run']} came back twice")
+            rows[r["run"]] = r
+        run_seconds += secs
+        if bar:
+            bar.update(len(part))
+    missing = [i for i, r in enumerate(rows) if r is None]
+    if missing:
+        raise RuntimeError(f"{len(missing)} run(s) never came back, e.g. run {missing[0]}")
+    client.unsubscribe_topic("all")
+    return rows, run_seconds, losses
+
+
+def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_dir=FMU_DIR, batch_size=None,
+            progress=True, log=print, sec=None):
+    """Runs every run of `spec`; writes out_dir/runs.parquet and out_dir/campaign.json; returns the table.
+
+    The FMUs of `fmu_dir` travel to the workers as a content-addressed bundle (fmus.py); the workers use
+    their own runner (the installed wheel's, or a checkout's build)."""
     if runner not in backends.RUNNERS:
         raise ValueError(f"runner must be one of {backends.RUNNERS}, not {runner!r}")
-    if runner == "native":
-        backends.build_native(log)
-    fmu_dir = str(pathlib.Path(fmu_dir).resolve())
+    if runner == "native" and scheduler is None:
+        backends.build_native(log)   # the local cluster's workers are this installation
     runs = S.expand(spec)
     n = len(runs)
-    client, cluster = client_for(workers, scheduler)
+    client, cluster = client_for(workers, scheduler, sec)
+    bar = None
     try:
         n_workers = max(1, len(client.scheduler_info()["workers"]))
         batch = batch_size or max(1, min(50, math.ceil(n / (4 * n_workers))))
         log(f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
             f"{' at ' + scheduler if scheduler else ''}")
-        t0 = time.perf_counter()
-        futures = []
-        for start in range(0, n, batch):
-            idx = list(range(start, min(n, start + batch)))
-            futures.append(client.submit(task, runner, idx, [runs[i][1] for i in idx], fmu_dir, spec.metrics,
-                                         spec.window, pure=False))
-        bar = None
         if progress:
             from tqdm import tqdm
 
             bar = tqdm(total=n, unit="run", file=sys.stderr, dynamic_ncols=True)
-        rows, run_seconds = [None] * n, []
-        for fut in as_completed(futures):
-            part, secs = fut.result()
-            for r in part:
-                rows[r["run"]] = r
-            run_seconds += secs
-            if bar:
-                bar.update(len(part))
+        t0 = time.perf_counter()
+        rows, run_seconds, losses = _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log)
         wall = time.perf_counter() - t0
+    finally:
         if bar:
             bar.close()
-    finally:
         client.close()
         if cluster is not None:
             cluster.close()
@@ -139,8 +168,12 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
     info = {"runs": n, "failed": failed, "runner": runner, "workers": n_workers, "scheduler": scheduler,
             "batch": batch, "wall_s": wall, "runs_per_s": n / wall if wall > 0 else None,
             "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
+            "workers_lost": len(losses.events), "tasks_retried": losses.retried,
             "load_average_1min": os.getloadavg()[0]}
     (out / "campaign.json").write_text(json.dumps(info, indent=2) + "\n")
+    if losses.events:
+        log(f"[campaign] {len(losses.events)} worker(s) lost, {losses.retried} task(s) retried; every run is "
+            f"in the table once")
     log(f"[campaign] {n - failed} ok, {failed} failed in {wall:.1f} s ({info['runs_per_s']:.1f} runs/s); "
         f"-> {out / 'runs.parquet'}")
     return table

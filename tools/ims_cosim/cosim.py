@@ -28,9 +28,11 @@ from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 
+from ims_batch import paths
+
 MASTERS = ("gauss-seidel", "jacobi")
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
+ROOT = paths.project_root()
+FMU_DIR = paths.default_fmu_dir()
 
 SCEN_OUT = ["x_d", "x_d_dot", "F_ext"]
 PLANT_OUT = ["x", "x_dot", "P1", "P2"]
