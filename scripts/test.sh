@@ -15,6 +15,12 @@ echo "[test] the no_std control law for a Cortex-M4F (thumbv7em-none-eabihf)"
 cargo build --release --locked -q -p ims-control --target thumbv7em-none-eabihf
 echo "[test] building the native campaign runner (target/release/ims-runner)"
 cargo build --release --locked -q -p ims-runner
+# The campaign tools' wheel (pyproject.toml: tools/ims_batch, tools/ims_cosim, the ims-campaign, ims-robustness
+# and ims-reproduce commands, and the ims-runner binary built above), installed by tests/python/test_cluster.py
+# into a virtual environment of its own for a Dask scheduler and workers that have no checkout.
+echo "[test] building the campaign tools' wheel (target/wheels)"
+[ -x .venv/bin/maturin ] || .venv/bin/python -m pip install -q "maturin>=1.5,<2"
+.venv/bin/maturin build --release --locked --quiet -o target/wheels
 echo "[test] Rust tests (every crate of the workspace)"
 cargo test --workspace --locked
 # Fuzz and soak tests are ignored in debug builds; in release they take about a minute together:
