@@ -71,13 +71,19 @@ class _Losses:
 
     def __call__(self, event):
         _, msg = event
-        if not isinstance(msg, dict) or msg.get("action") != "remove-worker" or msg.get("expected"):
+        if not isinstance(msg, dict) or msg.get("action") != "remove-worker":
             return
         held = sorted(str(k) for k in msg.get("processing-tasks", ()))
         with self._lock:
-            self.events.append({"worker": msg.get("worker"), "tasks": held})
-        self.log(f"[campaign] worker {msg.get('worker')} lost while it held {len(held)} task(s); "
-                 f"they are retried on the other workers")
+            self.events.append({"worker": msg.get("worker"), "tasks": held, "expected": bool(msg.get("expected"))})
+        how = "closed" if msg.get("expected") else "lost"
+        self.log(f"[campaign] worker {msg.get('worker')} {how} while it held {len(held)} task(s)"
+                 + ("; they are retried on the other workers" if held else ""))
+
+    @property
+    def lost(self):
+        with self._lock:
+            return sum(not e["expected"] for e in self.events)
 
     @property
     def retried(self):
@@ -107,7 +113,7 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
         try:
             part, secs = fut.result()
         except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the batch's runs are failed rows
-            part = [worker._row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
+            part = [worker.row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
                     for i in idx]
             secs = []
         fut.release()   # the result is here: a worker lost from now on costs no recomputation
@@ -140,7 +146,10 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
     client, cluster = client_for(workers, scheduler, sec)
     bar = None
     try:
-        n_workers = max(1, len(client.scheduler_info()["workers"]))
+        if not client.scheduler_info()["workers"]:
+            log("[campaign] the scheduler has no worker yet: waiting for one")
+            client.wait_for_workers(1)
+        n_workers = len(client.scheduler_info()["workers"])
         batch = batch_size or max(1, min(50, math.ceil(n / (4 * n_workers))))
         log(f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
             f"{' at ' + scheduler if scheduler else ''}")
@@ -168,12 +177,13 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
     info = {"runs": n, "failed": failed, "runner": runner, "workers": n_workers, "scheduler": scheduler,
             "batch": batch, "wall_s": wall, "runs_per_s": n / wall if wall > 0 else None,
             "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
-            "workers_lost": len(losses.events), "tasks_retried": losses.retried,
+            "workers_lost": losses.lost, "workers_closed": len(losses.events) - losses.lost,
+            "tasks_retried": losses.retried,
             "load_average_1min": os.getloadavg()[0]}
     (out / "campaign.json").write_text(json.dumps(info, indent=2) + "\n")
     if losses.events:
-        log(f"[campaign] {len(losses.events)} worker(s) lost, {losses.retried} task(s) retried; every run is "
-            f"in the table once")
+        log(f"[campaign] {losses.lost} worker(s) lost, {len(losses.events) - losses.lost} closed, "
+            f"{losses.retried} task(s) retried; every run is in the table once")
     log(f"[campaign] {n - failed} ok, {failed} failed in {wall:.1f} s ({info['runs_per_s']:.1f} runs/s); "
         f"-> {out / 'runs.parquet'}")
     return table

@@ -11,7 +11,7 @@ from . import fmus
 from . import metrics as MET
 
 
-def _row(index, result, metric_names, window):
+def row(index, result, metric_names, window):
     row = {"run": index, "status": result["status"], "error": result["error"] or "",
            "messages": "\n".join(result.get("messages", []))}
     vals = {m: None for m in metric_names}
@@ -46,5 +46,5 @@ def task(runner, indices, configs, fmu_bundle, metric_names, window):
                 results += backends.run_batch(runner, [cfg], fmu_dir)
             except Exception as e:  # noqa: BLE001
                 results.append(error_result(f"{type(e).__name__}: {e}"))
-    rows, secs = zip(*(_row(i, r, metric_names, window) for i, r in zip(indices, results)))
+    rows, secs = zip(*(row(i, r, metric_names, window) for i, r in zip(indices, results)))
     return list(rows), list(secs)
