@@ -13,6 +13,7 @@ import pathlib
 import sys
 import threading
 import time
+import uuid
 
 import numpy as np
 import pyarrow as pa
@@ -62,8 +63,8 @@ def client_for(workers=None, scheduler=None, sec=None):
 
 
 class _Losses:
-    """The scheduler's remove-worker events of a campaign: workers lost and the tasks they held, which the
-    scheduler runs again elsewhere (Dask's own retry; a task is given up after
+    """The scheduler's remove-worker events during a campaign: a worker lost (or closed) and the tasks it
+    held, which the scheduler runs again elsewhere (Dask's own retry; a task is given up after
     distributed.scheduler.allowed-failures deaths of its worker)."""
 
     def __init__(self, log):
@@ -96,7 +97,11 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
     from dask.distributed import as_completed
 
     n = len(runs)
-    [bundle] = client.scatter([fmus.bundle(fmu_dir)], broadcast=True, hash=False)
+    # The FMU bundle is a task of the graph rather than scattered data: the scheduler keeps its bytes, one
+    # worker computes it, the others copy it from a peer, and if every worker holding it is lost the
+    # scheduler computes it again (scattered data would be gone).
+    b = fmus.bundle(fmu_dir)
+    bundle = client.submit(fmus.checked, b, key=f"ims-fmu-bundle-{b['key'][:16]}-{uuid.uuid4().hex[:8]}")
     losses = _Losses(log)
     client.subscribe_topic("all", losses)
     futures, pending = [], {}

@@ -1,8 +1,10 @@
 """The packaged FMUs travel with a campaign: their bytes, content-addressed, cached once per worker machine.
 
 The submitting side reads ImsScenario.fmu, ImsController.fmu and ImsPlant.fmu into a bundle
-`{"key": sha256 of the set, "files": {name: {"sha256": hex, "data": bytes}}}`, which the campaign scatters
-to every worker once (a Dask future that each task names; a worker that joins later gets it from a peer).
+`{"key": sha256 of the set, "files": {name: {"sha256": hex, "data": bytes}}}`, which the campaign submits as
+one task of its graph (`checked(bundle)`) that every batch depends on: the scheduler keeps the bytes, one
+worker computes the task, every other worker copies its result from a peer once, and if all workers holding
+it are lost the scheduler computes it again.
 On a worker `materialize(bundle)` writes the set to `<cache>/<key>/<name>` unless it is there, checks every
 file against its SHA-256 and returns the directory; the worker's runner loads the FMUs from it. The cache is
 $IMS_FMU_CACHE, else $XDG_CACHE_HOME/ims-fmu/fmu, else ~/.cache/ims-fmu/fmu: a second campaign with the same
@@ -38,6 +40,16 @@ def bundle(fmu_dir):
     return {"key": set_key({n: f["sha256"] for n, f in files.items()}), "files": files}
 
 
+def checked(b):
+    """Bundle `b` itself once its files match their SHA-256 and its key (ValueError otherwise)."""
+    if set_key({n: f["sha256"] for n, f in b["files"].items()}) != b["key"]:
+        raise ValueError("FMU bundle: its key is not the SHA-256 of its files")
+    for name, f in b["files"].items():
+        if sha256(f["data"]) != f["sha256"]:
+            raise ValueError(f"FMU bundle: {name} does not match its SHA-256")
+    return b
+
+
 def cache_root():
     if os.environ.get("IMS_FMU_CACHE"):
         return pathlib.Path(os.environ["IMS_FMU_CACHE"])
@@ -57,16 +69,13 @@ def materialize(b, root=None):
     """The directory holding bundle `b`'s FMUs in the cache, written (atomically, per file) if missing or
     corrupt; checked once per process."""
     root = pathlib.Path(root) if root is not None else cache_root()
-    if set_key({n: f["sha256"] for n, f in b["files"].items()}) != b["key"]:
-        raise ValueError("FMU bundle: its key is not the SHA-256 of its files")
     d = root / b["key"]
     with _LOCK:
         if _READY.get(b["key"]) == d:
             return d
+        checked(b)
         d.mkdir(parents=True, exist_ok=True)
         for name, f in b["files"].items():
-            if sha256(f["data"]) != f["sha256"]:
-                raise ValueError(f"FMU bundle: {name} does not match its SHA-256")
             target = d / name
             if _verified(target, f["sha256"]):
                 continue

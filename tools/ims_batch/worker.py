@@ -1,7 +1,7 @@
 """What a Dask worker runs: one task is one batch of runs, its rows back.
 
 Imported on the workers by reference (`ims_batch.worker.task`), so a worker needs this package installed
-(the wheel) and nothing of the submitting machine: the FMUs come as a scattered bundle (fmus.py), the runner
+(the wheel) and nothing of the submitting machine: the FMUs come as the campaign's bundle (fmus.py), the runner
 is the worker's own (backends.native_binary).
 """
 import math
