@@ -27,7 +27,8 @@ def main(argv=None):
     ap.add_argument("--workers", type=int, default=None,
                     help=f"worker processes of the local Dask cluster (default: {os.cpu_count()}, the cores)")
     ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                    help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 (default: a local cluster)")
+                    help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
+                         "(default: a local cluster)")
     ap.add_argument("--tls-ca-file", default=None, metavar="FILE",
                     help="with a tls:// scheduler: the CA certificate that signed the cluster's certificates")
     ap.add_argument("--tls-cert", default=None, metavar="FILE", help="with a tls:// scheduler: this client's certificate")
