@@ -10,7 +10,6 @@ while the worker goes on, and a TLS scheduler with self-made certificates refuse
 """
 import hashlib
 import json
-import os
 import shutil
 import subprocess
 import time
@@ -110,9 +109,8 @@ def test_campaign_through_an_external_scheduler_equals_the_local_cluster(cluster
             for name in fmus.NAMES:
                 assert hashlib.sha256((d / name).read_bytes()).digest() == \
                     hashlib.sha256((FMU_DIR / name).read_bytes()).digest()
-    for w in ("w1", "w2"):
-        for child in psutil.Process(cluster.procs[w].pid).children():
-            assert child.exe() == str(env_bin / "ims-runner")
+    runners = [c.exe() for w in ("w1", "w2") for c in psutil.Process(cluster.procs[w].pid).children()]
+    assert runners and set(runners) == {str(env_bin / "ims-runner")}, runners
 
 
 def test_a_worker_lost_mid_campaign_costs_no_run(cluster, env_bin, client_dir, local_table, tmp_path):
@@ -124,10 +122,14 @@ def test_a_worker_lost_mid_campaign_costs_no_run(cluster, env_bin, client_dir, l
     # Kill worker 2 once it is running a batch (its runner process is busy): it holds tasks.
     w2 = psutil.Process(cluster.procs["w2"].pid)
     t0 = time.monotonic()
-    while time.monotonic() - t0 < 60 and p.poll() is None:
-        busy = [c for c in w2.children() if c.cpu_percent(interval=0.05) > 0]
-        if busy:
-            break
+    def busy():
+        try:
+            return any(c.cpu_percent(interval=0.05) > 0 for c in w2.children())
+        except psutil.NoSuchProcess:
+            return False
+
+    while time.monotonic() - t0 < 60 and p.poll() is None and not busy():
+        pass
     assert p.poll() is None, "the campaign ended before worker 2 got a task: make it longer"
     cluster.kill("w2")
     log, _ = p.communicate(timeout=300)
@@ -214,4 +216,3 @@ def test_a_tls_scheduler_with_self_made_certificates(env_bin, client_dir, local_
         status, log = campaign(env_bin, client_dir, tmp_path / "refused", "--scheduler", address,
                                env={"DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "3s"}, timeout=120)
         assert status != 0 and not (tmp_path / "refused" / "runs.parquet").exists(), log
-    assert os.path.exists(certs["ca"])
