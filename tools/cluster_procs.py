@@ -34,8 +34,11 @@ def wheel_env(wheel, venv):
     """A new virtual environment at `venv` with the wheel (and its dependencies) installed; its bin/."""
     venv = pathlib.Path(venv)
     subprocess.run([sys.executable, "-m", "venv", "--clear", str(venv)], check=True)
+    # pip keeps this process's environment (proxies, index settings) but none of its Python paths.
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
+    env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '/usr/bin:/bin')}"
     subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "-q", "--disable-pip-version-check",
-                    str(wheel)], check=True, env=clean_env(venv / "bin", pathlib.Path.home()))
+                    str(wheel)], check=True, env=env)
     return venv / "bin"
 
 
