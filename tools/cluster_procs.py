@@ -37,8 +37,9 @@ def wheel_env(wheel, venv):
     # pip keeps this process's environment (proxies, index settings) but none of its Python paths.
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '/usr/bin:/bin')}"
+    # --no-compile: half the install time; the few modules a worker imports are compiled when first imported.
     subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "-q", "--disable-pip-version-check",
-                    str(wheel)], check=True, env=env)
+                    "--no-compile", str(wheel)], check=True, env=env)
     return venv / "bin"
 
 
