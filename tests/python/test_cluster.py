@@ -11,6 +11,8 @@ while the worker goes on, and a TLS scheduler with self-made certificates refuse
 import hashlib
 import json
 import shutil
+import socket
+import ssl
 import subprocess
 import time
 
@@ -212,7 +214,29 @@ def test_a_tls_scheduler_with_self_made_certificates(env_bin, client_dir, local_
         status, log = campaign(env_bin, client_dir, tmp_path / "out", "--scheduler", address, *tls)
         assert status == 0, log
         assert pq.read_table(tmp_path / "out" / "runs.parquet").equals(local_table, check_metadata=True)
-        # Without certificates the scheduler does not let the client in.
+        # Without the --tls-* options the campaign does not get in.
         status, log = campaign(env_bin, client_dir, tmp_path / "refused", "--scheduler", address,
                                env={"DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "3s"}, timeout=120)
         assert status != 0 and not (tmp_path / "refused" / "runs.parquet").exists(), log
+        # The scheduler itself refuses a TLS client that trusts the CA but has no certificate of its own, and
+        # keeps the connection of one that has.
+        host, port = address.removeprefix("tls://").rsplit(":", 1)
+        assert tls_handshake(host, int(port), certs["ca"]) == "refused"
+        assert tls_handshake(host, int(port), certs["ca"], (certs["cert"], certs["key"])) == "open"
+
+
+def tls_handshake(host, port, ca, client_cert=None):
+    """'refused' if the server ends the TLS session (no client certificate), 'open' if it keeps it."""
+    ctx = ssl.create_default_context(cafile=str(ca))
+    ctx.check_hostname = False
+    if client_cert:
+        ctx.load_cert_chain(str(client_cert[0]), str(client_cert[1]))
+    with socket.create_connection((host, port), timeout=5) as raw:
+        try:
+            with ctx.wrap_socket(raw) as t:
+                t.settimeout(1.0)
+                return "refused" if t.recv(1) == b"" else "open"
+        except (ssl.SSLError, ConnectionResetError):
+            return "refused"
+        except (socket.timeout, TimeoutError):
+            return "open"
