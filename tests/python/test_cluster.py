@@ -234,7 +234,7 @@ def tls_handshake(host, port, ca, client_cert=None):
     with socket.create_connection((host, port), timeout=5) as raw:
         try:
             with ctx.wrap_socket(raw) as t:
-                t.settimeout(1.0)
+                t.settimeout(3.0)   # a refusal arrives at once; an open session stays silent
                 return "refused" if t.recv(1) == b"" else "open"
         except (ssl.SSLError, ConnectionResetError):
             return "refused"
