@@ -22,6 +22,7 @@ import pytest
 
 import cluster_procs as CP
 from conftest import FMU_DIR
+from external import require
 from ims_batch import campaign as C
 from ims_batch import fmus
 from ims_batch import spec as S
@@ -192,7 +193,7 @@ def test_a_run_that_crashes_its_runner_is_an_error_row_and_the_worker_goes_on(en
 def make_certificates(d):
     """A CA and one certificate for 127.0.0.1 signed by it (openssl), shared by scheduler, worker, client."""
     def ssl(*args):
-        subprocess.run(["openssl", *args], cwd=d, check=True, capture_output=True)
+        subprocess.run([require("openssl"), *args], cwd=d, check=True, capture_output=True)
     ssl("req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", "ca.key", "-out", "ca.pem", "-days", "2",
         "-subj", "/CN=ims-fmu test CA")
     ssl("req", "-newkey", "rsa:2048", "-nodes", "-keyout", "node.key", "-out", "node.csr", "-subj", "/CN=127.0.0.1")
@@ -203,8 +204,7 @@ def make_certificates(d):
 
 
 def test_a_tls_scheduler_with_self_made_certificates(env_bin, client_dir, local_table, tmp_path):
-    if shutil.which("openssl") is None:
-        pytest.fail("openssl is needed to make the test certificates")
+    require("openssl")
     certs = make_certificates(tmp_path)
     with CP.Cluster(env_bin, tmp_path / "cluster", tls=certs) as c:
         address = c.start_scheduler()
