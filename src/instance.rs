@@ -1,137 +1,16 @@
 //! One FMU instance in safe Rust: the FMI 2.0 co-simulation state machine, get/set by value reference
 //! with the causality and variability rules, stepping and FMU state. `ffi` only translates C to this.
 
-use serde::{Deserialize, Serialize};
-
 use crate::fmt::G;
 use crate::model::{Context, Log, Model, ModelError, Status, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
-use crate::values::Values;
-use crate::variables::{Causality, Start, VarType, Variability, Variable};
-
-/// The states of the FMI 2.0 co-simulation state machine (spec section 4.2.4) an instance can be in.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-/// The FMI functions, for the state machine's table and for messages.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Call {
-    SetDebugLogging,
-    SetupExperiment,
-    EnterInitializationMode,
-    ExitInitializationMode,
-    Terminate,
-    Reset,
-    Get,
-    Set,
-    FmuState,
-    DoStep,
-    Status,
-    DirectionalDerivative,
-    SetRealInputDerivatives,
-    GetRealOutputDerivatives,
-    CancelStep,
-}
-
-impl Call {
-    /// Whether the standard allows this call in `phase`: the FMI 2.0 co-simulation state table, as the
-    /// Reference-FMUs' call masks encode it. `Error` counts as `Terminated` (where the Reference-FMUs
-    /// put an instance after an error): values and FMU states can still be read, nothing can be set
-    /// or stepped. `Fatal` allows nothing.
-    pub fn allowed_in(self, phase: Phase) -> bool {
-        use Phase::*;
-        let p = match phase {
-            Fatal => return false,
-            Error => Terminated,
-            p => p,
-        };
-        match self {
-            Call::SetDebugLogging | Call::Reset | Call::FmuState => true,
-            Call::SetupExperiment | Call::EnterInitializationMode => p == Instantiated,
-            Call::ExitInitializationMode => p == InitializationMode,
-            Call::Terminate => matches!(p, StepComplete | StepFailed),
-            Call::Get | Call::DirectionalDerivative => p != Instantiated,
-            Call::Set | Call::SetRealInputDerivatives => matches!(p, Instantiated | InitializationMode | StepComplete),
-            Call::DoStep => p == StepComplete,
-            Call::Status | Call::GetRealOutputDerivatives => matches!(p, StepComplete | StepFailed | Terminated),
-            // Only in StepInProgress, which synchronous steps never enter.
-            Call::CancelStep => false,
-        }
-    }
-
-    pub fn fmi_name(self) -> &'static str {
-        match self {
-            Call::SetDebugLogging => "fmi2SetDebugLogging",
-            Call::SetupExperiment => "fmi2SetupExperiment",
-            Call::EnterInitializationMode => "fmi2EnterInitializationMode",
-            Call::ExitInitializationMode => "fmi2ExitInitializationMode",
-            Call::Terminate => "fmi2Terminate",
-            Call::Reset => "fmi2Reset",
-            Call::Get => "fmi2Get*",
-            Call::Set => "fmi2Set*",
-            Call::FmuState => "fmi2*FMUstate",
-            Call::DoStep => "fmi2DoStep",
-            Call::Status => "fmi2Get*Status",
-            Call::DirectionalDerivative => "fmi2GetDirectionalDerivative",
-            Call::SetRealInputDerivatives => "fmi2SetRealInputDerivatives",
-            Call::GetRealOutputDerivatives => "fmi2GetRealOutputDerivatives",
-            Call::CancelStep => "fmi2CancelStep",
-        }
-    }
-}
+use crate::core::Core;
+use crate::machine::{Call, Phase};
+use crate::values::{check_parameter_ranges, Incoming, Values};
+use crate::variables::{Causality, VarType, Variability, Variable};
 
 /// Receives every message of an instance; the C glue forwards to the importer's logger callback.
 pub trait LogSink: Send {
     fn emit(&mut self, status: Status, category: &str, message: &str);
-}
-
-/// Everything that determines an instance's future: what fmi2GetFMUstate captures.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(bound = "M: Model")]
-pub struct Core<M: Model> {
-    pub phase: Phase,
-    pub time: f64,
-    pub start_time: f64,
-    pub stop_time: Option<f64>,
-    pub tolerance: Option<f64>,
-    pub values: Values,
-    pub model: M,
-    /// Values were set since calculated values were last brought up to date.
-    pub dirty: bool,
-    /// Set by the model when it asks the master to stop (fmi2Terminated status).
-    pub terminate_requested: bool,
-}
-
-impl<M: Model> Core<M> {
-    fn fresh() -> Self {
-        Core {
-            phase: Phase::Instantiated,
-            time: 0.0,
-            start_time: 0.0,
-            stop_time: None,
-            tolerance: None,
-            values: Values::from_table(M::info().variables),
-            model: M::new(),
-            dirty: true,
-            terminate_requested: false,
-        }
-    }
-}
-
-/// A value set through one of the typed setters.
-#[derive(Clone, Copy, Debug)]
-pub enum Incoming<'a> {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-    String(&'a str),
 }
 
 /// Relative tolerance on currentCommunicationPoint: masters that accumulate `t += h` or convert through
@@ -583,40 +462,4 @@ fn settable(var: &Variable, phase: Phase) -> Result<(), &'static str> {
         (Causality::CalculatedParameter, _) => Err("is a calculated parameter and cannot be set"),
         (Causality::Local, _) => Err("is a local variable and cannot be set"),
     }
-}
-
-/// Every parameter selected by `which` is finite and within its [min, max]; the message names the first
-/// one that is not.
-pub fn check_parameter_ranges(
-    vars: &[Variable],
-    values: &Values,
-    which: impl Fn(&Variable) -> bool,
-) -> Result<(), String> {
-    for var in vars.iter().filter(|v| v.causality == Causality::Parameter && which(v)) {
-        let x = match var.start {
-            Start::Real(_) => values.r(var.vr),
-            Start::Integer(_) => values.i(var.vr) as f64,
-            _ => continue,
-        };
-        let unit = var.unit.map(|u| format!(" {u}")).unwrap_or_default();
-        if !x.is_finite() {
-            return Err(format!("parameter '{}' = {} is not a finite number", var.name, G(x)));
-        }
-        let lo = var.min.unwrap_or(f64::NEG_INFINITY);
-        let hi = var.max.unwrap_or(f64::INFINITY);
-        if x < lo || x > hi {
-            return Err(format!(
-                "parameter '{}' = {}{unit} lies outside its range [{}, {}]",
-                var.name,
-                G(x),
-                fmt_bound(var.min),
-                fmt_bound(var.max)
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn fmt_bound(b: Option<f64>) -> String {
-    b.map(|x| G(x).to_string()).unwrap_or_else(|| "-".into())
 }

@@ -5,20 +5,30 @@
 //! ABI ([`ffi`]), the FMU-state format ([`state`]) and the generators of modelDescription.xml, the GUID
 //! and the documentation ([`description`]). It knows no physics.
 
+pub mod core;
 pub mod description;
 pub mod ffi;
 pub mod fmt;
 pub mod instance;
+pub mod machine;
 pub mod model;
 pub mod state;
+/// The test harness and call-sequence fuzzer, for tests only (feature `testing`). Its logger relies on a
+/// variadic argument arriving like a sixth fixed one, which holds for x86_64 (System V and Windows) and
+/// for aarch64 outside Apple's ABI.
+#[cfg(all(feature = "testing", any(target_arch = "x86_64", all(target_arch = "aarch64", not(target_vendor = "apple")))))]
 #[doc(hidden)]
 pub mod testing;
+pub mod units;
 pub mod values;
 pub mod variables;
 pub mod views;
 
 pub use fmt::G;
-pub use instance::{Core, Incoming, Instance, LogSink, Phase};
+pub use crate::core::Core;
+pub use instance::{Instance, LogSink};
+pub use machine::Phase;
+pub use values::Incoming;
 pub use model::{Context, Log, Model, ModelError, ModelInfo, Status};
 pub use values::Values;
 pub use variables::{check_table, Variable};

@@ -3,8 +3,7 @@
 
 use serde::{de::DeserializeOwned, Deserialize, Serialize};
 
-use crate::instance::Incoming;
-use crate::values::Values;
+use crate::values::{Incoming, Values};
 use crate::variables::Variable;
 
 /// Severity of a model message or error, mapped 1:1 onto fmi2Status by the glue.

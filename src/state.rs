@@ -7,7 +7,9 @@
 use sha2::{Digest, Sha256};
 
 use crate::fmt::G;
-use crate::instance::{check_parameter_ranges, Core, Phase};
+use crate::core::Core;
+use crate::machine::Phase;
+use crate::values::check_parameter_ranges;
 use crate::model::Model;
 
 const MAGIC: &[u8; 8] = b"IMSFMU2S";

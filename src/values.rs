@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{Start, VarType, Variable};
+use crate::fmt::G;
+use crate::variables::{Causality, Start, VarType, Variable};
 
 /// The value of one variable.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -106,4 +107,49 @@ impl Values {
     pub fn matches_table(&self, vars: &[Variable]) -> bool {
         self.slots.len() == vars.len() && self.slots.iter().zip(vars).all(|(s, v)| s.var_type() == v.var_type())
     }
+}
+
+/// A value set through one of the typed setters.
+#[derive(Clone, Copy, Debug)]
+pub enum Incoming<'a> {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(&'a str),
+}
+
+/// Every parameter selected by `which` is finite and within its [min, max]; the message names the first
+/// one that is not.
+pub fn check_parameter_ranges(
+    vars: &[Variable],
+    values: &Values,
+    which: impl Fn(&Variable) -> bool,
+) -> Result<(), String> {
+    for var in vars.iter().filter(|v| v.causality == Causality::Parameter && which(v)) {
+        let x = match var.start {
+            Start::Real(_) => values.r(var.vr),
+            Start::Integer(_) => values.i(var.vr) as f64,
+            _ => continue,
+        };
+        let unit = var.unit.map(|u| format!(" {u}")).unwrap_or_default();
+        if !x.is_finite() {
+            return Err(format!("parameter '{}' = {} is not a finite number", var.name, G(x)));
+        }
+        let lo = var.min.unwrap_or(f64::NEG_INFINITY);
+        let hi = var.max.unwrap_or(f64::INFINITY);
+        if x < lo || x > hi {
+            return Err(format!(
+                "parameter '{}' = {}{unit} lies outside its range [{}, {}]",
+                var.name,
+                G(x),
+                fmt_bound(var.min),
+                fmt_bound(var.max)
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn fmt_bound(b: Option<f64>) -> String {
+    b.map(|x| G(x).to_string()).unwrap_or_else(|| "-".into())
 }

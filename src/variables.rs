@@ -332,7 +332,7 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
             return err(format!("'{}': only Real variables can be continuous", v.name));
         }
         if let Some(u) = v.unit {
-            let Some(def) = crate::description::units::find(u) else {
+            let Some(def) = crate::units::find(u) else {
                 return err(format!("'{}': unit '{u}' is not in the unit registry", v.name));
             };
             if let Some(d) = v.display_unit {

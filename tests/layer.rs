@@ -203,8 +203,8 @@ fn call(fmu: &Fmu, name: &str) -> fmi2Status {
             "DoStep" => f::do_step::<M>(c, 0.0, 0.1, 1),
             "GetRealStatus" => f::get_real_status::<M>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut x),
             "GetBooleanStatus" => f::get_boolean_status::<M>(c, FMI2_TERMINATED, &mut n),
-            "GetDirectionalDerivative" => f::unsupported::<M>(c, ims_fmu::instance::Call::DirectionalDerivative, "test"),
-            "CancelStep" => f::unsupported::<M>(c, ims_fmu::instance::Call::CancelStep, "test"),
+            "GetDirectionalDerivative" => f::unsupported::<M>(c, ims_fmu::machine::Call::DirectionalDerivative, "test"),
+            "CancelStep" => f::unsupported::<M>(c, ims_fmu::machine::Call::CancelStep, "test"),
             "Reset" => f::reset::<M>(c),
             _ => unreachable!("{name}"),
         }

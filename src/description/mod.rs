@@ -2,7 +2,6 @@
 
 mod html;
 pub mod legal;
-pub mod units;
 mod xml;
 
 pub use html::{documentation_html, parameters_markdown};

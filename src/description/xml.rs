@@ -3,7 +3,8 @@
 use serde::Serialize;
 use sha2::{Digest, Sha256};
 
-use super::{legal, units, BuildStamp};
+use super::{legal, BuildStamp};
+use crate::units;
 use crate::model::{Model, COMMON_LOG_CATEGORIES};
 use crate::variables::{Causality, Dependencies, Start, Variable};
 

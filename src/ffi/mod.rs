@@ -18,7 +18,10 @@ use std::cell::{Cell, RefCell};
 use std::ffi::{c_char, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use crate::instance::{Call, Core, Incoming, Instance, Phase};
+use crate::core::Core;
+use crate::instance::Instance;
+use crate::machine::{Call, Phase};
+use crate::values::Incoming;
 use crate::model::{Model, Status, LOG_ERROR, LOG_FATAL};
 use crate::variables::VarType;
 use logger::{c_string, status_code, CLogger};
@@ -59,12 +62,7 @@ fn install_panic_hook() {
             if IN_ENTRY.with(Cell::get) == 0 {
                 return previous(info);
             }
-            let payload = info.payload();
-            let text = payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "(no message)".into());
+            let text = panic_text(info.payload());
             let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
             PANIC_TEXT.with(|t| *t.borrow_mut() = Some(format!("{text}{at}")));
         }));
@@ -77,15 +75,16 @@ fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     IN_ENTRY.with(|d| d.set(d.get() + 1));
     let r = catch_unwind(AssertUnwindSafe(f));
     IN_ENTRY.with(|d| d.set(d.get().saturating_sub(1)));
-    r.map_err(|payload| {
-        PANIC_TEXT.with(|t| t.borrow_mut().take()).unwrap_or_else(|| {
-            payload
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| payload.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "(no message)".into())
-        })
-    })
+    r.map_err(|payload| PANIC_TEXT.with(|t| t.borrow_mut().take()).unwrap_or_else(|| panic_text(payload.as_ref())))
+}
+
+/// The message a panic was raised with.
+fn panic_text(payload: &(dyn std::any::Any + Send)) -> String {
+    payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into())
 }
 
 /// Runs `f` on the instance behind `c`, turning a NULL/foreign pointer into fmi2Error and a panic into
@@ -409,17 +408,7 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
                 Ok(core) => core,
                 Err(st) => return status_of(st),
             };
-            let old = *state;
-            if old.is_null() {
-                let p = Box::into_raw(Box::new(core));
-                s.states.push(p);
-                *state = p as fmi2FMUstate;
-            } else if let Some(i) = known(s, old) {
-                *s.states[i] = core;
-            } else {
-                return status_of(s.inst.fail("fmi2GetFMUstate: invalid argument: *FMUstate is neither NULL nor a state of this instance"));
-            }
-            FMI2_OK
+            store(s, state, core, "fmi2GetFMUstate")
         })
     }
 }
@@ -453,6 +442,29 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             FMI2_OK
         })
     }
+}
+
+/// Puts `core` into `*state`: a new state when it is NULL, else over the state of this instance it names.
+///
+/// # Safety
+/// `state` is a valid, non-null pointer (checked by the caller).
+unsafe fn store<M: Model>(s: &mut Slot<M>, state: *mut fmi2FMUstate, core: Core<M>, func: &str) -> fmi2Status {
+    // SAFETY: the caller checked `state`; pointers in `states` are live boxes owned by this slot.
+    unsafe {
+        let old = *state;
+        if old.is_null() {
+            let p = Box::into_raw(Box::new(core));
+            s.states.push(p);
+            *state = p as fmi2FMUstate;
+        } else if let Some(i) = known(s, old) {
+            *s.states[i] = core;
+        } else {
+            return status_of(s.inst.fail(&format!(
+                "{func}: invalid argument: *FMUstate is neither NULL nor a state of this instance"
+            )));
+        }
+    }
+    FMI2_OK
 }
 
 fn serialized<M: Model>(s: &mut Slot<M>, state: fmi2FMUstate, func: &str) -> Result<Vec<u8>, fmi2Status> {
@@ -527,17 +539,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 Ok(core) => core,
                 Err(e) => return status_of(s.inst.invalid_argument("fmi2DeSerializeFMUstate", &e)),
             };
-            let old = *state;
-            if old.is_null() {
-                let p = Box::into_raw(Box::new(core));
-                s.states.push(p);
-                *state = p as fmi2FMUstate;
-            } else if let Some(i) = known(s, old) {
-                *s.states[i] = core;
-            } else {
-                return status_of(s.inst.fail("fmi2DeSerializeFMUstate: invalid argument: *FMUstate is neither NULL nor a state of this instance"));
-            }
-            FMI2_OK
+            store(s, state, core, "fmi2DeSerializeFMUstate")
         })
     }
 }
@@ -633,7 +635,7 @@ macro_rules! export_fmi2 {
             use super::*;
             use $crate::ffi as f;
             use $crate::ffi::types::*;
-            use $crate::instance::Call;
+            use $crate::machine::Call;
             use std::ffi::c_char;
             type M = $model;
 

@@ -673,10 +673,10 @@ fn call<M: Model>(
                 let order = 1i32;
                 let mut x = 0.0;
                 let (call, name) = match f {
-                    F::GetDirectionalDerivative => (crate::instance::Call::DirectionalDerivative, "d"),
-                    F::SetRealInputDerivatives => (crate::instance::Call::SetRealInputDerivatives, "i"),
-                    F::GetRealOutputDerivatives => (crate::instance::Call::GetRealOutputDerivatives, "o"),
-                    _ => (crate::instance::Call::CancelStep, "c"),
+                    F::GetDirectionalDerivative => (crate::machine::Call::DirectionalDerivative, "d"),
+                    F::SetRealInputDerivatives => (crate::machine::Call::SetRealInputDerivatives, "i"),
+                    F::GetRealOutputDerivatives => (crate::machine::Call::GetRealOutputDerivatives, "o"),
+                    _ => (crate::machine::Call::CancelStep, "c"),
                 };
                 let _ = (vr, order, &mut x, name);
                 let st = ffi::unsupported::<M>(c, call, "not supported");

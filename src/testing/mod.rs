@@ -33,8 +33,9 @@ unsafe fn text(p: *const c_char) -> String {
 }
 
 // Stable Rust cannot define a C-variadic function. The layer always calls the logger with exactly one
-// variadic argument, a pointer, which the x86_64 System V ABI passes in the same register as a sixth
-// fixed pointer argument, so this fixed-arity function receives it faithfully.
+// variadic argument, a pointer, which the x86_64 (System V and Windows) and the non-Apple aarch64 calling
+// conventions pass where they pass a sixth fixed pointer argument, so this fixed-arity function receives
+// it faithfully (lib.rs compiles this module for those targets only).
 unsafe extern "C" fn record(
     env: *mut c_void,
     name: *const c_char,

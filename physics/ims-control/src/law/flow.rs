@@ -139,14 +139,15 @@ pub struct FlowState {
     pub psi: [f64; 2],
     /// Low-passed position error [m].
     pub z1_f: f64,
-    /// Rod-pressure reference of the previous sample [Pa] (its fall is rate-limited).
-    pub p2_d: f64,
+    /// Rod-pressure reference of the previous sample [Pa] (its fall is rate-limited); None before the
+    /// first sample.
+    pub p2_d: Option<f64>,
 }
 
 impl FlowState {
     /// The initial estimate theta_hat_0[2], no flow-gain correction.
     pub fn new(p: &ControllerParams) -> Self {
-        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0, p2_d: f64::NAN }
+        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0, p2_d: None }
     }
 
 }
@@ -196,7 +197,7 @@ impl Law for FlowState {
         // A falling reference lets the rod chamber bleed no faster than p2_fall: a sudden drop (the first
         // sample after a start at a high pressure, a load that lets go) would accelerate the piston faster
         // than valve 1 can refill chamber 1. The first sample starts from the measured P2.
-        let p2_prev = if c.first { m.p2 } else { self.p2_d };
+        let p2_prev = self.p2_d.unwrap_or(m.p2);
         let p2_d = if g.p2_fall > 0.0 { p2_d.max(p2_prev - g.p2_fall * t) } else { p2_d };
         let e_p2 = m.p2 - p2_d;
         let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
@@ -236,13 +237,12 @@ impl Law for FlowState {
             theta_p_hat: p.arc.theta_p_hat_0.into(),
             fault: None,
         };
-        Some((FlowState { theta3_hat, psi, z1_f, p2_d }, out))
+        Some((FlowState { theta3_hat, psi, z1_f, p2_d: Some(p2_d) }, out))
     }
 
     /// Finite, the estimate inside its bounds, psi inside its bounds.
     fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
-        // p2_d is NaN only before the first sample.
-        let p2_ok = self.p2_d.is_finite() || self.p2_d.is_nan();
+        let p2_ok = self.p2_d.is_none_or(f64::is_finite);
         if !(self.theta3_hat.is_finite() && self.psi.iter().all(|x| x.is_finite()) && self.z1_f.is_finite() && p2_ok) {
             return Err("the control-law state holds a non-finite value");
         }
