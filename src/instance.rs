@@ -165,9 +165,11 @@ fn category_index<M: Model>(category: &str) -> Option<usize> {
 
 impl ModelLog<'_> {
     fn emit<M: Model>(&mut self, status: Status, category: &str, message: &str) {
-        // Warnings and errors always reach the importer; debug messages only when asked for.
-        let wanted = status >= Status::Warning
-            || (self.logging_on && category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true)));
+        // Errors always reach the importer. With debug logging on, every other message goes out only in
+        // an enabled category (FMI 2.0, fmi2SetDebugLogging: "only debug messages according to the
+        // categories argument shall be output"); with it off, warnings still do, debug messages do not.
+        let enabled = category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true));
+        let wanted = status >= Status::Error || if self.logging_on { enabled } else { status >= Status::Warning };
         if wanted {
             self.sink.emit(status, category, message);
         }
@@ -273,15 +275,19 @@ impl<M: Model> Instance<M> {
                 }
             }
         }
+        // FMI 2.0: on with categories = exactly those; on without = all; off without = none; off with
+        // categories = those off, the others as they were.
+        if on && !idx.is_empty() {
+            self.enabled.iter_mut().for_each(|e| *e = false);
+        }
         if idx.is_empty() {
-            self.logging_on = on;
             self.enabled.iter_mut().for_each(|e| *e = on);
         } else {
             for i in idx {
                 self.enabled[i] = on;
             }
-            self.logging_on = self.enabled.iter().any(|e| *e);
         }
+        self.logging_on = self.enabled.iter().any(|e| *e);
         Status::Ok
     }
 

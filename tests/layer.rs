@@ -315,6 +315,48 @@ fn debug_logging_can_be_switched_per_category() {
     assert!(fmu.last_error().contains("illegal call sequence"));
 }
 
+#[test]
+fn debug_logging_outputs_exactly_the_named_categories() {
+    let categories = |fmu: &Fmu| fmu.log().iter().map(|e| e.category.clone()).collect::<Vec<_>>();
+    let set = |fmu: &Fmu, on: i32, cats: &[*const c_char]| unsafe {
+        let ptr = if cats.is_empty() { std::ptr::null() } else { cats.as_ptr() };
+        f::set_debug_logging::<M>(fmu.c, on, cats.len(), ptr)
+    };
+    // Instantiated with logging on (every category), then narrowed to one: nothing else comes out.
+    let fmu = Fmu::new(true);
+    assert_eq!(set(&fmu, 1, &[c"logStatusWarning".as_ptr()]), FMI2_OK);
+    fmu.clear();
+    fmu.init();
+    fmu.step(0.0, 0.1);
+    let seen = categories(&fmu);
+    assert!(seen.iter().all(|c| c == "logStatusWarning"), "only logStatusWarning was asked for: {seen:?}");
+    // On with another category: only that one.
+    assert_eq!(set(&fmu, 1, &[c"logCalls".as_ptr()]), FMI2_OK);
+    fmu.clear();
+    fmu.step(0.1, 0.1);
+    let seen = categories(&fmu);
+    assert!(!seen.is_empty() && seen.iter().all(|c| c == "logCalls"), "{seen:?}");
+    // Off with that category: it stops, nothing else starts.
+    assert_eq!(set(&fmu, 0, &[c"logCalls".as_ptr()]), FMI2_OK);
+    fmu.clear();
+    fmu.step(0.2, 0.1);
+    assert!(categories(&fmu).is_empty(), "{:?}", categories(&fmu));
+    // On without categories: all of them; off without: none.
+    assert_eq!(set(&fmu, 1, &[]), FMI2_OK);
+    fmu.clear();
+    fmu.step(0.3, 0.1);
+    assert!(categories(&fmu).iter().any(|c| c == "logCalls"));
+    assert_eq!(set(&fmu, 0, &[]), FMI2_OK);
+    fmu.clear();
+    fmu.step(0.4, 0.1);
+    assert!(categories(&fmu).is_empty(), "{:?}", categories(&fmu));
+    // Errors are reported whatever the categories.
+    assert_eq!(set(&fmu, 1, &[c"logEvents".as_ptr()]), FMI2_OK);
+    fmu.set_real(U, f64::NAN);
+    assert_eq!(fmu.step(0.5, 0.1), FMI2_ERROR);
+    assert!(fmu.last_error().contains("not finite"));
+}
+
 // ---------------------------------------------------------------- get / set rules
 
 #[test]

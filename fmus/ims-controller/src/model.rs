@@ -51,8 +51,16 @@ enum SafeReason {
     NonFiniteInput,
     NonFiniteInternal,
     ImplausiblePressure,
+    /// A chamber pressure above Ps + P_margin but within [`OVERLOAD_CEILING`] times Ps: the load (or an
+    /// end stop) compresses a chamber beyond what supply can hold; the sensors are believed.
+    Overload,
     Implausible(Finding),
 }
+
+/// Pressures above Ps + P_margin up to this multiple of Ps count as an overload (fault 8): an external
+/// load beyond the cylinder's capacity A1*(Ps - Pt) drives a chamber that high. Readings beyond it (or
+/// below -P_margin) cannot come from the circuit: a failed sensor or a wrong unit (fault 3).
+pub const OVERLOAD_CEILING: f64 = 3.0;
 
 impl SafeReason {
     fn code(self) -> i32 {
@@ -60,6 +68,7 @@ impl SafeReason {
             SafeReason::NonFiniteInput => 1,
             SafeReason::NonFiniteInternal => 2,
             SafeReason::ImplausiblePressure => 3,
+            SafeReason::Overload => 8,
             SafeReason::Implausible(f) => f.code(),
         }
     }
@@ -166,8 +175,12 @@ impl ControllerModel {
         };
         let (lo, hi) = (-self.p_margin, self.params.Ps + self.p_margin);
         let out_of_range = [m.p1, m.p2].iter().any(|p| p.is_finite() && !(lo..=hi).contains(p));
+        let ceiling = OVERLOAD_CEILING * self.params.Ps;
+        let overload = out_of_range && [m.p1, m.p2].iter().all(|p| (lo..=ceiling).contains(p));
         let reason = if !finite {
             None
+        } else if overload {
+            Some(SafeReason::Overload)
         } else if out_of_range {
             Some(SafeReason::ImplausiblePressure)
         } else {
@@ -200,11 +213,21 @@ impl ControllerModel {
             ),
             SafeReason::NonFiniteInternal => format!("a non-finite value appeared inside the control law: {closed}"),
             SafeReason::ImplausiblePressure => format!(
-                "measured pressures P1 = {} Pa, P2 = {} Pa lie outside the plausible range [{}, {}] Pa (likely cause: a failed pressure sensor or a wrong scale): {closed}",
+                "sensor fault or wrong unit: measured pressures P1 = {} Pa, P2 = {} Pa leave [{}, {}] Pa (-P_margin to {} x Ps), which no load on the cylinder can cause (likely cause: a failed pressure sensor or pressures not in absolute Pa): {closed}",
                 G(m.p1),
                 G(m.p2),
                 G(-self.p_margin),
-                G(p.Ps + self.p_margin)
+                G(OVERLOAD_CEILING * p.Ps),
+                G(OVERLOAD_CEILING)
+            ),
+            SafeReason::Overload => format!(
+                "overload: measured pressures P1 = {} Pa, P2 = {} Pa exceed the supply pressure Ps = {} Pa by more than P_margin = {} Pa; an external load beyond the cylinder's capacity (A1*(Ps - Pt) = {} N extending, A2*(Ps - Pt) = {} N retracting) compresses a chamber: {closed}",
+                G(m.p1),
+                G(m.p2),
+                G(p.Ps),
+                G(self.p_margin),
+                G(p.A1 * (p.Ps - p.Pt)),
+                G(p.A2 * (p.Ps - p.Pt))
             ),
             SafeReason::Implausible(Finding::PositionOutsideStroke { x }) => format!(
                 "input 'x' = {} m lies outside the stroke [0, {}] m by more than x_margin = {} m (likely cause: a position sensor offset, a wrong scale or a wrong x_max): {closed}",

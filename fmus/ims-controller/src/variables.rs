@@ -185,10 +185,11 @@ ims_fmu::variables! {
     /// pressure force, adapted valve gains, no velocity feedback)
     parameter structure => control.structure: Integer = 3, range 1..=3;
     /// 0 = normal; 1 = a non-finite input, 2 = a non-finite value inside the control law, 3 = a pressure
-    /// outside [-P_margin, Ps + P_margin], 4 = a position outside the stroke by more than x_margin, 5 =
-    /// |x_dot| above x_dot_max, 6 = pressure levels that show another unit than Pa (kPa, bar, MPa), 7 = a
-    /// position that looks like millimetres (or jumps faster than x_dot_max): in each fault case both
-    /// valves are closed for that sample
+    /// below -P_margin or above 3*Ps (sensor fault or wrong unit), 4 = a position outside the stroke by
+    /// more than x_margin, 5 = |x_dot| above x_dot_max, 6 = pressure levels that show another unit than Pa
+    /// (kPa, bar, MPa), 7 = a position that looks like millimetres (or jumps faster than x_dot_max), 8 =
+    /// overload: a pressure above Ps + P_margin (up to 3*Ps) from a load beyond the cylinder's capacity:
+    /// in each fault case both valves are closed for that sample
     output fault => fault: Integer, depends inputs;
     /// Control updates committed since the start
     output samples => samples: Integer, depends inputs;

@@ -219,6 +219,35 @@ fn implausible_positions_and_velocities_are_faults_naming_the_input() {
 }
 
 #[test]
+fn an_overload_is_told_apart_from_a_sensor_fault() {
+    // Defaults: Ps = 200 bar, P_margin = 50 bar. 300 bar is an overload (fault 8), 1e9 Pa or -1 MPa cannot
+    // come from the circuit (fault 3).
+    let cases: [(&str, f64, i32, &str); 3] = [
+        ("P1 = 300 bar", 3e7, 8, "overload"),
+        ("P1 = 1e9 Pa", 1e9, 3, "sensor fault or wrong unit"),
+        ("P1 = -1 MPa", -1e7, 3, "sensor fault or wrong unit"),
+    ];
+    for (what, p1, code, text) in cases {
+        let c = started();
+        drive(&c, 0, 100, inputs);
+        let (run, warnings) = drive(&c, 100, 3, |k| {
+            let mut m = inputs(k);
+            m[2] = p1;
+            m
+        });
+        assert!(run.iter().all(|s| s.0 == code && s.1 == 0.0 && s.2 == 0.0), "{what}: {run:?}");
+        assert_eq!(warnings.len(), 1, "{what}: logged once when it begins: {warnings:?}");
+        assert!(warnings[0].contains(text), "{what}: {}", warnings[0]);
+        if code == 8 {
+            // The capacity that was exceeded, in N: A1*(Ps - Pt) of the default cylinder.
+            assert!(warnings[0].contains("A1*(Ps - Pt) = 125326"), "{}", warnings[0]);
+        }
+        let (back, _) = drive(&c, 103, 2, inputs);
+        assert_eq!(back[0].0, 0, "{what}: recovery at the next plausible sample");
+    }
+}
+
+#[test]
 fn a_reference_outside_the_usable_stroke_is_clamped_with_one_warning() {
     let c = started();
     drive(&c, 0, 10, inputs);

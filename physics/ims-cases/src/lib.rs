@@ -134,33 +134,89 @@ fn case2(t: f64) -> Reference {
     Reference { x_d: base + dither(t, 1.8) + dither(t, 4.6), x_d_dot, x_d_ddot: 0.0, f_ext: -10.0e3 }
 }
 
+/// A user's own case: a trapezoidal (or, when too short to cruise, triangular) point-to-point move and a
+/// constant load that starts at a given time. Case 3 is one of these.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Move {
+    /// Start and end position [m].
+    pub x_start: f64,
+    pub x_end: f64,
+    /// Time the move starts [s].
+    pub t_start: f64,
+    /// Cruise speed [m/s] (> 0) and acceleration = deceleration [m/s^2] (> 0).
+    pub v: f64,
+    pub a: f64,
+    /// External load F_ext [N], positive in +x, applied from `t_load` on (0 before).
+    pub f_load: f64,
+    pub t_load: f64,
+}
+
+impl Move {
+    /// Case 3: 0.1 m to 0.5 m from 1.0 s, 1 m/s^2 up and down, cruise at 0.6 m/s, -10 kN throughout.
+    pub const CASE3: Move = Move { x_start: 0.1, x_end: 0.5, t_start: 1.0, v: 0.6, a: 1.0, f_load: -10.0e3, t_load: 0.0 };
+
+    /// Why the move cannot be run, if it cannot: every number finite, speed and acceleration > 0.
+    pub fn check(&self) -> Result<(), String> {
+        let all = [self.x_start, self.x_end, self.t_start, self.v, self.a, self.f_load, self.t_load];
+        if !all.iter().all(|x| x.is_finite()) {
+            return Err(format!("the move {self:?} has a non-finite value"));
+        }
+        if !(self.v > 0.0 && self.a > 0.0) {
+            return Err(format!("the move's speed {} m/s and acceleration {} m/s2 must be > 0", self.v, self.a));
+        }
+        Ok(())
+    }
+
+    /// Peak speed [m/s]: the cruise speed, or less when the move is too short to reach it.
+    pub fn peak_speed(&self) -> f64 {
+        self.v.min((self.a * (self.x_end - self.x_start).abs()).sqrt())
+    }
+
+    /// Duration of the move from `t_start` [s].
+    pub fn duration(&self) -> f64 {
+        let d = (self.x_end - self.x_start).abs();
+        let v = self.peak_speed();
+        if v <= 0.0 {
+            return 0.0;
+        }
+        v / self.a + d / v
+    }
+
+    /// Time at which the move has ended and the load has been applied [s].
+    pub fn end_time(&self) -> f64 {
+        (self.t_start + self.duration()).max(self.t_load)
+    }
+
+    pub fn reference(&self, t: f64) -> Reference {
+        let dir = if self.x_end >= self.x_start { 1.0 } else { -1.0 };
+        let a = self.a;
+        let v = self.peak_speed();
+        let t_acc = v / a;
+        let d_acc = 0.5 * a * t_acc * t_acc;
+        let t1 = self.t_start + t_acc;
+        let t3 = self.t_start + self.duration();
+        let t2 = t3 - t_acc;
+        let (s, s_dot, s_ddot) = if !after(t, self.t_start) || v <= 0.0 {
+            (0.0, 0.0, 0.0)
+        } else if !after(t, t1) {
+            let u = t - self.t_start;
+            (0.5 * a * u * u, a * u, a)
+        } else if !after(t, t2) {
+            (d_acc + v * (t - t1), v, 0.0)
+        } else if !after(t, t3) {
+            let u = t3 - t;
+            ((self.x_end - self.x_start).abs() - 0.5 * a * u * u, a * u, -a)
+        } else {
+            ((self.x_end - self.x_start).abs(), 0.0, 0.0)
+        };
+        let f_ext = if after(t, self.t_load) { self.f_load } else { 0.0 };
+        Reference { x_d: self.x_start + dir * s, x_d_dot: dir * s_dot, x_d_ddot: dir * s_ddot, f_ext }
+    }
+}
+
 /// Case 3's trapezoidal move: 0.1 m to 0.5 m from 1.0 s, 1 m/s^2 up and down, cruise at 0.6 m/s.
 fn case3(t: f64) -> Reference {
-    const A: f64 = 1.0;
-    const V: f64 = 0.6;
-    const T0: f64 = 1.0;
-    const X0: f64 = 0.1;
-    const X1: f64 = 0.5;
-    let t_acc = V / A;
-    let d_acc = 0.5 * A * t_acc * t_acc;
-    let t_cruise = (X1 - X0 - 2.0 * d_acc) / V;
-    let t1 = T0 + t_acc;
-    let t2 = t1 + t_cruise;
-    let t3 = t2 + t_acc;
-    let (x_d, x_d_dot, x_d_ddot) = if !after(t, T0) {
-        (X0, 0.0, 0.0)
-    } else if !after(t, t1) {
-        let s = t - T0;
-        (X0 + 0.5 * A * s * s, A * s, A)
-    } else if !after(t, t2) {
-        (X0 + d_acc + V * (t - t1), V, 0.0)
-    } else if !after(t, t3) {
-        let s = t3 - t;
-        (X1 - 0.5 * A * s * s, A * s, -A)
-    } else {
-        (X1, 0.0, 0.0)
-    };
-    Reference { x_d, x_d_dot, x_d_ddot, f_ext: -10.0e3 }
+    Move::CASE3.reference(t)
 }
 
 #[cfg(test)]
@@ -169,6 +225,24 @@ mod tests {
 
     fn close(a: f64, b: f64, tol: f64) -> bool {
         (a - b).abs() <= tol
+    }
+
+    #[test]
+    fn a_move_reaches_its_end_with_the_given_speed_and_acceleration() {
+        let m = Move { x_start: 0.05, x_end: 0.3, t_start: 0.5, v: 0.2, a: 2.0, f_load: 5e3, t_load: 0.4 };
+        // 0.1 s up, 1.15 s cruise, 0.1 s down.
+        assert!(close(m.duration(), 1.35, 1e-12), "{}", m.duration());
+        assert!(close(m.reference(0.5 + 1.35).x_d, 0.3, 1e-12));
+        assert!(close(m.reference(1.0).x_d_dot, 0.2, 1e-12));
+        assert_eq!(m.reference(0.39).f_ext, 0.0);
+        assert_eq!(m.reference(0.4).f_ext, 5e3);
+        // Backwards and too short to cruise: a triangle peaking at sqrt(a*d).
+        let back = Move { x_start: 0.3, x_end: 0.28, v: 1.0, ..m };
+        assert!(close(back.peak_speed(), 0.2, 1e-12));
+        assert!(close(back.reference(back.t_start + 0.1).x_d_dot, -0.2, 1e-12));
+        assert!(close(back.reference(10.0).x_d, 0.28, 1e-12));
+        assert!(Move { v: 0.0, ..m }.check().is_err());
+        assert!(Move { x_end: f64::NAN, ..m }.check().is_err());
     }
 
     #[test]
