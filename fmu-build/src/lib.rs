@@ -2,6 +2,7 @@
 //! `fmu-build` binary and by the tests that keep the committed descriptions honest.
 
 mod archive;
+pub mod datasheet;
 pub mod platform;
 pub mod record;
 pub mod registry;

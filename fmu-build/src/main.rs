@@ -7,7 +7,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 use fmu_build::platform::{build_cross, build_host, Platform, ALL, HOST};
-use fmu_build::ssp::{write_parameter_sets, write_ssp, Datasheet};
+use fmu_build::ssp::{write_parameter_sets, write_ssp, Datasheet, Scenario, Valve};
+use ims_cases::{Case, Move};
 use fmu_build::{descriptions, package, select, stamp, target_dir, workspace_root, write_checksums};
 
 #[derive(Parser)]
@@ -67,18 +68,25 @@ struct DatasheetArgs {
     /// Tank pressure, absolute [bar].
     #[arg(long)]
     tank_bar_abs: f64,
-    /// Valve 1 (head side) rated flow [l/min] ...
-    #[arg(long)]
-    valve1_flow_lpm: f64,
+    /// Valve 1 (head side) flow gain kv of one metering edge, Q = kv*u*sqrt(dP) [m3/(s.Pa0.5)]; or give
+    /// --valve1-flow-lpm with --valve1-dp-bar.
+    #[arg(long, conflicts_with_all = ["valve1_flow_lpm", "valve1_dp_bar"])]
+    valve1_kv: Option<f64>,
+    /// Valve 1 rated flow [l/min] ...
+    #[arg(long, requires = "valve1_dp_bar")]
+    valve1_flow_lpm: Option<f64>,
     /// ... at this pressure drop across one metering edge [bar].
-    #[arg(long)]
-    valve1_dp_bar: f64,
-    /// Valve 2 (rod side) rated flow [l/min] ...
-    #[arg(long)]
-    valve2_flow_lpm: f64,
+    #[arg(long, requires = "valve1_flow_lpm")]
+    valve1_dp_bar: Option<f64>,
+    /// Valve 2 (rod side) flow gain kv [m3/(s.Pa0.5)]; or --valve2-flow-lpm with --valve2-dp-bar.
+    #[arg(long, conflicts_with_all = ["valve2_flow_lpm", "valve2_dp_bar"])]
+    valve2_kv: Option<f64>,
+    /// Valve 2 rated flow [l/min] ...
+    #[arg(long, requires = "valve2_dp_bar")]
+    valve2_flow_lpm: Option<f64>,
     /// ... at this pressure drop across one metering edge [bar].
-    #[arg(long)]
-    valve2_dp_bar: f64,
+    #[arg(long, requires = "valve2_flow_lpm")]
+    valve2_dp_bar: Option<f64>,
     /// Nominal moving mass: piston, rod and what they carry [kg].
     #[arg(long)]
     mass_kg: f64,
@@ -97,7 +105,41 @@ struct DatasheetArgs {
     /// Viscous friction [N.s/m].
     #[arg(long, default_value_t = 2000.0)]
     friction_ns_per_m: f64,
-    /// Directory for ImsController.ssv and ImsPlant.ssv.
+    /// Controller sample time T_s, also the loop's communication step [ms].
+    #[arg(long, default_value_t = 5.0)]
+    sample_time_ms: f64,
+    /// Rod-side pressure the controller holds (p2_hold, base_p2) and the plant starts with (P2_0),
+    /// absolute [bar].
+    #[arg(long, default_value_t = 31.0)]
+    p2_hold_bar_abs: f64,
+    /// Initial piston position [mm]; default: the scenario's reference at t = 0.
+    #[arg(long)]
+    x0_mm: Option<f64>,
+    /// The paper's case (1, 2 or 3) to run; ignored when your own move is given.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(i32).range(1..=3))]
+    case: i32,
+    /// Your own move instead of a paper case: start position [mm] ...
+    #[arg(long, requires = "move_to_mm")]
+    move_from_mm: Option<f64>,
+    /// ... end position [mm] (giving it selects your own move: ImsScenario's case 4) ...
+    #[arg(long)]
+    move_to_mm: Option<f64>,
+    /// ... start time [s] ...
+    #[arg(long, default_value_t = 1.0)]
+    move_start_s: f64,
+    /// ... cruise speed [m/s] ...
+    #[arg(long, default_value_t = 0.2)]
+    move_speed_m_per_s: f64,
+    /// ... acceleration and deceleration [m/s2].
+    #[arg(long, default_value_t = 1.0)]
+    move_accel_m_per_s2: f64,
+    /// With your own move: the external load in +x from --load-start-s on (negative resists extension) [N].
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
+    load_n: f64,
+    /// With your own move: time the load is applied [s].
+    #[arg(long, default_value_t = 0.0)]
+    load_start_s: f64,
+    /// Directory for ImsScenario.ssv, ImsController.ssv and ImsPlant.ssv.
     #[arg(long, default_value = "target/fmu/parameter-set")]
     out: std::path::PathBuf,
     /// Also write an SSP package of the closed loop with these parameter sets (needs the packaged FMUs).
@@ -105,9 +147,17 @@ struct DatasheetArgs {
     ssp: Option<std::path::PathBuf>,
 }
 
+fn valve(kv: Option<f64>, flow_lpm: Option<f64>, dp_bar: Option<f64>, which: &str) -> Result<Valve, String> {
+    match (kv, flow_lpm, dp_bar) {
+        (Some(kv), None, None) => Ok(Valve::Kv(kv)),
+        (None, Some(q), Some(dp)) => Ok(Valve::Rated { flow: q / 6e4, dp: dp * 1e5 }),
+        _ => Err(format!("{which}: give --{which}-kv, or --{which}-flow-lpm with --{which}-dp-bar")),
+    }
+}
+
 impl DatasheetArgs {
-    fn datasheet(&self) -> Datasheet {
-        Datasheet {
+    fn datasheet(&self) -> Result<Datasheet, String> {
+        Ok(Datasheet {
             bore: self.bore_mm * 1e-3,
             rod: self.rod_mm * 1e-3,
             stroke: self.stroke_mm * 1e-3,
@@ -115,28 +165,52 @@ impl DatasheetArgs {
             v02: self.dead_volume_rod_l * 1e-3,
             ps: self.supply_bar_abs * 1e5,
             pt: self.tank_bar_abs * 1e5,
-            q1_rated: self.valve1_flow_lpm / 6e4,
-            dp1_rated: self.valve1_dp_bar * 1e5,
-            q2_rated: self.valve2_flow_lpm / 6e4,
-            dp2_rated: self.valve2_dp_bar * 1e5,
+            valve1: valve(self.valve1_kv, self.valve1_flow_lpm, self.valve1_dp_bar, "valve1")?,
+            valve2: valve(self.valve2_kv, self.valve2_flow_lpm, self.valve2_dp_bar, "valve2")?,
             mass: self.mass_kg,
             mass_min: self.mass_min_kg,
             mass_max: self.mass_max_kg,
             load_min: self.load_min_n,
             load_max: self.load_max_n,
             friction: self.friction_ns_per_m,
+            t_s: self.sample_time_ms * 1e-3,
+            p2_hold: self.p2_hold_bar_abs * 1e5,
+            x0: self.x0_mm.map(|x| x * 1e-3),
+        })
+    }
+
+    fn scenario(&self) -> Result<Scenario, String> {
+        match self.move_to_mm {
+            Some(to) => {
+                let from = self.move_from_mm.or(self.x0_mm).ok_or("your own move needs --move-from-mm (or --x0-mm)")?;
+                Ok(Scenario::Own(Move {
+                    x_start: from * 1e-3,
+                    x_end: to * 1e-3,
+                    t_start: self.move_start_s,
+                    v: self.move_speed_m_per_s,
+                    a: self.move_accel_m_per_s2,
+                    f_load: self.load_n,
+                    t_load: self.load_start_s,
+                }))
+            }
+            None => Case::from_number(self.case.into()).map(Scenario::Paper).ok_or_else(|| format!("no paper case {}", self.case)),
         }
     }
 }
 
 fn parameter_set(root: &std::path::Path, a: &DatasheetArgs) -> Result<(), String> {
-    let sheet = a.datasheet();
+    let sheet = a.datasheet()?;
+    let scenario = a.scenario()?;
     let out = if a.out.is_absolute() { a.out.clone() } else { std::env::current_dir().map_err(|e| e.to_string())?.join(&a.out) };
-    for p in write_parameter_sets(&out, &sheet)? {
+    // An SSP is a runnable experiment: refuse a scenario the cylinder cannot do before writing anything.
+    if a.ssp.is_some() {
+        sheet.check_scenario(&scenario)?;
+    }
+    for p in write_parameter_sets(&out, &sheet, &scenario)? {
         println!("{}", p.display());
     }
     if let Some(ssp) = &a.ssp {
-        println!("{}", write_ssp(ssp, &target_dir(root).join("fmu"), &sheet)?.display());
+        println!("{}", write_ssp(ssp, &target_dir(root).join("fmu"), &sheet, &scenario)?.display());
     }
     Ok(())
 }
@@ -199,7 +273,7 @@ fn run(args: Args) -> Result<(), String> {
     }
     if fmus.len() == fmu_build::registry::FMUS.len() {
         let ssp = fmu_dir.join("ImsClosedLoop.ssp");
-        println!("{}", write_ssp(&ssp, &fmu_dir, &Datasheet::project_default())?.display());
+        println!("{}", write_ssp(&ssp, &fmu_dir, &Datasheet::project_default(), &Scenario::Paper(Case::One))?.display());
     }
     println!("{}", write_checksums(&fmu_dir)?.display());
     Ok(())

@@ -2,190 +2,15 @@
 //! with their connections, a default experiment at 5 ms, and one parameter set per FMU (resources/*.ssv),
 //! both written from one cylinder datasheet so that controller and plant see the same cylinder and valves.
 
-use std::f64::consts::FRAC_PI_4;
 use std::path::{Path, PathBuf};
 
-use ims_controller_fmu::bounds::MassAndLoad;
 use ims_fmu::description::legal;
 use ims_fmu::variables::Variable;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
+pub use crate::datasheet::{Datasheet, Parameter, Scenario, Valve, Value};
 use crate::registry::{find, FmuSpec};
-
-/// A cylinder-and-valves datasheet, in SI units; pressures absolute.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Datasheet {
-    /// Piston (bore) diameter [m].
-    pub bore: f64,
-    /// Rod diameter [m].
-    pub rod: f64,
-    /// Stroke [m].
-    pub stroke: f64,
-    /// Dead volume of the head side at x = 0 (hoses, valve block) [m3].
-    pub v01: f64,
-    /// Dead volume of the rod side at x = stroke [m3].
-    pub v02: f64,
-    /// Supply pressure, absolute [Pa].
-    pub ps: f64,
-    /// Tank pressure, absolute [Pa].
-    pub pt: f64,
-    /// Valve 1 (head side): rated flow [m3/s] at the rated pressure drop across one metering edge [Pa].
-    pub q1_rated: f64,
-    pub dp1_rated: f64,
-    /// Valve 2 (rod side): rated flow [m3/s] at its rated pressure drop [Pa].
-    pub q2_rated: f64,
-    pub dp2_rated: f64,
-    /// Nominal moving mass (plant) and the range the controller must cover [kg].
-    pub mass: f64,
-    pub mass_min: f64,
-    pub mass_max: f64,
-    /// Range of the external load in +x [N] (a load resisting extension is negative).
-    pub load_min: f64,
-    pub load_max: f64,
-    /// Viscous friction [N.s/m].
-    pub friction: f64,
-}
-
-/// One parameter value of an SSV file.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-}
-
-/// A named value with the text written beside it in the SSV (unit and meaning).
-pub type Parameter = (&'static str, Value, String);
-
-impl Datasheet {
-    /// The cylinder and valves the FMUs' defaults describe: bore 90 mm, rod 64.8 mm, stroke 600 mm,
-    /// 0.5 l dead volumes, 200 bar supply and 3 bar tank (absolute), valves of 106.8 l/min at 10 bar
-    /// (kv = 1.78e-6 m3/(s.Pa0.5)), 400 kg (250-600 kg), loads within +-62.5 kN, 2000 N.s/m.
-    pub fn project_default() -> Self {
-        Datasheet {
-            bore: 0.09,
-            rod: 0.0648,
-            stroke: 0.6,
-            v01: 5e-4,
-            v02: 5e-4,
-            ps: 20e6,
-            pt: 0.3e6,
-            q1_rated: 1.78e-3,
-            dp1_rated: 1e6,
-            q2_rated: 1.78e-3,
-            dp2_rated: 1e6,
-            mass: 400.0,
-            mass_min: 250.0,
-            mass_max: 600.0,
-            load_min: -62.5e3,
-            load_max: 62.5e3,
-            friction: 2000.0,
-        }
-    }
-
-    fn check(&self) -> Result<(), String> {
-        let positive = [
-            ("bore", self.bore),
-            ("rod", self.rod),
-            ("stroke", self.stroke),
-            ("head-side dead volume", self.v01),
-            ("rod-side dead volume", self.v02),
-            ("supply pressure", self.ps),
-            ("valve 1 rated flow", self.q1_rated),
-            ("valve 1 rated pressure drop", self.dp1_rated),
-            ("valve 2 rated flow", self.q2_rated),
-            ("valve 2 rated pressure drop", self.dp2_rated),
-            ("mass", self.mass),
-            ("minimum mass", self.mass_min),
-        ];
-        for (what, x) in positive {
-            if !(x.is_finite() && x > 0.0) {
-                return Err(format!("{what} = {x}: must be a finite value > 0"));
-            }
-        }
-        let rules = [
-            (self.rod < self.bore, format!("rod {} m must be thinner than the bore {} m", self.rod, self.bore)),
-            (self.pt.is_finite() && self.pt >= 0.0, format!("tank pressure {} Pa (absolute) must be >= 0", self.pt)),
-            (self.ps > self.pt, format!("supply pressure {} Pa must exceed the tank pressure {} Pa", self.ps, self.pt)),
-            (self.mass_max.is_finite() && self.mass_max >= self.mass_min, format!("maximum mass {} kg must be >= the minimum {} kg", self.mass_max, self.mass_min)),
-            ((self.mass_min..=self.mass_max).contains(&self.mass), format!("mass {} kg must lie in [{}, {}] kg", self.mass, self.mass_min, self.mass_max)),
-            (self.load_min.is_finite() && self.load_max.is_finite() && self.load_max >= self.load_min, format!("load range [{}, {}] N must be finite and ordered", self.load_min, self.load_max)),
-            (self.friction.is_finite() && self.friction >= 0.0, format!("friction {} N.s/m must be >= 0", self.friction)),
-        ];
-        match rules.into_iter().find(|(ok, _)| !ok) {
-            Some((_, e)) => Err(e),
-            None => Ok(()),
-        }
-    }
-
-    /// Parameters common to controller and plant: the cylinder's geometry, the pressures and the valves.
-    fn shared(&self) -> Vec<Parameter> {
-        let a1 = FRAC_PI_4 * self.bore * self.bore;
-        let a2 = FRAC_PI_4 * (self.bore * self.bore - self.rod * self.rod);
-        let kv1 = self.q1_rated / self.dp1_rated.sqrt();
-        let kv2 = self.q2_rated / self.dp2_rated.sqrt();
-        vec![
-            ("A1", Value::Real(a1), format!("m2: head-side piston area, bore {} mm", self.bore * 1e3)),
-            ("A2", Value::Real(a2), format!("m2: rod-side annulus area, rod {} mm", self.rod * 1e3)),
-            ("V01", Value::Real(self.v01), "m3: head-side dead volume at x = 0".into()),
-            ("V02", Value::Real(self.v02), "m3: rod-side dead volume at x = x_max".into()),
-            ("x_max", Value::Real(self.stroke), "m: stroke".into()),
-            ("Ps", Value::Real(self.ps), "Pa, absolute: supply pressure".into()),
-            ("Pt", Value::Real(self.pt), "Pa, absolute: tank pressure".into()),
-            (
-                "kv1",
-                Value::Real(kv1),
-                format!("m3/(s.Pa0.5): valve 1, {} l/min at {} bar", self.q1_rated * 6e4, self.dp1_rated * 1e-5),
-            ),
-            (
-                "kv2",
-                Value::Real(kv2),
-                format!("m3/(s.Pa0.5): valve 2, {} l/min at {} bar", self.q2_rated * 6e4, self.dp2_rated * 1e-5),
-            ),
-        ]
-    }
-
-    /// The plant's parameter set.
-    pub fn plant(&self) -> Result<Vec<Parameter>, String> {
-        self.check()?;
-        let mut p = self.shared();
-        p.push(("m", Value::Real(self.mass), "kg: moving mass".into()));
-        p.push(("b", Value::Real(self.friction), "N.s/m: viscous friction".into()));
-        Ok(p)
-    }
-
-    /// The controller's parameter set: the same cylinder and valves, and the adaptation bounds derived
-    /// from the mass and load ranges (theta1 = 1/m, theta3 = F/m, theta2 = b/m; eq. (19)).
-    pub fn controller(&self) -> Result<Vec<Parameter>, String> {
-        self.check()?;
-        let b = MassAndLoad { m_min: self.mass_min, m_max: self.mass_max, f_min: self.load_min, f_max: self.load_max }
-            .theta_bounds()
-            .map_err(|(name, value, rule)| format!("{name} = {value}: {rule}"))?;
-        let theta2 = self.friction / self.mass;
-        let theta2_max = f64::max(20.0, 2.0 * self.friction / self.mass_min);
-        let mut p = self.shared();
-        p.extend([
-            ("theta_min_1", Value::Real(b.theta_min_1), format!("1/kg: 1/m_max, m_max = {} kg", self.mass_max)),
-            ("theta_max_1", Value::Real(b.theta_max_1), format!("1/kg: 1/m_min, m_min = {} kg", self.mass_min)),
-            ("theta_hat_0_1", Value::Real(1.0 / self.mass), format!("1/kg: 1/m, m = {} kg", self.mass)),
-            ("theta_min_2", Value::Real(0.0), "1/s: b/m >= 0".into()),
-            ("theta_max_2", Value::Real(theta2_max), "1/s: max(20, 2 b/m_min)".into()),
-            ("theta_hat_0_2", Value::Real(theta2), format!("1/s: b/m, b = {} N.s/m", self.friction)),
-            (
-                "theta_min_3",
-                Value::Real(b.theta_min_3),
-                format!("m/s2: least F/m over loads [{}, {}] N and the mass range", self.load_min, self.load_max),
-            ),
-            ("theta_max_3", Value::Real(b.theta_max_3), "m/s2: greatest F/m over the same ranges".into()),
-            ("theta_hat_0_3", Value::Real(0.0f64.clamp(b.theta_min_3, b.theta_max_3)), "m/s2: no load assumed at the start (within the bounds)".into()),
-            ("m_min", Value::Real(self.mass_min), "kg: the mass range the bounds come from".into()),
-            ("m_max", Value::Real(self.mass_max), "kg".into()),
-            ("F_min", Value::Real(self.load_min), "N: the load range the bounds come from".into()),
-            ("F_max", Value::Real(self.load_max), "N".into()),
-        ]);
-        Ok(p)
-    }
-}
 
 fn num(x: f64) -> String {
     format!("{x}")
@@ -279,13 +104,10 @@ pub const CONNECTIONS: &[(&str, &str, &str, &str)] = &[
     ("ImsController", "u_v2", "ImsPlant", "u_v2"),
 ];
 
-/// The communication step of the default experiment [s] (the controller's T_s).
-pub const STEP: f64 = 0.005;
-
 /// SystemStructure.ssd: elements with the connectors that are connected or parameterized, connections,
 /// parameter bindings to resources/<id>.ssv, and the default experiment (libcosim reads the step from
 /// its com.opensimulationplatform annotation).
-pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64) -> Result<String, String> {
+pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64, step: f64) -> Result<String, String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     let r: XmlResult = (|| {
         start(&mut w)?;
@@ -335,7 +157,7 @@ pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64) -> Result<String,
                                 .write_inner_content(|w| {
                                     w.create_element("osp:Algorithm").write_inner_content(|w| {
                                         w.create_element("osp:FixedStepAlgorithm")
-                                            .with_attribute(("baseStepSize", num(STEP).as_str()))
+                                            .with_attribute(("baseStepSize", num(step).as_str()))
                                             .write_empty()?;
                                         Ok::<(), std::io::Error>(())
                                     })?;
@@ -392,22 +214,24 @@ fn component(w: &mut Xml, spec: &FmuSpec, params: &[Parameter]) -> XmlResult {
     Ok(())
 }
 
-/// The parameter sets of the three FMUs for `sheet` and scenario `case`: (spec, parameters) in the
-/// order scenario, controller, plant.
-pub fn parameter_sets(sheet: &Datasheet, case: i32) -> Result<Vec<(&'static FmuSpec, Vec<Parameter>)>, String> {
+/// The parameter sets of the three FMUs for `sheet` running `scenario`: (spec, parameters) in the order
+/// scenario, controller, plant.
+pub fn parameter_sets(sheet: &Datasheet, scenario: &Scenario) -> Result<Vec<(&'static FmuSpec, Vec<Parameter>)>, String> {
     let spec = |id: &str| find(id).ok_or_else(|| format!("no FMU {id} in the registry"));
-    let scenario = vec![("case", Value::Integer(case), "which of the paper's cases".to_string())];
     Ok(vec![
-        (spec("ImsScenario")?, scenario),
+        (spec("ImsScenario")?, for_fmu(spec("ImsScenario")?, &scenario.parameters())?),
         (spec("ImsController")?, for_fmu(spec("ImsController")?, &sheet.controller()?)?),
-        (spec("ImsPlant")?, for_fmu(spec("ImsPlant")?, &sheet.plant()?)?),
+        (spec("ImsPlant")?, for_fmu(spec("ImsPlant")?, &sheet.plant(scenario)?)?),
     ])
 }
 
-/// Writes the SSP package at `path` from the packaged FMUs in `fmu_dir`; returns its path.
-pub fn write_ssp(path: &Path, fmu_dir: &Path, sheet: &Datasheet) -> Result<PathBuf, String> {
-    let sets = parameter_sets(sheet, 1)?;
-    let mut entries = vec![("SystemStructure.ssd".to_string(), ssd(&sets, 7.0)?.into_bytes())];
+/// Writes the SSP package at `path` from the packaged FMUs in `fmu_dir`, after checking that the
+/// cylinder can run `scenario`; returns its path. The default experiment steps at the sample time and
+/// stops at the scenario's stop time.
+pub fn write_ssp(path: &Path, fmu_dir: &Path, sheet: &Datasheet, scenario: &Scenario) -> Result<PathBuf, String> {
+    sheet.check_scenario(scenario)?;
+    let sets = parameter_sets(sheet, scenario)?;
+    let mut entries = vec![("SystemStructure.ssd".to_string(), ssd(&sets, scenario.stop_time(), sheet.t_s)?.into_bytes())];
     for (spec, params) in &sets {
         let fmu = fmu_dir.join(format!("{}.fmu", spec.identifier));
         let bytes = std::fs::read(&fmu).map_err(|e| format!("{} is missing ({e}): package the FMUs first", fmu.display()))?;
@@ -418,11 +242,13 @@ pub fn write_ssp(path: &Path, fmu_dir: &Path, sheet: &Datasheet) -> Result<PathB
     Ok(path.to_path_buf())
 }
 
-/// Writes `<dir>/ImsController.ssv` and `<dir>/ImsPlant.ssv` for `sheet`; returns their paths.
-pub fn write_parameter_sets(dir: &Path, sheet: &Datasheet) -> Result<Vec<PathBuf>, String> {
+/// Writes `<dir>/ImsScenario.ssv`, `<dir>/ImsController.ssv` and `<dir>/ImsPlant.ssv` for `sheet` and
+/// `scenario`; returns their paths.
+pub fn write_parameter_sets(dir: &Path, sheet: &Datasheet, scenario: &Scenario) -> Result<Vec<PathBuf>, String> {
+    let sets = parameter_sets(sheet, scenario)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let mut out = Vec::new();
-    for (spec, params) in parameter_sets(sheet, 1)?.iter().skip(1) {
+    for (spec, params) in &sets {
         let path = dir.join(format!("{}.ssv", spec.identifier));
         std::fs::write(&path, ssv(spec.identifier, params)?).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         out.push(path);
@@ -433,31 +259,59 @@ pub fn write_parameter_sets(dir: &Path, sheet: &Datasheet) -> Result<Vec<PathBuf
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ims_cases::{Case, Move};
     use ims_fmu::variables::Start;
 
     fn value(set: &[Parameter], name: &str) -> Option<Value> {
         set.iter().find(|(n, _, _)| *n == name).map(|(_, v, _)| v.clone())
     }
 
+    fn real(set: &[Parameter], name: &str) -> f64 {
+        match value(set, name) {
+            Some(Value::Real(x)) => x,
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+
+    const CASE1: Scenario = Scenario::Paper(Case::One);
+
     #[test]
     fn controller_and_plant_get_the_same_cylinder_and_valves() {
-        let sets = parameter_sets(&Datasheet::project_default(), 1).unwrap();
+        let sets = parameter_sets(&Datasheet::project_default(), &CASE1).unwrap();
         let (ctrl, plant) = (&sets[1].1, &sets[2].1);
-        for name in ["A1", "A2", "V01", "V02", "x_max", "Ps", "Pt"] {
-            assert!(value(ctrl, name).is_some(), "{name}");
-            assert_eq!(value(ctrl, name), value(plant, name), "{name}");
-        }
-        for name in ["kv1", "kv2"] {
+        for name in ["A1", "A2", "V01", "V02", "x_max", "Ps", "Pt", "kv1", "kv2"] {
             assert!(value(ctrl, name).is_some(), "{name}");
             assert_eq!(value(ctrl, name), value(plant, name), "{name}");
         }
     }
 
     #[test]
+    fn the_loop_starts_consistently() {
+        let sheet = Datasheet { p2_hold: 4e6, t_s: 0.002, ..Datasheet::project_default() };
+        let sets = parameter_sets(&sheet, &CASE1).unwrap();
+        let (ctrl, plant) = (&sets[1].1, &sets[2].1);
+        // The plant starts where the controller holds the rod side, at the reference, sampled at T_s.
+        assert_eq!(real(plant, "P2_0"), 4e6);
+        assert_eq!(real(ctrl, "p2_hold"), 4e6);
+        assert_eq!(real(ctrl, "base_p2"), 4e6);
+        assert_eq!(real(plant, "x0"), Case::One.reference(0.0).x_d);
+        assert_eq!(real(ctrl, "T_s"), 0.002);
+        let given = Datasheet { x0: Some(0.2), ..sheet };
+        assert_eq!(real(&given.plant(&CASE1).unwrap(), "x0"), 0.2);
+        let ssd = ssd(&sets, 7.0, 0.002).unwrap();
+        assert!(ssd.contains("baseStepSize=\"0.002\""), "{ssd}");
+    }
+
+    #[test]
     fn the_default_datasheet_gives_the_fmus_defaults() {
-        let sets = parameter_sets(&Datasheet::project_default(), 1).unwrap();
+        let sets = parameter_sets(&Datasheet::project_default(), &CASE1).unwrap();
         for (spec, params) in &sets {
             for (name, v, _) in params {
+                // The plant's own default (2 MPa, the paper's start) differs on purpose: a parameter set
+                // starts the plant at the controller's holding pressure.
+                if *name == "P2_0" {
+                    continue;
+                }
                 let var = (spec.variables)().iter().find(|x| x.name == *name).unwrap();
                 match (v, var.start) {
                     (Value::Real(x), Start::Real(d)) => {
@@ -471,13 +325,69 @@ mod tests {
     }
 
     #[test]
+    fn kv_and_rated_flow_give_the_same_valve() {
+        let rated = Valve::Rated { flow: 60.0 / 6e4, dp: 35e5 };
+        assert!((rated.kv() * (35e5f64).sqrt() - 1e-3).abs() < 1e-15);
+        let sheet = Datasheet { valve1: Valve::Kv(rated.kv()), valve2: rated, ..Datasheet::project_default() };
+        let ctrl = sheet.controller().unwrap();
+        assert_eq!(real(&ctrl, "kv1"), real(&ctrl, "kv2"));
+        let e = Datasheet { valve1: Valve::Kv(-1.0), ..Datasheet::project_default() }.controller().unwrap_err();
+        assert!(e.contains("valve 1 kv"), "{e}");
+    }
+
+    /// The cylinder: bore 50 mm, rod 28 mm, stroke 0.4 m, 160 bar over tank.
+    fn small() -> Datasheet {
+        Datasheet {
+            bore: 0.05,
+            rod: 0.028,
+            stroke: 0.4,
+            ps: 16.1e6,
+            pt: 0.1e6,
+            mass: 100.0,
+            mass_min: 80.0,
+            mass_max: 150.0,
+            load_min: -10e3,
+            load_max: 10e3,
+            t_s: 0.002,
+            ..Datasheet::project_default()
+        }
+    }
+
+    #[test]
+    fn a_case_beyond_the_cylinder_is_refused_with_the_numbers() {
+        let e = small().check_scenario(&CASE1).unwrap_err();
+        assert!(e.contains("case 1"), "{e}");
+        assert!(e.contains("-32000 N") && e.contains("A1*(Ps - Pt) = 31416 N"), "{e}");
+        assert!(e.contains("[0.1, 0.5] m") && e.contains("[0.005, 0.395] m"), "{e}");
+        let own = Scenario::Own(Move { x_start: 0.05, x_end: 0.35, t_start: 0.5, v: 0.2, a: 1.0, f_load: -5e3, t_load: 0.2 });
+        small().check_scenario(&own).unwrap();
+        let pulling = Scenario::Own(Move { x_start: 0.1, x_end: 0.3, f_load: 25e3, ..Move::CASE3 });
+        let e = small().check_scenario(&pulling).unwrap_err();
+        assert!(e.contains("A2*(Ps - Pt) = 21564 N"), "{e}");
+        // The default cylinder runs every paper case.
+        for c in [Case::One, Case::Two, Case::Three] {
+            Datasheet::project_default().check_scenario(&Scenario::Paper(c)).unwrap();
+        }
+    }
+
+    #[test]
+    fn your_own_move_becomes_case_4() {
+        let m = Move { x_start: 0.05, x_end: 0.35, t_start: 0.5, v: 0.2, a: 1.0, f_load: -5e3, t_load: 0.2 };
+        let sets = parameter_sets(&small(), &Scenario::Own(m)).unwrap();
+        assert_eq!(value(&sets[0].1, "case"), Some(Value::Integer(4)));
+        assert_eq!(real(&sets[0].1, "x_end"), 0.35);
+        assert_eq!(real(&sets[0].1, "F_load"), -5e3);
+        assert_eq!(real(&sets[2].1, "x0"), 0.05, "the plant starts at the move's start");
+        assert!((Scenario::Own(m).stop_time() - (0.5 + 1.7 + 1.0)).abs() < 1e-12);
+    }
+
+    #[test]
     fn a_63_36_mm_cylinder_at_160_bar() {
         let sheet = Datasheet {
             bore: 0.063,
             rod: 0.036,
             ps: 161e5,
-            q1_rated: 60.0 / 6e4,
-            dp1_rated: 35e5,
+            valve1: Valve::Rated { flow: 60.0 / 6e4, dp: 35e5 },
             mass: 150.0,
             mass_min: 100.0,
             mass_max: 300.0,
@@ -486,25 +396,26 @@ mod tests {
             ..Datasheet::project_default()
         };
         let ctrl = sheet.controller().unwrap();
-        let a1 = match value(&ctrl, "A1") { Some(Value::Real(x)) => x, _ => panic!() };
-        assert!((a1 - 3.1172e-3).abs() < 1e-7, "{a1}");
+        assert!((real(&ctrl, "A1") - 3.1172e-3).abs() < 1e-7);
         assert_eq!(value(&ctrl, "theta_min_1"), Some(Value::Real(1.0 / 300.0)));
         assert_eq!(value(&ctrl, "theta_max_1"), Some(Value::Real(1.0 / 100.0)));
         assert_eq!(value(&ctrl, "theta_min_3"), Some(Value::Real(-150.0)));
         assert_eq!(value(&ctrl, "theta_max_3"), Some(Value::Real(50.0)));
-        let kv1 = match value(&ctrl, "kv1") { Some(Value::Real(x)) => x, _ => panic!() };
-        assert!((kv1 * (35e5f64).sqrt() - 1e-3).abs() < 1e-15);
     }
 
     #[test]
     fn nonsense_datasheets_are_refused_with_the_reason() {
-        let e = Datasheet { rod: 0.1, ..Datasheet::project_default() }.plant().unwrap_err();
+        let e = Datasheet { rod: 0.1, ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
         assert!(e.contains("rod"), "{e}");
         let e = Datasheet { pt: 30e6, ..Datasheet::project_default() }.controller().unwrap_err();
         assert!(e.contains("supply pressure"), "{e}");
         let e = Datasheet { mass: 1000.0, ..Datasheet::project_default() }.controller().unwrap_err();
         assert!(e.contains("mass 1000"), "{e}");
-        let e = Datasheet { q2_rated: f64::NAN, ..Datasheet::project_default() }.plant().unwrap_err();
+        let e = Datasheet { valve2: Valve::Rated { flow: f64::NAN, dp: 1e6 }, ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
         assert!(e.contains("valve 2 rated flow"), "{e}");
+        let e = Datasheet { p2_hold: 25e6, ..Datasheet::project_default() }.controller().unwrap_err();
+        assert!(e.contains("holding pressure"), "{e}");
+        let e = Datasheet { x0: Some(0.7), ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
+        assert!(e.contains("initial position"), "{e}");
     }
 }

@@ -1,6 +1,6 @@
 //! ImsScenario's equations: outputs are pure functions of time (crate `ims-cases`).
 
-use ims_cases::Case;
+use ims_cases::{Case, Move};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
 use serde::{Deserialize, Serialize};
 
@@ -20,28 +20,52 @@ static INFO: ModelInfo = ModelInfo {
 Case 1: x_d = 0.1 m until 2.0 s, a minimum-jerk (quintic) rise to 0.5 m over [2.0, 3.6] s, a quintic return to 0.1 m over [3.6, 5.2] s, then hold; F_ext = 0 before 2.0 s and -32 kN from 2.0 s. Run it to 7 s.\n\n\
 Case 2: F_ext = -10 kN; x_d = 0.1 m until 1.8 s, a +0.3 m/s ramp to 0.52 m at 3.2 s, hold, a -0.3 m/s ramp from 4.6 s back to 0.1 m at 6.0 s, hold; a +5/-5 mm square-wave dither at 10 Hz lasting 0.2 s is added from 1.8 s and from 4.6 s (positive half first). Run it to 7.5 s.\n\n\
 Case 3: F_ext = -10 kN; a trapezoidal move from 0.1 m to 0.5 m starting at 1.0 s with 1 m/s2 acceleration and deceleration and a 0.6 m/s cruise (above the 0.5 m/s limit). Run it to 4 s.\n\n\
+Case 4, your own: x_d = x_start until t_start, then a trapezoidal move to x_end with acceleration and deceleration a_move and cruise speed v_move (triangular when the move is too short to reach v_move), then hold; F_ext = 0 before t_load and F_load from t_load on. Its defaults give Case 3. Check the load against the cylinder's capacity (A1*(Ps - Pt) against a load resisting extension, A2*(Ps - Pt) against one assisting it) and the move against the usable stroke: `fmu-build parameter-set --ssp` does.\n\n\
 All functions are right-continuous; a time within 1e-9 s of a breakpoint counts as the breakpoint, so masters that accumulate t += h see the same values as masters that compute t = k*h.",
 };
+
+/// What the scenario runs: one of the paper's cases or a user's own move.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub enum Run {
+    Paper(i32),
+    Own { x_start: f64, x_end: f64, t_start: f64, v: f64, a: f64, f_load: f64, t_load: f64 },
+}
+
+impl Run {
+    fn reference(self, t: f64) -> Option<ims_cases::Reference> {
+        match self {
+            Run::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t)),
+            Run::Own { x_start, x_end, t_start, v, a, f_load, t_load } => {
+                Some(Move { x_start, x_end, t_start, v, a, f_load, t_load }.reference(t))
+            }
+        }
+    }
+}
 
 /// ImsScenario's state: the validated case (time lives in the FMI layer).
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Scenario {
-    case: Option<i32>,
+    run: Option<Run>,
 }
 
 impl Scenario {
-    fn write_outputs(case: Case, t: f64, v: &mut Values) {
-        write_outputs(v, &case.reference(t));
+    fn write_outputs(run: Run, t: f64, v: &mut Values) {
+        if let Some(r) = run.reference(t) {
+            write_outputs(v, &r);
+        }
     }
 
-    /// The case the `case` parameter names, or why it names none.
-    fn case_of(v: &Values) -> Result<Case, String> {
-        let n = read_parameters(v).map_err(|e| e.to_string())?.case;
-        Case::from_number(n.into()).ok_or_else(|| format!("parameter 'case' = {n}: the scenario knows cases 1, 2 and 3 only"))
-    }
-
-    fn case(&self) -> Option<Case> {
-        self.case.and_then(|n| Case::from_number(n.into()))
+    /// What the parameters name, or why they name nothing runnable.
+    fn run_of(v: &Values) -> Result<Run, String> {
+        let p = read_parameters(v).map_err(|e| e.to_string())?;
+        if p.case == 4 {
+            let m = Move { x_start: p.x_start, x_end: p.x_end, t_start: p.t_start, v: p.v_move, a: p.a_move, f_load: p.f_load, t_load: p.t_load };
+            m.check().map_err(|e| format!("case 4: {e}"))?;
+            return Ok(Run::Own { x_start: m.x_start, x_end: m.x_end, t_start: m.t_start, v: m.v, a: m.a, f_load: m.f_load, t_load: m.t_load });
+        }
+        Case::from_number(p.case.into())
+            .map(|c| Run::Paper(c.number()))
+            .ok_or_else(|| format!("parameter 'case' = {}: the scenario knows the paper's cases 1, 2 and 3 and your own, 4", p.case))
     }
 }
 
@@ -51,28 +75,27 @@ impl Model for Scenario {
     }
 
     fn new() -> Self {
-        Scenario { case: None }
+        Scenario { run: None }
     }
 
     fn calculate(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), ModelError> {
         // Before initialization ends the parameter may still be invalid: show what it would give.
-        let case = self.case().or_else(|| Self::case_of(v).ok());
-        if let Some(case) = case {
-            Self::write_outputs(case, ctx.time, v);
+        if let Some(run) = self.run.or_else(|| Self::run_of(v).ok()) {
+            Self::write_outputs(run, ctx.time, v);
         }
         Ok(())
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let case = Self::case_of(v).map_err(ModelError::error)?;
-        self.case = Some(case.number());
-        Self::write_outputs(case, ctx.time, v);
+        let run = Self::run_of(v).map_err(ModelError::error)?;
+        self.run = Some(run);
+        Self::write_outputs(run, ctx.time, v);
         Ok(Status::Ok)
     }
 
     fn do_step(&mut self, v: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
-        let case = self.case().ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
-        Self::write_outputs(case, ctx.time + h, v);
+        let run = self.run.ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
+        Self::write_outputs(run, ctx.time + h, v);
         Ok(Status::Ok)
     }
 }
