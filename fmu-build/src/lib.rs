@@ -3,6 +3,9 @@
 
 mod archive;
 pub mod datasheet;
+pub mod docs;
+pub mod licenses;
+pub mod manifest;
 pub mod platform;
 pub mod record;
 pub mod registry;
@@ -55,7 +58,7 @@ pub fn descriptions(root: &Path) -> Result<Vec<(PathBuf, String)>, String> {
 }
 
 /// Writes `target/fmu/<id>.fmu` with the libraries of `platforms` (built beforehand), the stamped
-/// description, the documentation and the licence.
+/// description, the documentation, the project's licence and the third-party licences of each platform.
 pub fn package(root: &Path, f: &FmuSpec, platforms: &[Platform], stamp: &BuildStamp) -> Result<PathBuf, String> {
     let mut entries = vec![("modelDescription.xml".to_string(), (f.model_description_stamped)(stamp)?.into_bytes())];
     for p in platforms {
@@ -66,8 +69,12 @@ pub fn package(root: &Path, f: &FmuSpec, platforms: &[Platform], stamp: &BuildSt
         entries.push((p.archive_path(f), bytes));
     }
     let guid = (f.guid)()?;
-    entries.push(("documentation/index.html".to_string(), (f.documentation)(&guid).into_bytes()));
+    let third_party = licenses::entries(root, &target_dir(root), f, platforms)?;
+    let names: Vec<String> = third_party.iter().map(|(n, _)| n.clone()).collect();
+    let html = docs::insert(&(f.documentation)(&guid), &docs::sections(f, &names));
+    entries.push(("documentation/index.html".to_string(), html.into_bytes()));
     entries.push(("documentation/licenses/license.txt".to_string(), legal::LICENSE_TEXT.as_bytes().to_vec()));
+    entries.extend(third_party);
     let path = target_dir(root).join("fmu").join(format!("{}.fmu", f.identifier));
     archive::write_zip(&path, &entries)?;
     Ok(path)

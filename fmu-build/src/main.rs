@@ -1,7 +1,8 @@
 //! fmu-build: builds the FMUs' shared libraries with cargo and packages each into
 //! `target/fmu/<modelIdentifier>.fmu` (modelDescription.xml, binaries/<platform>/<id>.<so|dll>,
-//! documentation/index.html, documentation/licenses/license.txt), all generated from the models'
-//! variable tables, with `target/fmu/SHA256SUMS` beside them.
+//! documentation/index.html, documentation/licenses/license.txt and the third-party licences), all
+//! generated from the models' variable tables and the Cargo metadata, with `target/fmu/SHA256SUMS` and
+//! `target/fmu/MANIFEST.json` beside them.
 
 use std::process::ExitCode;
 
@@ -276,6 +277,7 @@ fn run(args: Args) -> Result<(), String> {
         println!("{}", write_ssp(&ssp, &fmu_dir, &Datasheet::project_default(), &Scenario::Paper(Case::One))?.display());
     }
     println!("{}", write_checksums(&fmu_dir)?.display());
+    println!("{}", fmu_build::manifest::write(&fmu_dir, &fmus, platforms, &stamp)?.display());
     Ok(())
 }
 

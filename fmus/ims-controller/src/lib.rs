@@ -2,6 +2,7 @@
 //! FMI 2.0 co-simulation slave.
 
 pub mod bounds;
+pub mod faults;
 mod model;
 pub mod variables;
 
