@@ -9,6 +9,12 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 
 bash scripts/setup.sh
+# Licences: every dependency's licence must be on the project's list (deny.toml; about.toml has the same
+# list for the licence texts packaged in the FMUs), and every crate must come from the registry. Needs
+# cargo-deny (`cargo install --locked cargo-deny`); the packaging below needs cargo-about
+# (`cargo install --locked cargo-about --features cli`).
+echo "[test] dependency licences and sources (cargo-deny)"
+cargo deny --locked check licenses bans sources
 echo "[test] building and packaging the FMUs for every platform (target/fmu)"
 cargo run --release --locked -q -p fmu-build -- --all-platforms
 echo "[test] the no_std control law for a Cortex-M4F (thumbv7em-none-eabihf)"
