@@ -176,3 +176,38 @@ def test_datasheet_command_refuses_nonsense_with_the_reason(tmp_path):
     r = _fmu_build("parameter-set", *bad, "--out", str(tmp_path))
     assert r.returncode != 0 and "rod" in r.stderr and "bore" in r.stderr, r.stderr
     assert not (tmp_path / "ImsPlant.ssv").exists()
+
+
+SMALL = ["--bore-mm", "50", "--rod-mm", "28", "--stroke-mm", "400", "--dead-volume-head-l", "0.2",
+         "--dead-volume-rod-l", "0.2", "--supply-bar-abs", "161", "--tank-bar-abs", "1", "--valve1-kv", "3.5e-7",
+         "--valve2-kv", "3.5e-7", "--mass-kg", "100", "--mass-min-kg", "80", "--mass-max-kg", "150",
+         "--load-min-n", "-10000", "--load-max-n", "10000", "--sample-time-ms", "2"]
+
+
+def test_ssp_refuses_a_paper_case_the_cylinder_cannot_run(tmp_path):
+    r = _fmu_build("parameter-set", *SMALL, "--case", "1", "--out", str(tmp_path), "--ssp", str(tmp_path / "x.ssp"))
+    assert r.returncode != 0
+    assert "-32000 N" in r.stderr and "A1*(Ps - Pt) = 31416 N" in r.stderr, r.stderr
+    assert "usable stroke [0.005, 0.395] m" in r.stderr, r.stderr
+    assert not (tmp_path / "x.ssp").exists() and not (tmp_path / "ImsPlant.ssv").exists()
+
+
+def test_ssp_of_your_own_move_steps_at_t_s_and_runs_case_4(tmp_path):
+    ssp = tmp_path / "own.ssp"
+    r = _fmu_build("parameter-set", *SMALL, "--move-from-mm", "50", "--move-to-mm", "350", "--load-n", "-5000",
+                   "--out", str(tmp_path), "--ssp", str(ssp))
+    assert r.returncode == 0, r.stderr
+    with zipfile.ZipFile(ssp) as z:
+        ssd = ET.fromstring(z.read("SystemStructure.ssd"))
+        scen = _parameters(z.read("resources/ImsScenario.ssv"))
+        plant = _parameters(z.read("resources/ImsPlant.ssv"))
+    step = next(e for e in ssd.iter() if e.tag.endswith("FixedStepAlgorithm"))
+    assert float(step.get("baseStepSize")) == 0.002
+    assert scen["case"] == 4 and scen["x_start"] == 0.05 and scen["x_end"] == 0.35 and scen["F_load"] == -5000
+    assert plant["x0"] == 0.05 and plant["P2_0"] == 31e5
+
+
+def test_kv_and_rated_flow_are_alternatives(tmp_path):
+    both = SMALL + ["--valve1-flow-lpm", "40", "--valve1-dp-bar", "35"]
+    r = _fmu_build("parameter-set", *both, "--out", str(tmp_path))
+    assert r.returncode != 0 and "valve1" in r.stderr, r.stderr

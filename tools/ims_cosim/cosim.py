@@ -8,8 +8,8 @@ Two master algorithms:
 Speed without changing a single result:
 - The FMUs are extracted and instantiated once per process and FMU directory; every run starts from
   fmi2Reset (an FMU that fails to reset is loaded anew). A rebuilt FMU file is noticed and reloaded.
-- The scenario's outputs depend only on time and its `case`: its trajectory is computed once per
-  (case, step, length) by stepping it alone, then read from the table.
+- The scenario's outputs depend only on time and its parameters: its trajectory is computed once per
+  (parameters, step, length) by stepping it alone, then read from the table.
 - Inside the loop each FMU is called through its raw C entry points with value-reference arrays built
   once, one fmi2SetReal and one fmi2GetReal per FMU and step, and the FMUs read and write the run's
   result arrays in place (no per-step Python lists).
@@ -27,6 +27,8 @@ import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
+
+from . import ssv
 
 MASTERS = ("gauss-seidel", "jacobi")
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -180,15 +182,16 @@ def _check(status, what):
         raise FMICallException(what, status)
 
 
-def _scenario(loop, case, h, n):
-    """(n + 1, 3) table of x_d, x_d_dot, F_ext at t_k, k = 0..n, from the scenario FMU stepped alone."""
-    key = (case, h, n)
+def _scenario(loop, params, h, n):
+    """(n + 1, 3) table of x_d, x_d_dot, F_ext at t_k, k = 0..n, from the scenario FMU stepped alone
+    with `params` (its `case` and, for case 4, the move and the load)."""
+    key = (tuple(sorted(params.items())), h, n)
     table = loop.scenario_cache.get(key)
     if table is not None:
         return table
     s = loop.scen
     s.begin()
-    s.set_params({"case": case})
+    s.set_params(params)
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.fmu.exitInitializationMode()
@@ -207,23 +210,63 @@ def _scenario(loop, case, h, n):
     return table
 
 
-def run(case, mode=1, master="gauss-seidel", h=0.005, controller=None, plant=None, stop=None,
-        csv_path=None, fmu_dir=FMU_DIR, progress=None, sensor=None):
-    """Runs one closed-loop case; returns a dict of numpy arrays (one sample per communication point).
+def _signal(f, t):
+    """Values of `f` at the times `t`: a callable of t, a number, or an array of len(t)."""
+    if callable(f):
+        return np.array([float(f(tk)) for tk in t])
+    values = np.broadcast_to(np.asarray(f, dtype=float), t.shape).copy()
+    return values
 
-    case: 1, 2 or 3; mode: controller mode (1 = C1, 2 = C2, 3 = C3); master: "gauss-seidel" or "jacobi";
-    controller, plant: parameter overrides by variable name; csv_path: where to write the run, if given;
+
+def _reference(loop, case, scenario, x_d, F_ext, h, n):
+    """The (n + 1, 3) table x_d, x_d_dot, F_ext: from the scenario FMU (case, or its parameters), with
+    x_d and F_ext replaced where given (x_d_dot then by central differences of x_d)."""
+    params = ssv.parameters(scenario)
+    if case is not None:
+        params.setdefault("case", case)
+    if "case" in params:
+        table = np.array(_scenario(loop, params, h, n))
+    elif x_d is not None:
+        table = np.zeros((n + 1, 3))
+    else:
+        raise ValueError("give a case, scenario parameters or x_d(t)")
+    t = h * np.arange(n + 1)
+    if x_d is not None:
+        table[:, 0] = _signal(x_d, t)
+        table[:, 1] = np.gradient(table[:, 0], h) if n > 0 else 0.0
+    if F_ext is not None:
+        table[:, 2] = _signal(F_ext, t)
+    table.flags.writeable = False
+    return table
+
+
+def run(case=None, mode=1, master="gauss-seidel", h=0.005, controller=None, plant=None, stop=None,
+        csv_path=None, fmu_dir=FMU_DIR, progress=None, sensor=None, x_d=None, F_ext=None, scenario=None):
+    """Runs one closed loop; returns a dict of numpy arrays (one sample per communication point).
+    case: the paper's 1, 2 or 3 (or 4 with `scenario` giving the move); mode: controller mode (1 = C1,
+    2 = C2, 3 = C3) unless `controller` sets `mode`; master: "gauss-seidel" or "jacobi";
+    controller, plant, scenario: parameters by variable name, as a dict, a path to an .ssv parameter set
+    (as `fmu-build parameter-set` writes them) or a list of those (later ones win);
+    x_d, F_ext: your own reference position [m] and external load [N] (positive in +x), each a callable
+    of t [s], a number or an array with one value per communication point; they replace the scenario's;
+    stop: end time [s] (needed unless `case` is one of the paper's);
+    csv_path: where to write the run, if given;
     sensor: callable [x, x_dot, P1, P2] -> what the controller receives (e.g. ims_cosim.sensor.Sensor),
     called once per communication point starting with the initial state; None = ideal sensing.
     """
     if master not in MASTERS:
         raise ValueError(f"master must be one of {MASTERS}, not {master!r}")
-    stop = STOP[case] if stop is None else stop
+    if stop is None:
+        if case not in STOP:
+            raise ValueError("stop is required unless case is 1, 2 or 3")
+        stop = STOP[case]
     n = int(round(stop / h))
     loop = _get_loop(fmu_dir)
     key = (os.getpid(), threading.get_ident(), str(pathlib.Path(fmu_dir).resolve()))
     try:
-        data = _run(loop, case, mode, master, h, n, controller, plant, progress, sensor)
+        table = _reference(loop, case, scenario, x_d, F_ext, h, n)
+        data = _run(loop, table, mode, master, h, n, ssv.parameters(controller), ssv.parameters(plant),
+                    progress, sensor)
     except BaseException:
         _drop(key)   # an FMU may be left in an error state: the next run loads fresh instances
         raise
@@ -232,8 +275,7 @@ def run(case, mode=1, master="gauss-seidel", h=0.005, controller=None, plant=Non
     return data
 
 
-def _run(loop, case, mode, master, h, n, controller, plant, progress, sensor):
-    scen_table = _scenario(loop, case, h, n)
+def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor):
     ctrl, pl = loop.ctrl, loop.pl
     for f in (ctrl, pl):
         f.begin()
