@@ -159,11 +159,11 @@ fn valve(kv: Option<f64>, flow_lpm: Option<f64>, dp_bar: Option<f64>, which: &st
 impl DatasheetArgs {
     fn datasheet(&self) -> Result<Datasheet, String> {
         Ok(Datasheet {
-            bore: self.bore_mm * 1e-3,
-            rod: self.rod_mm * 1e-3,
-            stroke: self.stroke_mm * 1e-3,
-            v01: self.dead_volume_head_l * 1e-3,
-            v02: self.dead_volume_rod_l * 1e-3,
+            bore: self.bore_mm / 1e3,
+            rod: self.rod_mm / 1e3,
+            stroke: self.stroke_mm / 1e3,
+            v01: self.dead_volume_head_l / 1e3,
+            v02: self.dead_volume_rod_l / 1e3,
             ps: self.supply_bar_abs * 1e5,
             pt: self.tank_bar_abs * 1e5,
             valve1: valve(self.valve1_kv, self.valve1_flow_lpm, self.valve1_dp_bar, "valve1")?,
@@ -174,9 +174,9 @@ impl DatasheetArgs {
             load_min: self.load_min_n,
             load_max: self.load_max_n,
             friction: self.friction_ns_per_m,
-            t_s: self.sample_time_ms * 1e-3,
+            t_s: self.sample_time_ms / 1e3,
             p2_hold: self.p2_hold_bar_abs * 1e5,
-            x0: self.x0_mm.map(|x| x * 1e-3),
+            x0: self.x0_mm.map(|x| x / 1e3),
         })
     }
 
@@ -185,8 +185,8 @@ impl DatasheetArgs {
             Some(to) => {
                 let from = self.move_from_mm.or(self.x0_mm).ok_or("your own move needs --move-from-mm (or --x0-mm)")?;
                 Ok(Scenario::Own(Move {
-                    x_start: from * 1e-3,
-                    x_end: to * 1e-3,
+                    x_start: from / 1e3,
+                    x_end: to / 1e3,
                     t_start: self.move_start_s,
                     v: self.move_speed_m_per_s,
                     a: self.move_accel_m_per_s2,

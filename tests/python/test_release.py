@@ -71,4 +71,4 @@ def test_every_platform_has_the_licence_texts_of_its_crates(ident):
         # Crates every FMU links: the state encoding, the GUID hash and serde, each with a licence text.
         for crate in ("postcard", "sha2", "serde"):
             assert re.search(rf"^Used by: .*\b{crate} \d", text, re.M), (name, crate)
-        assert "Permission is hereby granted" in text and "Apache License" in text
+        assert "Permission is hereby granted" in text

@@ -73,7 +73,9 @@ def test_case_4_is_your_own_move_and_load(scenario_fmu):
     for k in range(500):
         t = k * 0.005
         x, v, f = s.get("x_d", "x_d_dot", "F_ext")
-        rx, rv, rf = own_move(t + 1e-12)
+        # x_d and x_d_dot are continuous; the load steps at 0.3 s, which a time within 1e-9 s reaches.
+        rx, rv, _ = own_move(t)
+        rf = own_move(t + 1e-9)[2]
         worst = max(worst, abs(x - rx), abs(v - rv), abs(f - rf) / 5e3)
         s.fmu.doStep(t, 0.005)
     s.close()
