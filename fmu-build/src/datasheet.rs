@@ -215,7 +215,10 @@ impl Datasheet {
         }
         self.valve1.check("valve 1")?;
         self.valve2.check("valve 2")?;
-        let x0_ok = self.x0.map_or(true, |x| x.is_finite() && (0.0..=self.stroke).contains(&x));
+        let x0_ok = match self.x0 {
+            None => true,
+            Some(x) => x.is_finite() && (0.0..=self.stroke).contains(&x),
+        };
         let rules = [
             (self.rod < self.bore, format!("rod {} m must be thinner than the bore {} m", self.rod, self.bore)),
             (self.pt.is_finite() && self.pt >= 0.0, format!("tank pressure {} Pa (absolute) must be >= 0", self.pt)),

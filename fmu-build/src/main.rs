@@ -40,8 +40,10 @@ struct Args {
 
 #[derive(Subcommand)]
 enum Cmd {
-    /// Write the parameter sets (ImsController.ssv, ImsPlant.ssv) of your cylinder and valves from their
-    /// datasheet, with the controller's adaptation bounds derived from the mass and load ranges.
+    /// Write the parameter sets (ImsScenario.ssv, ImsController.ssv, ImsPlant.ssv) of your cylinder and
+    /// valves from their datasheet: one cylinder for both, the controller's adaptation bounds from the
+    /// mass and load ranges, a consistent start (P2_0 = p2_hold, x0 at the reference) and T_s; the
+    /// scenario is a paper case or your own move and load; --ssp refuses one the cylinder cannot run.
     /// Pressures are absolute (a gauge reading + 1.013 bar).
     ParameterSet(DatasheetArgs),
 }

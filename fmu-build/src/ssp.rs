@@ -1,6 +1,7 @@
 //! The closed loop as an SSP 1.0 package (target/fmu/ImsClosedLoop.ssp): scenario, controller and plant
-//! with their connections, a default experiment at 5 ms, and one parameter set per FMU (resources/*.ssv),
-//! both written from one cylinder datasheet so that controller and plant see the same cylinder and valves.
+//! with their connections, a default experiment at the controller's sample time, and one parameter set per
+//! FMU (resources/*.ssv), all written from one cylinder datasheet (crate::datasheet) so that controller and
+//! plant see the same cylinder and valves.
 
 use std::path::{Path, PathBuf};
 
