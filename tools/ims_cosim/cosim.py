@@ -214,8 +214,7 @@ def _signal(f, t):
     """Values of `f` at the times `t`: a callable of t, a number, or an array of len(t)."""
     if callable(f):
         return np.array([float(f(tk)) for tk in t])
-    values = np.broadcast_to(np.asarray(f, dtype=float), t.shape).copy()
-    return values
+    return np.broadcast_to(np.asarray(f, dtype=float), t.shape).copy()
 
 
 def _reference(loop, case, scenario, x_d, F_ext, h, n):
@@ -256,6 +255,8 @@ def run(case=None, mode=1, master="gauss-seidel", h=0.005, controller=None, plan
     """
     if master not in MASTERS:
         raise ValueError(f"master must be one of {MASTERS}, not {master!r}")
+    if case is None and scenario is None and x_d is None:
+        raise ValueError("give a case, scenario parameters or x_d(t)")
     if stop is None:
         if case not in STOP:
             raise ValueError("stop is required unless case is 1, 2 or 3")
