@@ -58,8 +58,12 @@ def test_archive_layout_and_committed_description(fmu):
         xml = z.read("modelDescription.xml").decode()
         license_text = z.read("documentation/licenses/license.txt").decode()
     binaries = [n for n in names if n.startswith("binaries/")]
+    third_party = [n for n in names if n.startswith("documentation/licenses/third-party")]
     assert names == ["modelDescription.xml", *binaries, "documentation/index.html",
-                     "documentation/licenses/license.txt"]
+                     "documentation/licenses/license.txt", *third_party]
+    platforms = sorted({b.split("/")[1] for b in binaries})
+    assert third_party == ["documentation/licenses/third-party.txt"] or \
+        sorted(third_party) == sorted(f"documentation/licenses/third-party-{p}.txt" for p in platforms)
     assert f"binaries/linux64/{ident}.so" in binaries
     assert set(binaries) <= {f"binaries/linux64/{ident}.so", f"binaries/win64/{ident}.dll",
                              f"binaries/aarch64-linux/{ident}.so"}
