@@ -2,8 +2,8 @@
 # Installs what the project needs and is missing, then checks that every tool it needs actually runs.
 # What is needed, and which package provides it, is listed once in scripts/tools.tsv.
 #
-#   bash scripts/setup.sh           the main job's needs (scripts/run.sh): git, python3-venv and a .venv
-#                                   with requirements.txt (fmpy, numpy, scipy, matplotlib, tqdm)
+#   bash scripts/setup.sh           the main job's needs (scripts/run.sh): git, python3-venv, cargo-about
+#                                   (the licence texts in the FMUs) and a .venv with requirements.txt
 #   bash scripts/setup.sh --all     also the test command's (scripts/test.sh): the cross linkers, wine,
 #                                   qemu, libclang, the Rust cross targets, cargo-zigbuild and
 #                                   requirements-test.txt
@@ -64,7 +64,9 @@ if [ "$check_only" -eq 0 ]; then
     fi
     for crate in "${crates[@]}"; do
         say "installing $crate (cargo install --locked; a few minutes)"
-        cargo install --locked --quiet "$crate"
+        # The package field may carry cargo install's options (cargo-about needs --features cli).
+        # shellcheck disable=SC2086
+        cargo install --locked --quiet $crate
     done
 
     if [ ! -x .venv/bin/python ]; then

@@ -37,6 +37,10 @@ pub const X_DOT_MAX_DEFAULT: f64 = 5.0;
 /// Default of [`Plausibility::p_margin`] [Pa]: a quarter of the default supply pressure beyond either end
 /// of [0, Ps], far outside sensor noise and pressure peaks of a working circuit.
 pub const P_MARGIN_DEFAULT: f64 = 5e6;
+/// Pressures above Ps + p_margin up to this multiple of Ps count as an overload (fault 8): an external
+/// load beyond the cylinder's capacity drives a chamber that high. Readings beyond it (or below
+/// -p_margin) cannot come from the circuit: a failed sensor or a wrong unit (fault 3).
+pub const OVERLOAD_CEILING: f64 = 3.0;
 /// Length of the window over which low pressure levels reveal a unit error [s].
 pub const UNIT_WINDOW: f64 = 0.05;
 /// Both pressures staying below this fraction of Ps in Pa for [`UNIT_WINDOW`] means another unit:
@@ -118,7 +122,14 @@ pub fn check(p: &ControllerParams, q: &Plausibility, mon: &Monitor, m: &Measurem
 
     let (lo, hi) = (-q.p_margin, p.Ps + q.p_margin);
     if [m.p1, m.p2].iter().any(|x| !(lo..=hi).contains(x)) {
-        return (next, Some(Fault::PressureRange { p1: m.p1, p2: m.p2, lo, hi }));
+        let ceiling = OVERLOAD_CEILING * p.Ps;
+        let fault = if [m.p1, m.p2].iter().all(|x| (lo..=ceiling).contains(x)) {
+            let (f_ext, f_ret) = (p.A1 * (p.Ps - p.Pt), p.A2 * (p.Ps - p.Pt));
+            Fault::Overload { p1: m.p1, p2: m.p2, ps: p.Ps, p_margin: q.p_margin, f_ext, f_ret }
+        } else {
+            Fault::PressureRange { p1: m.p1, p2: m.p2, lo, hi: ceiling }
+        };
+        return (next, Some(fault));
     }
     let (x_max, x_margin, x_dot_max) = (p.x_max, q.x_margin, q.x_dot_max);
     let inside = |x: f64| x >= -x_margin && x <= x_max + x_margin;
