@@ -1,10 +1,10 @@
 //! One FMU instance in safe Rust: the FMI 2.0 co-simulation state machine, get/set by value reference
 //! with the causality and variability rules, stepping and FMU state. `ffi` only translates C to this.
 
-use crate::fmt::G;
-use crate::model::{Context, Log, Model, ModelError, Status, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
 use crate::core::Core;
+use crate::fmt::G;
 use crate::machine::{Call, Phase};
+use crate::model::{Context, Log, Model, ModelError, Status, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
 use crate::values::{check_parameter_ranges, Incoming, Values};
 use crate::variables::{Causality, VarType, Variability, Variable};
 
@@ -48,7 +48,12 @@ impl ModelLog<'_> {
         // an enabled category (FMI 2.0, fmi2SetDebugLogging: "only debug messages according to the
         // categories argument shall be output"); with it off, warnings still do, debug messages do not.
         let enabled = category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true));
-        let wanted = status >= Status::Error || if self.logging_on { enabled } else { status >= Status::Warning };
+        let wanted = status >= Status::Error
+            || if self.logging_on {
+                enabled
+            } else {
+                status >= Status::Warning
+            };
         if wanted {
             self.sink.emit(status, category, message);
         }
@@ -69,7 +74,13 @@ impl<M: Model> Log for TypedLog<'_, M> {
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, sink: Box<dyn LogSink>, logging_on: bool) -> Self {
         let n = Self::categories().len();
-        Instance { name: name.to_owned(), sink, logging_on, enabled: vec![logging_on; n], core: Core::fresh() }
+        Instance {
+            name: name.to_owned(),
+            sink,
+            logging_on,
+            enabled: vec![logging_on; n],
+            core: Core::fresh(),
+        }
     }
 
     pub fn name(&self) -> &str {
@@ -86,12 +97,20 @@ impl<M: Model> Instance<M> {
 
     /// All declared log categories: the common ones, then the model's.
     pub fn categories() -> Vec<&'static str> {
-        COMMON_LOG_CATEGORIES.iter().map(|c| c.0).chain(M::log_categories().iter().map(|c| c.0)).collect()
+        COMMON_LOG_CATEGORIES
+            .iter()
+            .map(|c| c.0)
+            .chain(M::log_categories().iter().map(|c| c.0))
+            .collect()
     }
 
     fn split_log(&mut self) -> (TypedLog<'_, M>, &mut Core<M>) {
         let log = TypedLog {
-            inner: ModelLog { sink: self.sink.as_mut(), logging_on: self.logging_on, enabled: &self.enabled },
+            inner: ModelLog {
+                sink: self.sink.as_mut(),
+                logging_on: self.logging_on,
+                enabled: &self.enabled,
+            },
             _m: std::marker::PhantomData,
         };
         (log, &mut self.core)
@@ -110,7 +129,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// An argument error of `func` (as opposed to a call-sequence error): logged as
-    /// "<func>: invalid argument: <what>", returns `Status::Error`.
+    /// `"<func>: invalid argument: <what>"`, returns `Status::Error`.
     pub fn invalid_argument(&mut self, func: &str, what: &str) -> Status {
         self.fail(&format!("{func}: invalid argument: {what}"))
     }
@@ -121,7 +140,11 @@ impl<M: Model> Instance<M> {
             self.log(Status::Ok, LOG_CALLS, call.fmi_name());
             return true;
         }
-        let msg = format!("{}: illegal call sequence (the instance is in state {:?})", call.fmi_name(), self.core.phase);
+        let msg = format!(
+            "{}: illegal call sequence (the instance is in state {:?})",
+            call.fmi_name(),
+            self.core.phase
+        );
         self.log(Status::Error, LOG_ERROR, &msg);
         false
     }
@@ -130,7 +153,11 @@ impl<M: Model> Instance<M> {
         match result {
             Ok(s) => s,
             Err(e) => {
-                let cat = if e.status <= Status::Warning { LOG_WARNING } else { LOG_ERROR };
+                let cat = if e.status <= Status::Warning {
+                    LOG_WARNING
+                } else {
+                    LOG_ERROR
+                };
                 let s = e.status;
                 self.log(s, cat, &e.message);
                 s
@@ -150,7 +177,10 @@ impl<M: Model> Instance<M> {
                 Some(i) => idx.push(i),
                 None => {
                     let known = Self::categories().join(", ");
-                    return self.invalid_argument("fmi2SetDebugLogging", &format!("unknown log category '{c}' (declared: {known})"));
+                    return self.invalid_argument(
+                        "fmi2SetDebugLogging",
+                        &format!("unknown log category '{c}' (declared: {known})"),
+                    );
                 }
             }
         }
@@ -214,7 +244,12 @@ impl<M: Model> Instance<M> {
             return self.fail(&format!("fmi2ExitInitializationMode: {msg}"));
         }
         let (mut log, core) = self.split_log();
-        let mut ctx = Context { time: core.time, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let mut ctx = Context {
+            time: core.time,
+            start_time: core.start_time,
+            tolerance: core.tolerance,
+            log: &mut log,
+        };
         let mut model = core.model.clone();
         let mut values = core.values.clone();
         let result = model.exit_initialization(&mut values, &mut ctx);
@@ -248,7 +283,10 @@ impl<M: Model> Instance<M> {
 
     fn variable(vt: VarType, vr: u32) -> Option<&'static Variable> {
         // A value reference is the variable's position in the table (checked by `check_table`).
-        M::info().variables.get(vr as usize).filter(|v| v.vr == vr && v.var_type() == vt)
+        M::info()
+            .variables
+            .get(vr as usize)
+            .filter(|v| v.vr == vr && v.var_type() == vt)
     }
 
     /// Brings calculated values up to date before a read.
@@ -257,7 +295,12 @@ impl<M: Model> Instance<M> {
             return Status::Ok;
         }
         let (mut log, core) = self.split_log();
-        let mut ctx = Context { time: core.time, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let mut ctx = Context {
+            time: core.time,
+            start_time: core.start_time,
+            tolerance: core.tolerance,
+            log: &mut log,
+        };
         let r = core.model.calculate(&mut core.values, &mut ctx);
         if r.is_ok() {
             core.dirty = false;
@@ -350,8 +393,14 @@ impl<M: Model> Instance<M> {
         // Only a tunable parameter changed while stepping needs a check after the write, and so a copy
         // to restore; inputs are written in place without allocating.
         let check_after = phase == Phase::StepComplete
-            && vrs.iter().any(|&vr| Self::variable(vt, vr).is_some_and(|v| v.causality == Causality::Parameter));
-        let before = if check_after { Some(self.core.values.clone()) } else { None };
+            && vrs
+                .iter()
+                .any(|&vr| Self::variable(vt, vr).is_some_and(|v| v.causality == Causality::Parameter));
+        let before = if check_after {
+            Some(self.core.values.clone())
+        } else {
+            None
+        };
         for (i, &vr) in vrs.iter().enumerate() {
             let v = &mut self.core.values;
             match value(i) {
@@ -389,11 +438,18 @@ impl<M: Model> Instance<M> {
         if !t.is_finite() || (t - now).abs() > TIME_TOLERANCE * now.abs().max(1.0) {
             return self.invalid_argument(
                 F,
-                &format!("currentCommunicationPoint {} does not match the instance's time {}", G(t), G(now)),
+                &format!(
+                    "currentCommunicationPoint {} does not match the instance's time {}",
+                    G(t),
+                    G(now)
+                ),
             );
         }
         if !(t + h).is_finite() {
-            return self.invalid_argument(F, &format!("the step from {} by {} ends beyond the largest time", G(t), G(h)));
+            return self.invalid_argument(
+                F,
+                &format!("the step from {} by {} ends beyond the largest time", G(t), G(h)),
+            );
         }
         if let Some(stop) = self.core.stop_time {
             if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) + 1e-6 * h {
@@ -401,7 +457,12 @@ impl<M: Model> Instance<M> {
             }
         }
         let (mut log, core) = self.split_log();
-        let mut ctx = Context { time: t, start_time: core.start_time, tolerance: core.tolerance, log: &mut log };
+        let mut ctx = Context {
+            time: t,
+            start_time: core.start_time,
+            tolerance: core.tolerance,
+            log: &mut log,
+        };
         let r = core.model.do_step(&mut core.values, &mut ctx, h);
         match &r {
             Ok(_) => {

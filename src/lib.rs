@@ -16,7 +16,10 @@ pub mod state;
 /// The test harness and call-sequence fuzzer, for tests only (feature `testing`). Its logger relies on a
 /// variadic argument arriving like a sixth fixed one, which holds for x86_64 (System V and Windows) and
 /// for aarch64 outside Apple's ABI.
-#[cfg(all(feature = "testing", any(target_arch = "x86_64", all(target_arch = "aarch64", not(target_vendor = "apple")))))]
+#[cfg(all(
+    feature = "testing",
+    any(target_arch = "x86_64", all(target_arch = "aarch64", not(target_vendor = "apple")))
+))]
 #[doc(hidden)]
 pub mod testing;
 pub mod units;
@@ -24,13 +27,13 @@ pub mod values;
 pub mod variables;
 pub mod views;
 
-pub use fmt::G;
 pub use crate::core::Core;
-pub use instance::{Instance, LogSink};
-pub use machine::Phase;
-pub use values::Incoming;
-pub use model::{Context, Log, Model, ModelError, ModelInfo, Status};
-pub use values::Values;
-pub use variables::{check_table, Variable};
+pub use fmt::G;
 /// Declares an FMU's variables once: value references, the table and typed views (see ims-fmu-macros).
 pub use ims_fmu_macros::variables;
+pub use instance::{Instance, LogSink};
+pub use machine::Phase;
+pub use model::{Context, Log, Model, ModelError, ModelInfo, Status};
+pub use values::Incoming;
+pub use values::Values;
+pub use variables::{check_table, Variable};

@@ -25,11 +25,17 @@ pub struct ModelError {
 
 impl ModelError {
     pub fn error(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Error, message: message.into() }
+        ModelError {
+            status: Status::Error,
+            message: message.into(),
+        }
     }
 
     pub fn discard(message: impl Into<String>) -> Self {
-        ModelError { status: Status::Discard, message: message.into() }
+        ModelError {
+            status: Status::Discard,
+            message: message.into(),
+        }
     }
 }
 
@@ -49,11 +55,20 @@ pub const LOG_EVENTS: &str = "logEvents";
 
 /// The common categories with their descriptions, in the order they are declared.
 pub const COMMON_LOG_CATEGORIES: &[(&str, &str)] = &[
-    (LOG_WARNING, "Warnings: the simulation continues, but something needs attention"),
+    (
+        LOG_WARNING,
+        "Warnings: the simulation continues, but something needs attention",
+    ),
     (LOG_ERROR, "Errors: a call failed and says why"),
-    (LOG_FATAL, "Fatal errors: an internal failure; the instance cannot be used any more"),
+    (
+        LOG_FATAL,
+        "Fatal errors: an internal failure; the instance cannot be used any more",
+    ),
     (LOG_CALLS, "Debug trace of every FMI function call"),
-    (LOG_EVENTS, "Debug messages of the model: samples, solver statistics, parameter summaries"),
+    (
+        LOG_EVENTS,
+        "Debug messages of the model: samples, solver statistics, parameter summaries",
+    ),
 ];
 
 /// Static facts about one FMU.
@@ -79,9 +94,9 @@ pub struct ModelInfo {
 
 /// Data passed to every model callback.
 pub struct Context<'a> {
-    /// Current communication point [s].
+    /// Current communication point \[s\].
     pub time: f64,
-    /// Start time given by fmi2SetupExperiment [s].
+    /// Start time given by fmi2SetupExperiment \[s\].
     pub start_time: f64,
     /// Tolerance given by fmi2SetupExperiment, if any.
     pub tolerance: Option<f64>,

@@ -6,11 +6,11 @@
 
 use sha2::{Digest, Sha256};
 
-use crate::fmt::G;
 use crate::core::Core;
+use crate::fmt::G;
 use crate::machine::Phase;
-use crate::values::check_parameter_ranges;
 use crate::model::Model;
+use crate::values::check_parameter_ranges;
 
 const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// Bumped whenever the layout of any model's state changes (3: one value slot per value reference; 4: the
@@ -51,7 +51,10 @@ pub fn frame(guid: &str, payload: &[u8]) -> Result<Vec<u8>, String> {
 /// Reads bytes from `pos`, failing with a message when the array ends too early.
 fn take<'a>(bytes: &'a [u8], pos: &mut usize, n: usize) -> Result<&'a [u8], String> {
     let end = pos.checked_add(n).filter(|&e| e <= bytes.len()).ok_or_else(|| {
-        format!("serialized FMU state is truncated ({} bytes, more expected)", bytes.len())
+        format!(
+            "serialized FMU state is truncated ({} bytes, more expected)",
+            bytes.len()
+        )
     })?;
     let s = &bytes[*pos..end];
     *pos = end;
@@ -66,7 +69,9 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String
     }
     let version = u16::from_le_bytes([take(bytes, &mut pos, 1)?[0], take(bytes, &mut pos, 1)?[0]]);
     if version != FORMAT_VERSION {
-        return Err(format!("serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"));
+        return Err(format!(
+            "serialized FMU state has format version {version}, this FMU reads {FORMAT_VERSION}"
+        ));
     }
     let guid_len = take(bytes, &mut pos, 1)?[0] as usize;
     let stored = take(bytes, &mut pos, guid_len)?;
@@ -76,7 +81,10 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String
     let body_end = pos;
     let sum = take(bytes, &mut pos, CHECK_LEN)?;
     if pos != bytes.len() {
-        return Err(format!("serialized FMU state has {} unexpected trailing bytes", bytes.len() - pos));
+        return Err(format!(
+            "serialized FMU state has {} unexpected trailing bytes",
+            bytes.len() - pos
+        ));
     }
     if sum != checksum(&bytes[..body_end]) {
         return Err("serialized FMU state is corrupted (checksum mismatch)".into());
@@ -90,7 +98,10 @@ pub fn deserialize<M: Model>(bytes: &[u8], guid: &str) -> Result<Core<M>, String
     let (core, rest): (Core<M>, &[u8]) =
         postcard::take_from_bytes(payload).map_err(|e| format!("serialized FMU state cannot be decoded: {e}"))?;
     if !rest.is_empty() {
-        return Err(format!("serialized FMU state has {} unexpected trailing bytes inside its payload", rest.len()));
+        return Err(format!(
+            "serialized FMU state has {} unexpected trailing bytes inside its payload",
+            rest.len()
+        ));
     }
     validate(&core)?;
     Ok(core)
@@ -108,14 +119,26 @@ pub fn validate<M: Model>(core: &Core<M>) -> Result<(), String> {
         return bad("it was taken in the fatal state".into());
     }
     if !core.start_time.is_finite() || !core.time.is_finite() {
-        return bad(format!("time {} or start time {} is not finite", G(core.time), G(core.start_time)));
+        return bad(format!(
+            "time {} or start time {} is not finite",
+            G(core.time),
+            G(core.start_time)
+        ));
     }
     if core.time < core.start_time {
-        return bad(format!("time {} lies before the start time {}", G(core.time), G(core.start_time)));
+        return bad(format!(
+            "time {} lies before the start time {}",
+            G(core.time),
+            G(core.start_time)
+        ));
     }
     if let Some(stop) = core.stop_time {
-        if !(stop >= core.start_time) || !stop.is_finite() {
-            return bad(format!("stop time {} is not a finite time after the start time {}", G(stop), G(core.start_time)));
+        if !stop.is_finite() || stop < core.start_time {
+            return bad(format!(
+                "stop time {} is not a finite time after the start time {}",
+                G(stop),
+                G(core.start_time)
+            ));
         }
     }
     if let Some(tol) = core.tolerance {
@@ -127,7 +150,9 @@ pub fn validate<M: Model>(core: &Core<M>) -> Result<(), String> {
     if initialized {
         check_parameter_ranges(M::info().variables, &core.values, |_| true)
             .and_then(|_| M::validate_tunable(&core.values))
-            .or_else(|e| bad(e))?;
+            .or_else(bad)?;
     }
-    core.model.validate_restored(&core.values, core.time, initialized).or_else(|e| bad(e))
+    core.model
+        .validate_restored(&core.values, core.time, initialized)
+        .or_else(bad)
 }

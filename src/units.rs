@@ -12,7 +12,14 @@ pub struct UnitDef {
 }
 
 const fn u(name: &'static str, kg: i32, m: i32, s: i32) -> UnitDef {
-    UnitDef { name, kg, m, s, has_base: true, display: &[] }
+    UnitDef {
+        name,
+        kg,
+        m,
+        s,
+        has_base: true,
+        display: &[],
+    }
 }
 
 /// Every unit a variable table may name. A table naming another unit fails its tests.
@@ -26,11 +33,32 @@ pub const UNITS: &[UnitDef] = &[
     u("N", 1, 1, -2),
     u("N.s/m", 1, 0, -1),
     u("N/m", 1, 0, -2),
-    UnitDef { name: "Pa", kg: 1, m: -1, s: -2, has_base: true, display: &[("bar", 1e-5), ("MPa", 1e-6)] },
+    UnitDef {
+        name: "Pa",
+        kg: 1,
+        m: -1,
+        s: -2,
+        has_base: true,
+        display: &[("bar", 1e-5), ("MPa", 1e-6)],
+    },
     u("m2", 0, 2, 0),
     u("m3", 0, 3, 0),
-    UnitDef { name: "m3/s", kg: 0, m: 3, s: -1, has_base: true, display: &[("l/min", 60000.0)] },
-    UnitDef { name: "m3/(s.Pa0.5)", kg: 0, m: 0, s: 0, has_base: false, display: &[] },
+    UnitDef {
+        name: "m3/s",
+        kg: 0,
+        m: 3,
+        s: -1,
+        has_base: true,
+        display: &[("l/min", 60000.0)],
+    },
+    UnitDef {
+        name: "m3/(s.Pa0.5)",
+        kg: 0,
+        m: 0,
+        s: 0,
+        has_base: false,
+        display: &[],
+    },
     u("1/kg", -1, 0, 0),
     u("1/m2", 0, -2, 0),
     u("1/s2", 0, 0, -2),

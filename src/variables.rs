@@ -196,17 +196,35 @@ impl Variable {
 
     /// A Real parameter (`tunable` when it may change during the simulation).
     pub const fn real_parameter(name: &'static str, vr: u32, tunable: bool, start: f64) -> Self {
-        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Real(start))
+        Self::plain(
+            name,
+            vr,
+            Causality::Parameter,
+            Self::parameter_variability(tunable),
+            Start::Real(start),
+        )
     }
 
     /// An Integer parameter.
     pub const fn integer_parameter(name: &'static str, vr: u32, tunable: bool, start: i32) -> Self {
-        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Integer(start))
+        Self::plain(
+            name,
+            vr,
+            Causality::Parameter,
+            Self::parameter_variability(tunable),
+            Start::Integer(start),
+        )
     }
 
     /// A Boolean parameter.
     pub const fn boolean_parameter(name: &'static str, vr: u32, tunable: bool, start: bool) -> Self {
-        Self::plain(name, vr, Causality::Parameter, Self::parameter_variability(tunable), Start::Boolean(start))
+        Self::plain(
+            name,
+            vr,
+            Causality::Parameter,
+            Self::parameter_variability(tunable),
+            Start::Boolean(start),
+        )
     }
 
     /// A String parameter.
@@ -221,7 +239,11 @@ impl Variable {
 
     /// A calculated Real output (`discrete` for sampled outputs that change only at sample instants).
     pub const fn real_output(name: &'static str, vr: u32, discrete: bool) -> Self {
-        let variability = if discrete { Variability::Discrete } else { Variability::Continuous };
+        let variability = if discrete {
+            Variability::Discrete
+        } else {
+            Variability::Continuous
+        };
         Self::plain(name, vr, Causality::Output, variability, Start::NoneReal)
     }
 
@@ -310,7 +332,10 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
                 if !v.start.is_some() {
                     return err(format!("input '{}' needs a start value", v.name));
                 }
-                if matches!(v.variability, Variability::Constant | Variability::Fixed | Variability::Tunable) {
+                if matches!(
+                    v.variability,
+                    Variability::Constant | Variability::Fixed | Variability::Tunable
+                ) {
                     return err(format!("input '{}' must be discrete or continuous", v.name));
                 }
             }

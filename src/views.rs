@@ -12,7 +12,11 @@ pub struct ViewError {
 
 impl std::fmt::Display for ViewError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "variable '{}' = {} is not a value the model knows", self.variable, self.value)
+        write!(
+            f,
+            "variable '{}' = {} is not a value the model knows",
+            self.variable, self.value
+        )
     }
 }
 

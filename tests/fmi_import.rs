@@ -16,8 +16,11 @@ fn scenario_runs_in_the_fmi_crate_importer() {
     let outputs = [vr(&import, "x_d"), vr(&import, "x_d_dot"), vr(&import, "F_ext")];
     for case in [1, 2, 3] {
         let c = ims_cases::Case::from_number(case).unwrap();
-        let mut inst = import.instantiate_cs(&format!("case{case}"), false, true).expect("instantiate");
-        inst.set_integer(&[vr(&import, "case")], &[case as i32]).expect("set case");
+        let mut inst = import
+            .instantiate_cs(&format!("case{case}"), false, true)
+            .expect("instantiate");
+        inst.set_integer(&[vr(&import, "case")], &[case as i32])
+            .expect("set case");
         inst.setup_experiment(None, 0.0, None).expect("setup");
         inst.enter_initialization_mode().expect("enter init");
         inst.exit_initialization_mode().expect("exit init");
@@ -31,7 +34,10 @@ fn scenario_runs_in_the_fmi_crate_importer() {
             let mut y = [0.0; 3];
             inst.get_real(&outputs, &mut y).expect("get");
             let r = c.reference((k + 1) as f64 * h);
-            worst = worst.max((y[0] - r.x_d).abs()).max((y[1] - r.x_d_dot).abs()).max((y[2] - r.f_ext).abs() / 32e3);
+            worst = worst
+                .max((y[0] - r.x_d).abs())
+                .max((y[1] - r.x_d_dot).abs())
+                .max((y[2] - r.f_ext).abs() / 32e3);
         }
         assert!(worst <= 1e-12, "case {case}: worst deviation {worst}");
         // FMU state through the importer: serialize, restore, replay.
@@ -47,7 +53,8 @@ fn scenario_runs_in_the_fmi_crate_importer() {
 fn scenario_rejects_an_unknown_case_in_the_fmi_crate_importer() {
     let import: Fmi2Import = fmi::import::from_path(fmu("ImsScenario")).expect("import");
     let mut inst = import.instantiate_cs("bad", false, true).expect("instantiate");
-    inst.set_integer(&[vr(&import, "case")], &[7]).expect("set is accepted; the check comes when initialization ends");
+    inst.set_integer(&[vr(&import, "case")], &[7])
+        .expect("set is accepted; the check comes when initialization ends");
     inst.setup_experiment(None, 0.0, None).expect("setup");
     inst.enter_initialization_mode().expect("enter init");
     assert!(inst.exit_initialization_mode().is_err());
@@ -66,7 +73,13 @@ fn closed_loop_case_1_in_the_fmi_crate_importer() {
     let s_out = [vr(&scen, "x_d"), vr(&scen, "F_ext")];
     let p_in = [vr(&plant, "u_v1"), vr(&plant, "u_v2"), vr(&plant, "F_ext")];
     let p_out = [vr(&plant, "x"), vr(&plant, "x_dot"), vr(&plant, "P1"), vr(&plant, "P2")];
-    let c_in = [vr(&ctrl, "x"), vr(&ctrl, "x_dot"), vr(&ctrl, "P1"), vr(&ctrl, "P2"), vr(&ctrl, "x_d")];
+    let c_in = [
+        vr(&ctrl, "x"),
+        vr(&ctrl, "x_dot"),
+        vr(&ctrl, "P1"),
+        vr(&ctrl, "P2"),
+        vr(&ctrl, "x_d"),
+    ];
     let c_out = [vr(&ctrl, "u_v1"), vr(&ctrl, "u_v2"), vr(&ctrl, "F_hat")];
     s.set_integer(&[vr(&scen, "case")], &[1]).expect("case");
     c.set_integer(&[vr(&ctrl, "mode")], &[1]).expect("mode");
@@ -111,5 +124,8 @@ fn closed_loop_case_1_in_the_fmi_crate_importer() {
     }
     let entered = entered.expect("F_hat never entered the 5 % band");
     assert!(entered <= 1.5, "F_hat entered the band {entered} s after the step");
-    assert!(worst_after <= 0.10, "worst F_hat error after entering the band: {worst_after}");
+    assert!(
+        worst_after <= 0.10,
+        "worst F_hat error after entering the band: {worst_after}"
+    );
 }

@@ -23,8 +23,12 @@ const LABEL: u32 = 7; // String parameter
 
 static VARS: [Variable; 8] = [
     Variable::real_input("u", U, 0.0).unit("m").describe("input"),
-    Variable::real_output("y", Y, false).unit("m").describe("offset + integral of gain*u"),
-    Variable::real_parameter("gain", GAIN, true, 1.0).range(-10.0, 10.0).describe("tunable gain"),
+    Variable::real_output("y", Y, false)
+        .unit("m")
+        .describe("offset + integral of gain*u"),
+    Variable::real_parameter("gain", GAIN, true, 1.0)
+        .range(-10.0, 10.0)
+        .describe("tunable gain"),
     Variable::real_parameter("offset", OFFSET, false, 0.0).describe("initial value of y"),
     Variable::integer_output("count", COUNT).describe("steps taken"),
     Variable::integer_parameter("level", LEVEL, false, 1).range(0.0, 5.0),
@@ -67,7 +71,11 @@ impl Model for Integrator {
         if v.r(OFFSET) < -100.0 {
             return Err(ModelError::error("parameter 'offset' must not be below -100"));
         }
-        ctx.log.log(Status::Ok, ims_fmu::model::LOG_EVENTS, "initialized with 100% of the % signs");
+        ctx.log.log(
+            Status::Ok,
+            ims_fmu::model::LOG_EVENTS,
+            "initialized with 100% of the % signs",
+        );
         self.calculate(v, ctx)?;
         Ok(Status::Ok)
     }
@@ -105,25 +113,91 @@ fn s(p: *const c_char) -> String {
 
 #[test]
 fn instantiate_rejects_wrong_guid_type_and_null_callbacks() {
-    let env = Env { log: Mutex::new(Vec::new()) };
+    let env = Env {
+        log: Mutex::new(Vec::new()),
+    };
     let cb = callbacks(&env);
     let g = guid();
     unsafe {
-        let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, c"{not-the-guid}".as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = f::instantiate::<M>(
+            c"a".as_ptr(),
+            FMI2_CO_SIMULATION,
+            c"{not-the-guid}".as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        assert!(env.log.lock().unwrap().last().unwrap().message.contains("does not match"));
+        assert!(env
+            .log
+            .lock()
+            .unwrap()
+            .last()
+            .unwrap()
+            .message
+            .contains("does not match"));
         let c = f::instantiate::<M>(c"a".as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(c.is_null());
-        assert!(env.log.lock().unwrap().last().unwrap().message.contains("model exchange"));
-        let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, std::ptr::null(), std::ptr::null(), &cb, 0, 0);
+        assert!(env
+            .log
+            .lock()
+            .unwrap()
+            .last()
+            .unwrap()
+            .message
+            .contains("model exchange"));
+        let c = f::instantiate::<M>(
+            c"a".as_ptr(),
+            FMI2_CO_SIMULATION,
+            std::ptr::null(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        let c = f::instantiate::<M>(std::ptr::null(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = f::instantiate::<M>(
+            std::ptr::null(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
-        assert!(f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 0).is_null());
-        let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks(&env) };
-        assert!(f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &no_logger, 0, 0).is_null());
+        assert!(f::instantiate::<M>(
+            c"a".as_ptr(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            0
+        )
+        .is_null());
+        let no_logger = fmi2CallbackFunctions {
+            logger: None,
+            ..callbacks(&env)
+        };
+        assert!(f::instantiate::<M>(
+            c"a".as_ptr(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            &no_logger,
+            0,
+            0
+        )
+        .is_null());
         // Any resource location form is accepted.
-        for loc in [c"file:///tmp/x".as_ptr(), c"file:/tmp/x".as_ptr(), c"file:////tmp/x".as_ptr(), std::ptr::null()] {
+        for loc in [
+            c"file:///tmp/x".as_ptr(),
+            c"file:/tmp/x".as_ptr(),
+            c"file:////tmp/x".as_ptr(),
+            std::ptr::null(),
+        ] {
             let c = f::instantiate::<M>(c"a".as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), loc, &cb, 0, 0);
             assert!(!c.is_null());
             f::free_instance::<M>(c);
@@ -215,7 +289,13 @@ fn call(fmu: &Fmu, name: &str) -> fmi2Status {
 fn every_function_in_every_state() {
     // (function, states where the standard allows it), as the Reference-FMUs' masks say; "error" is
     // treated as "terminated" there.
-    let all = ["instantiated", "initializationMode", "stepComplete", "terminated", "error"];
+    let all = [
+        "instantiated",
+        "initializationMode",
+        "stepComplete",
+        "terminated",
+        "error",
+    ];
     let after_init = ["initializationMode", "stepComplete", "terminated", "error"];
     let table: &[(&str, &[&str])] = &[
         ("SetDebugLogging", &all),
@@ -241,12 +321,17 @@ fn every_function_in_every_state() {
             let fmu = in_phase(phase);
             let st = call(&fmu, func);
             if allowed.contains(&phase) {
-                assert!(st <= FMI2_WARNING, "{func} in {phase} returned {st}: {}", fmu.last_error());
+                assert!(
+                    st <= FMI2_WARNING,
+                    "{func} in {phase} returned {st}: {}",
+                    fmu.last_error()
+                );
             } else {
                 assert_eq!(st, FMI2_ERROR, "{func} in {phase} must be refused");
                 let e = fmu.last_error();
                 let sequence = e.contains("illegal call sequence");
-                let argument = e.contains("invalid argument") && (e.contains("cannot be set") || e.contains("fixed parameter"));
+                let argument =
+                    e.contains("invalid argument") && (e.contains("cannot be set") || e.contains("fixed parameter"));
                 assert!(sequence || argument, "{func} in {phase}: {e}");
             }
         }
@@ -264,9 +349,24 @@ fn every_function_in_every_state() {
 #[test]
 fn random_call_sequences_never_crash() {
     let funcs = [
-        "SetDebugLogging", "SetupExperiment", "EnterInitializationMode", "ExitInitializationMode", "Terminate",
-        "GetReal", "GetInteger", "GetBoolean", "GetString", "SetReal", "SetInteger", "SetBoolean", "GetFMUstate",
-        "DoStep", "GetRealStatus", "GetBooleanStatus", "Reset", "CancelStep",
+        "SetDebugLogging",
+        "SetupExperiment",
+        "EnterInitializationMode",
+        "ExitInitializationMode",
+        "Terminate",
+        "GetReal",
+        "GetInteger",
+        "GetBoolean",
+        "GetString",
+        "SetReal",
+        "SetInteger",
+        "SetBoolean",
+        "GetFMUstate",
+        "DoStep",
+        "GetRealStatus",
+        "GetBooleanStatus",
+        "Reset",
+        "CancelStep",
     ];
     let mut seed = 12345u64;
     for _ in 0..200 {
@@ -291,7 +391,11 @@ fn log_messages_go_through_a_percent_s_format_with_declared_categories() {
     for e in &log {
         assert_eq!(e.format, "%s");
         assert_eq!(e.instance, "inst");
-        assert!(declared.contains(&e.category.as_str()), "undeclared category {}", e.category);
+        assert!(
+            declared.contains(&e.category.as_str()),
+            "undeclared category {}",
+            e.category
+        );
         assert!(e.status != 5, "never log with fmi2Pending");
     }
     assert!(log.iter().any(|e| e.message == "initialized with 100% of the % signs"));
@@ -303,11 +407,17 @@ fn debug_logging_can_be_switched_per_category() {
     fmu.init();
     assert!(fmu.log().is_empty(), "no debug output with loggingOn = false");
     let cats = [c"logEvents".as_ptr()];
-    assert_eq!(unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, cats.as_ptr()) }, FMI2_OK);
+    assert_eq!(
+        unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, cats.as_ptr()) },
+        FMI2_OK
+    );
     fmu.step(0.0, 0.1);
     assert!(fmu.log().iter().all(|e| e.category != "logCalls"), "logCalls stays off");
     let bad = [c"logNoSuchThing".as_ptr()];
-    assert_eq!(unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, bad.as_ptr()) }, FMI2_ERROR);
+    assert_eq!(
+        unsafe { f::set_debug_logging::<M>(fmu.c, 1, 1, bad.as_ptr()) },
+        FMI2_ERROR
+    );
     assert!(fmu.last_error().contains("logNoSuchThing"));
     // Errors are reported even with debug logging off.
     let fmu = Fmu::new(false);
@@ -319,7 +429,11 @@ fn debug_logging_can_be_switched_per_category() {
 fn debug_logging_outputs_exactly_the_named_categories() {
     let categories = |fmu: &Fmu| fmu.log().iter().map(|e| e.category.clone()).collect::<Vec<_>>();
     let set = |fmu: &Fmu, on: i32, cats: &[*const c_char]| unsafe {
-        let ptr = if cats.is_empty() { std::ptr::null() } else { cats.as_ptr() };
+        let ptr = if cats.is_empty() {
+            std::ptr::null()
+        } else {
+            cats.as_ptr()
+        };
         f::set_debug_logging::<M>(fmu.c, on, cats.len(), ptr)
     };
     // Instantiated with logging on (every category), then narrowed to one: nothing else comes out.
@@ -329,7 +443,10 @@ fn debug_logging_outputs_exactly_the_named_categories() {
     fmu.init();
     fmu.step(0.0, 0.1);
     let seen = categories(&fmu);
-    assert!(seen.iter().all(|c| c == "logStatusWarning"), "only logStatusWarning was asked for: {seen:?}");
+    assert!(
+        seen.iter().all(|c| c == "logStatusWarning"),
+        "only logStatusWarning was asked for: {seen:?}"
+    );
     // On with another category: only that one.
     assert_eq!(set(&fmu, 1, &[c"logCalls".as_ptr()]), FMI2_OK);
     fmu.clear();
@@ -364,30 +481,58 @@ fn causality_and_variability_rules_are_enforced() {
     let fmu = Fmu::new(false);
     assert_eq!(fmu.set_real(Y, 1.0), FMI2_ERROR, "outputs cannot be set");
     assert!(fmu.last_error().contains("'y' is an output"));
-    assert_eq!(fmu.set_real(OFFSET, 2.0), FMI2_OK, "fixed parameter before initialization");
+    assert_eq!(
+        fmu.set_real(OFFSET, 2.0),
+        FMI2_OK,
+        "fixed parameter before initialization"
+    );
     fmu.init();
     assert_eq!(fmu.get_real(Y), (FMI2_OK, 2.0));
-    assert_eq!(fmu.set_real(OFFSET, 3.0), FMI2_ERROR, "fixed parameter after initialization");
+    assert_eq!(
+        fmu.set_real(OFFSET, 3.0),
+        FMI2_ERROR,
+        "fixed parameter after initialization"
+    );
     assert!(fmu.last_error().contains("fixed parameter"));
     assert_eq!(fmu.get_real(OFFSET).1, 2.0, "a refused set changes nothing");
     assert_eq!(fmu.set_real(GAIN, 2.0), FMI2_OK, "tunable parameter while stepping");
-    assert_eq!(fmu.set_real(GAIN, 20.0), FMI2_ERROR, "tunable parameter outside its range");
+    assert_eq!(
+        fmu.set_real(GAIN, 20.0),
+        FMI2_ERROR,
+        "tunable parameter outside its range"
+    );
     assert_eq!(fmu.get_real(GAIN).1, 2.0);
     assert_eq!(fmu.set_real(99, 1.0), FMI2_ERROR);
     assert!(fmu.last_error().contains("unknown Real value reference 99"));
     // Value references are unique across types: another type's reference is refused, naming it.
     assert_eq!(fmu.set_real(COUNT, 1.0), FMI2_ERROR);
-    assert!(fmu.last_error().contains("value reference 4 is the Integer variable 'count'"), "{}", fmu.last_error());
+    assert!(
+        fmu.last_error()
+            .contains("value reference 4 is the Integer variable 'count'"),
+        "{}",
+        fmu.last_error()
+    );
     let mut n = 0;
     assert_eq!(unsafe { f::get_integer::<M>(fmu.c, &U, 1, &mut n) }, FMI2_ERROR);
-    assert!(fmu.last_error().contains("is the Real variable 'u', not a variable of type Integer"), "{}", fmu.last_error());
+    assert!(
+        fmu.last_error()
+            .contains("is the Real variable 'u', not a variable of type Integer"),
+        "{}",
+        fmu.last_error()
+    );
     // A batch with one bad reference changes nothing.
     let vrs = [U, 42];
     let xs = [5.0, 6.0];
-    assert_eq!(unsafe { f::set_real::<M>(fmu.c, vrs.as_ptr(), 2, xs.as_ptr()) }, FMI2_ERROR);
+    assert_eq!(
+        unsafe { f::set_real::<M>(fmu.c, vrs.as_ptr(), 2, xs.as_ptr()) },
+        FMI2_ERROR
+    );
     assert_eq!(fmu.get_real(U).1, 0.0);
     // NULL arrays are errors.
-    assert_eq!(unsafe { f::get_real::<M>(fmu.c, std::ptr::null(), 1, std::ptr::null_mut()) }, FMI2_ERROR);
+    assert_eq!(
+        unsafe { f::get_real::<M>(fmu.c, std::ptr::null(), 1, std::ptr::null_mut()) },
+        FMI2_ERROR
+    );
     // Strings round-trip and survive until the next call.
     let mut p: fmi2String = std::ptr::null();
     assert_eq!(unsafe { f::get_string::<M>(fmu.c, &LABEL, 1, &mut p) }, FMI2_OK);
@@ -402,7 +547,11 @@ fn out_of_range_parameters_are_rejected_when_initialization_ends() {
     fmu.enter();
     assert_eq!(fmu.exit(), FMI2_ERROR);
     assert!(fmu.last_error().contains("'level' = 7"), "{}", fmu.last_error());
-    assert_eq!(fmu.set_int(LEVEL, 3), FMI2_OK, "still in initialization mode: fix and retry");
+    assert_eq!(
+        fmu.set_int(LEVEL, 3),
+        FMI2_OK,
+        "still in initialization mode: fix and retry"
+    );
     assert_eq!(fmu.exit(), FMI2_OK);
     let fmu = Fmu::new(false);
     fmu.set_real(OFFSET, -200.0);
@@ -439,7 +588,10 @@ fn a_panic_becomes_fatal_with_a_message() {
     let one = 1;
     assert_eq!(unsafe { f::set_boolean::<M>(fmu.c, &PANIC, 1, &one) }, FMI2_OK);
     assert_eq!(fmu.step(0.0, 0.1), FMI2_FATAL);
-    assert!(fmu.log().iter().any(|e| e.status == FMI2_FATAL && e.message.contains("panicked")));
+    assert!(fmu
+        .log()
+        .iter()
+        .any(|e| e.status == FMI2_FATAL && e.message.contains("panicked")));
     assert_eq!(fmu.step(0.0, 0.1), FMI2_ERROR, "a fatal instance refuses further calls");
 }
 
@@ -481,7 +633,11 @@ fn get_set_serialize_restore_replay_is_bit_identical() {
     let mut s = snap;
     assert_eq!(unsafe { f::free_fmu_state::<M>(fmu.c, &mut s) }, FMI2_OK);
     assert!(s.is_null());
-    assert_eq!(unsafe { f::set_fmu_state::<M>(fmu.c, snap) }, FMI2_ERROR, "a freed state is refused");
+    assert_eq!(
+        unsafe { f::set_fmu_state::<M>(fmu.c, snap) },
+        FMI2_ERROR,
+        "a freed state is refused"
+    );
 }
 
 #[test]
@@ -520,13 +676,24 @@ fn restored_states_are_validated_and_trailing_payload_bytes_refused() {
     // SAFETY: `s` is a live state of this instance, a boxed Core.
     let core = unsafe { &mut *(s as *mut ims_fmu::Core<M>) };
     let payload = postcard::to_allocvec(&*core).unwrap();
-    assert_eq!(fmu.deserialize(&ims_fmu::state::frame(&guid, &payload).unwrap()).0, FMI2_OK);
+    assert_eq!(
+        fmu.deserialize(&ims_fmu::state::frame(&guid, &payload).unwrap()).0,
+        FMI2_OK
+    );
     let mut longer = payload.clone();
     longer.push(7);
-    assert_eq!(fmu.deserialize(&ims_fmu::state::frame(&guid, &longer).unwrap()).0, FMI2_ERROR);
-    assert!(fmu.last_error().contains("trailing bytes inside its payload"), "{}", fmu.last_error());
+    assert_eq!(
+        fmu.deserialize(&ims_fmu::state::frame(&guid, &longer).unwrap()).0,
+        FMI2_ERROR
+    );
+    assert!(
+        fmu.last_error().contains("trailing bytes inside its payload"),
+        "{}",
+        fmu.last_error()
+    );
     // Checksum intact, meaning broken: each is refused by fmi2DeSerializeFMUstate and fmi2SetFMUstate.
-    let spoilers: [(fn(&mut ims_fmu::Core<M>), &str); 5] = [
+    type Spoiler = (fn(&mut ims_fmu::Core<M>), &'static str);
+    let spoilers: [Spoiler; 5] = [
         (|c| c.time = f64::NAN, "not finite"),
         (|c| c.time = -1.0, "before the start time"),
         (|c| c.values.set_r(GAIN, 20.0), "'gain' = 20"),
@@ -538,7 +705,11 @@ fn restored_states_are_validated_and_trailing_payload_bytes_refused() {
         spoil(&mut bad);
         let bytes = ims_fmu::state::frame(&guid, &postcard::to_allocvec(&bad).unwrap()).unwrap();
         assert_eq!(fmu.deserialize(&bytes).0, FMI2_ERROR, "{why}");
-        assert!(fmu.last_error().contains(why) && fmu.last_error().contains("invalid argument"), "{why}: {}", fmu.last_error());
+        assert!(
+            fmu.last_error().contains(why) && fmu.last_error().contains("invalid argument"),
+            "{why}: {}",
+            fmu.last_error()
+        );
         let saved = core.clone();
         spoil(core);
         assert_eq!(unsafe { f::set_fmu_state::<M>(fmu.c, s) }, FMI2_ERROR, "{why}");
@@ -549,25 +720,53 @@ fn restored_states_are_validated_and_trailing_payload_bytes_refused() {
 
 #[test]
 fn non_utf8_strings_are_reported_as_such() {
-    let env = Env { log: Mutex::new(Vec::new()) };
+    let env = Env {
+        log: Mutex::new(Vec::new()),
+    };
     let cb = callbacks(&env);
     let g = guid();
     let name = [0x66u8, 0xff, 0xfe, 0x00];
     let bad_guid = [0x7bu8, 0xc3, 0x28, 0x00];
     unsafe {
-        let c = f::instantiate::<M>(bad_guid.as_ptr() as *const c_char, FMI2_CO_SIMULATION, bad_guid.as_ptr() as *const c_char, std::ptr::null(), &cb, 0, 0);
+        let c = f::instantiate::<M>(
+            bad_guid.as_ptr() as *const c_char,
+            FMI2_CO_SIMULATION,
+            bad_guid.as_ptr() as *const c_char,
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(c.is_null());
         let last = env.log.lock().unwrap().last().unwrap().message.clone();
         assert!(last.contains("fmuGUID is not valid UTF-8"), "{last}");
-        let c = f::instantiate::<M>(name.as_ptr() as *const c_char, FMI2_CO_SIMULATION, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = f::instantiate::<M>(
+            name.as_ptr() as *const c_char,
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            std::ptr::null(),
+            &cb,
+            0,
+            0,
+        );
         assert!(!c.is_null(), "an odd instance name is no reason to refuse");
         let last = env.log.lock().unwrap().last().unwrap().clone();
-        assert!(last.message.contains("instanceName is not valid UTF-8"), "{}", last.message);
-        assert_eq!(last.instance, "f\u{fffd}\u{fffd}", "the logger gets the importer's own bytes back");
+        assert!(
+            last.message.contains("instanceName is not valid UTF-8"),
+            "{}",
+            last.message
+        );
+        assert_eq!(
+            last.instance, "f\u{fffd}\u{fffd}",
+            "the logger gets the importer's own bytes back"
+        );
         let s = [name.as_ptr() as *const c_char];
         assert_eq!(f::set_string::<M>(c, &LABEL, 1, s.as_ptr()), FMI2_ERROR);
         let last = env.log.lock().unwrap().last().unwrap().message.clone();
-        assert!(last.contains("invalid argument") && last.contains("not valid UTF-8"), "{last}");
+        assert!(
+            last.contains("invalid argument") && last.contains("not valid UTF-8"),
+            "{last}"
+        );
         assert_eq!(f::set_debug_logging::<M>(c, 1, 1, s.as_ptr()), FMI2_ERROR);
         f::free_instance::<M>(c);
     }
@@ -579,7 +778,10 @@ fn numbers_in_messages_have_at_most_six_significant_digits() {
     fmu.init();
     assert_eq!(fmu.step(0.1 + 0.2, 1e300), FMI2_ERROR);
     let e = fmu.last_error();
-    assert!(e.contains("currentCommunicationPoint 0.3 does not match the instance's time 0"), "{e}");
+    assert!(
+        e.contains("currentCommunicationPoint 0.3 does not match the instance's time 0"),
+        "{e}"
+    );
     assert_eq!(fmu.step(0.0, -f64::MAX), FMI2_ERROR);
     assert!(fmu.last_error().contains("-1.79769e+308"), "{}", fmu.last_error());
     assert_eq!(fmu.set_real(GAIN, 12.345678901), FMI2_ERROR);
@@ -600,7 +802,10 @@ fn the_state_table_holds_under_a_hundred_thousand_fuzzed_calls() {
     }
     let calls = if cfg!(debug_assertions) { 20_000 } else { 100_000 };
     let rep = ims_fmu::testing::fuzz::run::<M>(7, calls, &mut Anything);
-    assert!(rep.illegal > 0 && rep.bad_arguments > 0 && rep.steps_ok > 0 && rep.restores > 0, "{rep:?}");
+    assert!(
+        rep.illegal > 0 && rep.bad_arguments > 0 && rep.steps_ok > 0 && rep.restores > 0,
+        "{rep:?}"
+    );
 }
 
 #[test]
@@ -611,7 +816,11 @@ fn reset_returns_to_the_state_after_instantiation() {
     fmu.set_real(U, 1.0);
     fmu.step(0.0, 0.5);
     assert_eq!(unsafe { f::reset::<M>(fmu.c) }, FMI2_OK);
-    assert_eq!(fmu.get_real(OFFSET).0, FMI2_ERROR, "no fmi2Get* in the instantiated state");
+    assert_eq!(
+        fmu.get_real(OFFSET).0,
+        FMI2_ERROR,
+        "no fmi2Get* in the instantiated state"
+    );
     assert!(fmu.last_error().contains("illegal call sequence"));
     fmu.setup();
     fmu.enter();
@@ -652,6 +861,12 @@ fn description_of_the_test_model_is_consistent() {
     ims_fmu::check_table(&VARS).unwrap();
     let xml = ims_fmu::description::model_description_xml::<M>().unwrap();
     assert!(xml.contains(&format!("guid=\"{}\"", guid().to_str().unwrap())));
-    assert!(xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"), "y is the 2nd variable");
-    assert!(xml.contains("<Unknown index=\"5\" dependencies=\"\"/>"), "count is the 5th variable");
+    assert!(
+        xml.contains("<Unknown index=\"2\" dependencies=\"\"/>"),
+        "y is the 2nd variable"
+    );
+    assert!(
+        xml.contains("<Unknown index=\"5\" dependencies=\"\"/>"),
+        "count is the 5th variable"
+    );
 }

@@ -61,10 +61,22 @@ fn a_panic_goes_to_the_fmi_logger_not_to_the_host() {
     fmu.init();
     assert_eq!(fmu.set_real(0, 13.0), FMI2_OK);
     assert_eq!(fmu.step(0.0, 0.1), FMI2_FATAL);
-    let fatal = fmu.log().into_iter().find(|e| e.status == FMI2_FATAL).expect("a fatal message");
+    let fatal = fmu
+        .log()
+        .into_iter()
+        .find(|e| e.status == FMI2_FATAL)
+        .expect("a fatal message");
     assert!(fatal.message.contains("unlucky input u = 13"), "{}", fatal.message);
-    assert!(fatal.message.contains("panic_hook.rs"), "the location is named: {}", fatal.message);
-    assert_eq!(host_hook_calls.load(Ordering::SeqCst), 0, "the host's hook (stderr) saw nothing");
+    assert!(
+        fatal.message.contains("panic_hook.rs"),
+        "the location is named: {}",
+        fatal.message
+    );
+    assert_eq!(
+        host_hook_calls.load(Ordering::SeqCst),
+        0,
+        "the host's hook (stderr) saw nothing"
+    );
     // A panic outside any FMU call still reaches the host's hook.
     let _ = std::panic::catch_unwind(|| panic!("outside"));
     assert_eq!(host_hook_calls.load(Ordering::SeqCst), 1);

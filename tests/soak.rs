@@ -21,7 +21,7 @@ fn x_d(t: f64) -> f64 {
 
 /// Load: -10 kN in even cycles, -32 kN in odd ones (it changes at the start of a cycle, at rest).
 fn f_ext(t: f64) -> f64 {
-    if ((t / 20.0).floor() as u64) % 2 == 0 {
+    if ((t / 20.0).floor() as u64).is_multiple_of(2) {
         -10e3
     } else {
         -32e3
@@ -36,7 +36,10 @@ struct Cycle {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "an hour of simulation: scripts/test.sh runs it in release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "an hour of simulation: scripts/test.sh runs it in release"
+)]
 fn one_hour_closed_loop_with_an_accumulating_master() {
     let ctrl: Fmi2Import = fmi::import::from_path(fmu("ImsController")).expect("import controller");
     let plant: Fmi2Import = fmi::import::from_path(fmu("ImsPlant")).expect("import plant");
@@ -44,7 +47,13 @@ fn one_hour_closed_loop_with_an_accumulating_master() {
     let mut p = plant.instantiate_cs("plant", false, false).expect("instantiate");
     let p_in = [vr(&plant, "u_v1"), vr(&plant, "u_v2"), vr(&plant, "F_ext")];
     let p_out = [vr(&plant, "x"), vr(&plant, "x_dot"), vr(&plant, "P1"), vr(&plant, "P2")];
-    let c_in = [vr(&ctrl, "x"), vr(&ctrl, "x_dot"), vr(&ctrl, "P1"), vr(&ctrl, "P2"), vr(&ctrl, "x_d")];
+    let c_in = [
+        vr(&ctrl, "x"),
+        vr(&ctrl, "x_dot"),
+        vr(&ctrl, "P1"),
+        vr(&ctrl, "P2"),
+        vr(&ctrl, "x_d"),
+    ];
     let c_out = [vr(&ctrl, "u_v1"), vr(&ctrl, "u_v2"), vr(&ctrl, "F_hat")];
     let c_int = [vr(&ctrl, "fault"), vr(&ctrl, "samples")];
     p.set_real(&[p_in[2]], &[f_ext(0.0)]).expect("initial load");
@@ -67,7 +76,8 @@ fn one_hour_closed_loop_with_an_accumulating_master() {
         // Gauss-Seidel: the plant's outputs at t go to the controller, its outputs at t to the plant.
         p.get_real(&p_out, &mut y).expect("plant outputs");
         let r = x_d(t);
-        c.set_real(&c_in, &[y[0], y[1], y[2], y[3], r]).expect("controller inputs");
+        c.set_real(&c_in, &[y[0], y[1], y[2], y[3], r])
+            .expect("controller inputs");
         c.get_real(&c_out, &mut u).expect("controller outputs");
         p.set_real(&p_in, &[u[0], u[1], f_ext(t)]).expect("plant inputs");
         c.do_step(t, h, true).expect("controller step");
@@ -89,16 +99,32 @@ fn one_hour_closed_loop_with_an_accumulating_master() {
     }
     // Drift of the accumulated time against k*h: what the sample grid must tolerate.
     let drift = (t - steps as f64 * h).abs();
-    eprintln!("x in [{x_lo}, {x_hi}] m; time drift {drift:e} s; first cycles {:?}; last {:?}", &cycles[..2], &cycles[178..]);
+    eprintln!(
+        "x in [{x_lo}, {x_hi}] m; time drift {drift:e} s; first cycles {:?}; last {:?}",
+        &cycles[..2],
+        &cycles[178..]
+    );
     assert!(drift > 0.0, "the master really accumulated rounding");
-    assert!(x_lo >= 0.005 - 1e-3 && x_hi <= 0.595 + 1e-3, "x in [{x_lo}, {x_hi}]: outside the usable stroke");
+    assert!(
+        x_lo >= 0.005 - 1e-3 && x_hi <= 0.595 + 1e-3,
+        "x in [{x_lo}, {x_hi}]: outside the usable stroke"
+    );
     let worst = |cs: &[Cycle], f: fn(&Cycle) -> f64| cs.iter().map(f).fold(0.0, f64::max);
     let (first, last) = (&cycles[..30], &cycles[150..]);
-    for (name, f) in [("hold error", (|c: &Cycle| c.hold_error) as fn(&Cycle) -> f64), ("load error", |c: &Cycle| c.load_error)] {
+    for (name, f) in [
+        ("hold error", (|c: &Cycle| c.hold_error) as fn(&Cycle) -> f64),
+        ("load error", |c: &Cycle| c.load_error),
+    ] {
         let (a, b) = (worst(first, f), worst(last, f));
         eprintln!("{name}: first 10 min {a:e}, last 10 min {b:e}");
         assert!(b <= 1.5 * a + 1e-9, "{name} grew from {a} to {b} over the hour");
     }
-    assert!(worst(&cycles, |c| c.hold_error) < 1e-3, "position error in the holds above 1 mm");
-    assert!(worst(&cycles, |c| c.load_error) < 0.05, "load estimate off by more than 5 % at the end of a hold");
+    assert!(
+        worst(&cycles, |c| c.hold_error) < 1e-3,
+        "position error in the holds above 1 mm"
+    );
+    assert!(
+        worst(&cycles, |c| c.load_error) < 0.05,
+        "load estimate off by more than 5 % at the end of a hold"
+    );
 }

@@ -17,6 +17,7 @@ CPU time is the process's own (with the runner's child process for "native"): on
 counts only the cycles the runs got; wall time includes waiting for the cores. The load average is printed.
 Not a test: nothing is asserted.
 """
+
 import argparse
 import importlib.util
 import os
@@ -48,7 +49,7 @@ def child_cpu_of(pid):
 
 
 def timed(fn, n, extra_cpu=lambda: 0.0):
-    fn()   # warm-up: loads the FMUs
+    fn()  # warm-up: loads the FMUs
     w0, c0, e0 = time.perf_counter(), cpu(), extra_cpu()
     for _ in range(n):
         fn()
@@ -56,8 +57,9 @@ def timed(fn, n, extra_cpu=lambda: 0.0):
 
 
 def old_harness(commit):
-    src = subprocess.run(["git", "show", f"{commit}:tools/ims_cosim/cosim.py"], cwd=ROOT, check=True,
-                         capture_output=True, text=True).stdout
+    src = subprocess.run(
+        ["git", "show", f"{commit}:tools/ims_cosim/cosim.py"], cwd=ROOT, check=True, capture_output=True, text=True
+    ).stdout
     d = pathlib.Path(tempfile.mkdtemp())
     (d / "cosim_before.py").write_text(src)
     spec = importlib.util.spec_from_file_location("cosim_before", d / "cosim_before.py")
@@ -94,13 +96,18 @@ def bare_processes(n_runs, log):
     machine's cores give right now, without Dask."""
     import threading
 
-    cfg = {"case": 1, "master": "gauss-seidel", "controller": {"mode": 1}, "plant": {"tolerance": S.CAMPAIGN_TOLERANCE},
-           "record": ["t", "x", "x_d", "P1", "P2", "fault", "F_hat"]}
+    cfg = {
+        "case": 1,
+        "master": "gauss-seidel",
+        "controller": {"mode": 1},
+        "plant": {"tolerance": S.CAMPAIGN_TOLERANCE},
+        "record": ["t", "x", "x_d", "P1", "P2", "fault", "F_hat"],
+    }
     walls = {}
     for procs in (1, 2):
         ps = [backends.NativeProcess(backends.native_binary(), FMU_DIR) for _ in range(procs)]
         for p in ps:
-            p.request([cfg])   # loads the FMUs
+            p.request([cfg])  # loads the FMUs
         t0 = time.perf_counter()
         threads = [threading.Thread(target=p.request, args=([cfg] * (n_runs // procs),)) for p in ps]
         for t in threads:
@@ -130,8 +137,12 @@ def main(argv=None):
     before = old_harness(args.before)
     w, c = timed(lambda: before(1, mode=1, fmu_dir=FMU_DIR), max(5, args.runs // 5))
     rows.append((f"fmpy harness as of {args.before}", w, c))
-    cfg = {"case": 1, "master": "gauss-seidel", "controller": {"mode": 1}, "record": ["t", "x", "x_d", "P1", "P2",
-                                                                                     "fault", "F_hat"]}
+    cfg = {
+        "case": 1,
+        "master": "gauss-seidel",
+        "controller": {"mode": 1},
+        "record": ["t", "x", "x_d", "P1", "P2", "fault", "F_hat"],
+    }
     proc = backends._native(FMU_DIR)
     w, c = timed(lambda: backends.run_native([cfg], FMU_DIR), args.runs, lambda: child_cpu_of(proc.proc.pid))
     rows.append(("native runner via the campaign backend", w, c))
@@ -147,10 +158,12 @@ def main(argv=None):
         log("Dask scaling (native runner, campaign default tolerance):")
         bare = bare_processes(args.scaling_runs, log)
         s = scaling(args.scaling_runs, log)
-        print(f"\nDask LocalCluster, {args.scaling_runs} Case 1 runs: 1 worker {s[1]:.2f} s "
-              f"({args.scaling_runs / s[1]:.0f} runs/s), 2 workers {s[2]:.2f} s ({args.scaling_runs / s[2]:.0f} "
-              f"runs/s): speed-up {s[1] / s[2]:.2f}x; two bare runner processes without Dask: "
-              f"{bare[1] / bare[2]:.2f}x (what the cores give now); load average {os.getloadavg()}")
+        print(
+            f"\nDask LocalCluster, {args.scaling_runs} Case 1 runs: 1 worker {s[1]:.2f} s "
+            f"({args.scaling_runs / s[1]:.0f} runs/s), 2 workers {s[2]:.2f} s ({args.scaling_runs / s[2]:.0f} "
+            f"runs/s): speed-up {s[1] / s[2]:.2f}x; two bare runner processes without Dask: "
+            f"{bare[1] / bare[2]:.2f}x (what the cores give now); load average {os.getloadavg()}"
+        )
 
 
 if __name__ == "__main__":

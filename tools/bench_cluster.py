@@ -15,6 +15,7 @@ submission to last result, the FMU bundle's scatter included), best of --repeat.
   1 -> 2 workers     --scaling-runs Case 1 runs (the campaign's default batches) on the external scheduler
                      with one worker, then with a second one added: the speed-up
 """
+
 import argparse
 import json
 import os
@@ -24,6 +25,7 @@ import sys
 import tempfile
 
 import cluster_procs as CP
+
 from ims_batch import fmus
 
 FMU_DIR = CP.ROOT / "target" / "fmu"
@@ -52,9 +54,13 @@ def campaign(bin_dir, client, text, *args):
     """campaign.json of one `ims-campaign` run in `client` (which holds the FMUs)."""
     (client / "spec.toml").write_text(text)
     out = client / "out"
-    r = subprocess.run([str(bin_dir / "ims-campaign"), "spec.toml", "--out", str(out), "--fmu-dir", ".",
-                        "--no-progress", *args], cwd=client, env=CP.clean_env(bin_dir, client),
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [str(bin_dir / "ims-campaign"), "spec.toml", "--out", str(out), "--fmu-dir", ".", "--no-progress", *args],
+        cwd=client,
+        env=CP.clean_env(bin_dir, client),
+        capture_output=True,
+        text=True,
+    )
     if r.returncode != 0:
         raise RuntimeError(f"ims-campaign failed:\n{r.stdout}{r.stderr}")
     return json.loads((out / "campaign.json").read_text())
@@ -93,8 +99,9 @@ def main(argv=None):
         ext = best(args.repeat, lambda: campaign(bin_dir, client, tiny, "--scheduler", c.address, "--batch", "1"))
         for name, info in (("LocalCluster, 1 worker", local), ("external scheduler, 1 worker", ext)):
             per_task = info["wall_s"] / info["runs"]
-            rows.append((name, info["runs"], per_task * 1e3, info["mean_run_s"] * 1e3,
-                         (per_task - info["mean_run_s"]) * 1e3))
+            rows.append(
+                (name, info["runs"], per_task * 1e3, info["mean_run_s"] * 1e3, (per_task - info["mean_run_s"]) * 1e3)
+            )
             log(f"  {name}: {info['runs']} tasks in {info['wall_s']:.2f} s")
         case1 = CASE1.format(n=args.scaling_runs)
         one = best(args.repeat, lambda: campaign(bin_dir, client, case1, "--scheduler", c.address))
@@ -102,16 +109,20 @@ def main(argv=None):
         c.add_worker("w2")
         two = best(args.repeat, lambda: campaign(bin_dir, client, case1, "--scheduler", c.address))
         log(f"  2 workers: {args.scaling_runs} Case 1 runs in {two['wall_s']:.2f} s")
-    print(f"\nPer-task overhead, {args.tasks} tasks of one Case 3 run (0.25 s, 50 steps), --batch 1, best of "
-          f"{args.repeat}; load average {load0} -> {os.getloadavg()}\n")
+    print(
+        f"\nPer-task overhead, {args.tasks} tasks of one Case 3 run (0.25 s, 50 steps), --batch 1, best of "
+        f"{args.repeat}; load average {load0} -> {os.getloadavg()}\n"
+    )
     print("| cluster | tasks | wall ms/task | runner ms/run | overhead ms/task |")
     print("|---|---|---|---|---|")
     for name, n, w, r, o in rows:
         print(f"| {name} | {n} | {w:.2f} | {r:.2f} | {o:.2f} |")
-    print(f"\nExternal scheduler, {args.scaling_runs} Case 1 runs (batches of {one['batch']} and {two['batch']}), "
-          f"best of {args.repeat}: 1 worker {one['wall_s']:.2f} s ({one['runs_per_s']:.0f} runs/s), 2 workers "
-          f"{two['wall_s']:.2f} s ({two['runs_per_s']:.0f} runs/s): speed-up {one['wall_s'] / two['wall_s']:.2f}x; "
-          f"load average {os.getloadavg()}")
+    print(
+        f"\nExternal scheduler, {args.scaling_runs} Case 1 runs (batches of {one['batch']} and {two['batch']}), "
+        f"best of {args.repeat}: 1 worker {one['wall_s']:.2f} s ({one['runs_per_s']:.0f} runs/s), 2 workers "
+        f"{two['wall_s']:.2f} s ({two['runs_per_s']:.0f} runs/s): speed-up {one['wall_s'] / two['wall_s']:.2f}x; "
+        f"load average {os.getloadavg()}"
+    )
     return 0
 
 

@@ -3,6 +3,7 @@ with `dask scheduler` / `dask worker` from a virtual environment that holds only
 directory of their own, with a clean environment (no checkout on any path, no PYTHONPATH, no IMS_RUNNER).
 Used by tests/python/test_cluster.py and tools/bench_campaign.py; every process is ended by its own pid.
 """
+
 import os
 import pathlib
 import signal
@@ -25,8 +26,9 @@ def newest_wheel():
     sources += list((ROOT / "tools" / "ims-runner" / "src").rglob("*.rs"))
     newest = max(sources, key=lambda p: p.stat().st_mtime)
     if newest.stat().st_mtime > wheels[-1].stat().st_mtime:
-        raise RuntimeError(f"{wheels[-1].name} is older than {newest.relative_to(ROOT)}: rebuild it with "
-                           f"`{BUILD_WHEEL}`")
+        raise RuntimeError(
+            f"{wheels[-1].name} is older than {newest.relative_to(ROOT)}: rebuild it with `{BUILD_WHEEL}`"
+        )
     return wheels[-1]
 
 
@@ -38,8 +40,20 @@ def wheel_env(wheel, venv):
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV")}
     env["PATH"] = f"{venv / 'bin'}{os.pathsep}{env.get('PATH', '/usr/bin:/bin')}"
     # --no-compile: half the install time; the few modules a worker imports are compiled when first imported.
-    subprocess.run([str(venv / "bin" / "python"), "-m", "pip", "install", "-q", "--disable-pip-version-check",
-                    "--no-compile", str(wheel)], check=True, env=env)
+    subprocess.run(
+        [
+            str(venv / "bin" / "python"),
+            "-m",
+            "pip",
+            "install",
+            "-q",
+            "--disable-pip-version-check",
+            "--no-compile",
+            str(wheel),
+        ],
+        check=True,
+        env=env,
+    )
     return venv / "bin"
 
 
@@ -56,7 +70,7 @@ class Cluster:
     def __init__(self, bin_dir, workdir, tls=None, env=None):
         self.bin, self.dir = pathlib.Path(bin_dir), pathlib.Path(workdir)
         self.dir.mkdir(parents=True, exist_ok=True)
-        self.tls = tls or {}          # {"ca": path, "cert": path, "key": path}
+        self.tls = tls or {}  # {"ca": path, "cert": path, "key": path}
         self.extra_env = dict(env or {})
         self.procs = {}
         self.address = None
@@ -64,16 +78,29 @@ class Cluster:
     def _tls_args(self):
         if not self.tls:
             return []
-        return ["--tls-ca-file", str(self.tls["ca"]), "--tls-cert", str(self.tls["cert"]),
-                "--tls-key", str(self.tls["key"])]
+        return [
+            "--tls-ca-file",
+            str(self.tls["ca"]),
+            "--tls-cert",
+            str(self.tls["cert"]),
+            "--tls-key",
+            str(self.tls["key"]),
+        ]
 
     def env(self, **extra):
         return clean_env(self.bin, self.dir / "home", **{**self.extra_env, **extra})
 
     def _start(self, name, args, env):
         log = open(self.dir / f"{name}.log", "wb")
-        p = subprocess.Popen(args, cwd=self.dir, env=env, stdout=log, stderr=subprocess.STDOUT,
-                             stdin=subprocess.DEVNULL, start_new_session=True)
+        p = subprocess.Popen(
+            args,
+            cwd=self.dir,
+            env=env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            stdin=subprocess.DEVNULL,
+            start_new_session=True,
+        )
         self.procs[name] = p
         return p
 
@@ -94,9 +121,23 @@ class Cluster:
         sfile = self.dir / "scheduler.json"
         sfile.unlink(missing_ok=True)
         proto = ["--protocol", "tls"] if self.tls else []
-        self._start("scheduler", [str(self.bin / "dask"), "scheduler", "--host", "127.0.0.1", "--port", "0",
-                                  "--no-dashboard", "--scheduler-file", str(sfile)] + proto + self._tls_args(),
-                    self.env())
+        self._start(
+            "scheduler",
+            [
+                str(self.bin / "dask"),
+                "scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                "0",
+                "--no-dashboard",
+                "--scheduler-file",
+                str(sfile),
+            ]
+            + proto
+            + self._tls_args(),
+            self.env(),
+        )
         self._wait_log("scheduler", "Scheduler at:", timeout)
         import json
 
@@ -107,8 +148,22 @@ class Cluster:
         return self.address
 
     def add_worker(self, name, timeout=60, **env):
-        self._start(name, [str(self.bin / "dask"), "worker", self.address, "--nthreads", "1", "--no-nanny",
-                           "--no-dashboard", "--name", name] + self._tls_args(), self.env(**env))
+        self._start(
+            name,
+            [
+                str(self.bin / "dask"),
+                "worker",
+                self.address,
+                "--nthreads",
+                "1",
+                "--no-nanny",
+                "--no-dashboard",
+                "--name",
+                name,
+            ]
+            + self._tls_args(),
+            self.env(**env),
+        )
         self._wait_log(name, "Registered to:", timeout)
         return self.procs[name]
 

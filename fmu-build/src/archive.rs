@@ -16,10 +16,13 @@ pub fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) -> Result<(), Strin
             .last_modified_time(DateTime::default())
             .unix_permissions(0o644);
         for (name, data) in entries {
-            zip.start_file(name.as_str(), opts).map_err(|e| format!("{}: cannot add {name}: {e}", path.display()))?;
-            zip.write_all(data).map_err(|e| format!("{}: cannot write {name}: {e}", path.display()))?;
+            zip.start_file(name.as_str(), opts)
+                .map_err(|e| format!("{}: cannot add {name}: {e}", path.display()))?;
+            zip.write_all(data)
+                .map_err(|e| format!("{}: cannot write {name}: {e}", path.display()))?;
         }
-        zip.finish().map_err(|e| format!("{}: cannot finish the archive: {e}", path.display()))?;
+        zip.finish()
+            .map_err(|e| format!("{}: cannot finish the archive: {e}", path.display()))?;
     }
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

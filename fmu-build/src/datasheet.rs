@@ -14,7 +14,7 @@ use ims_control::bounds::MassAndLoad;
 pub enum Valve {
     /// Flow gain kv of one metering edge, Q = kv*u*sqrt(dP) [m3/(s.Pa0.5)].
     Kv(f64),
-    /// Rated flow [m3/s] at the rated pressure drop across one metering edge [Pa].
+    /// Rated flow [m3/s] at the rated pressure drop across one metering edge \[Pa\].
     Rated { flow: f64, dp: f64 },
 }
 
@@ -51,38 +51,38 @@ impl Valve {
 /// A cylinder-and-valves datasheet, in SI units; pressures absolute.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Datasheet {
-    /// Piston (bore) diameter [m].
+    /// Piston (bore) diameter \[m\].
     pub bore: f64,
-    /// Rod diameter [m].
+    /// Rod diameter \[m\].
     pub rod: f64,
-    /// Stroke [m].
+    /// Stroke \[m\].
     pub stroke: f64,
-    /// Dead volume of the head side at x = 0 (hoses, valve block) [m3].
+    /// Dead volume of the head side at x = 0 (hoses, valve block) \[m3\].
     pub v01: f64,
-    /// Dead volume of the rod side at x = stroke [m3].
+    /// Dead volume of the rod side at x = stroke \[m3\].
     pub v02: f64,
-    /// Supply pressure, absolute [Pa].
+    /// Supply pressure, absolute \[Pa\].
     pub ps: f64,
-    /// Tank pressure, absolute [Pa].
+    /// Tank pressure, absolute \[Pa\].
     pub pt: f64,
     /// Valve 1 (head side) and valve 2 (rod side).
     pub valve1: Valve,
     pub valve2: Valve,
-    /// Nominal moving mass (plant) and the range the controller must cover [kg].
+    /// Nominal moving mass (plant) and the range the controller must cover \[kg\].
     pub mass: f64,
     pub mass_min: f64,
     pub mass_max: f64,
-    /// Range of the external load in +x [N] (a load resisting extension is negative).
+    /// Range of the external load in +x \[N\] (a load resisting extension is negative).
     pub load_min: f64,
     pub load_max: f64,
     /// Viscous friction [N.s/m].
     pub friction: f64,
-    /// Sample time of the controller T_s and the communication step of the loop [s].
+    /// Sample time of the controller T_s and the communication step of the loop \[s\].
     pub t_s: f64,
     /// Rod-side pressure the controller holds (p2_hold, base_p2) and the plant starts with (P2_0),
-    /// absolute [Pa].
+    /// absolute \[Pa\].
     pub p2_hold: f64,
-    /// Initial piston position [m]; None: the scenario's reference at t = 0.
+    /// Initial piston position \[m\]; None: the scenario's reference at t = 0.
     pub x0: Option<f64>,
 }
 
@@ -96,7 +96,7 @@ pub enum Value {
 /// A named value with the text written beside it in the SSV (unit and meaning).
 pub type Parameter = (&'static str, Value, String);
 
-/// Distance of the controller's usable stroke from each end [m] (its stroke_margin_lo/hi defaults).
+/// Distance of the controller's usable stroke from each end \[m\] (its stroke_margin_lo/hi defaults).
 const STROKE_MARGIN: f64 = 0.005;
 
 /// What ImsScenario runs: one of the paper's cases, or the user's own move and load (its case 4).
@@ -114,7 +114,7 @@ impl Scenario {
         }
     }
 
-    /// The default experiment's stop time [s]: the paper's, or 1 s after the move and the load.
+    /// The default experiment's stop time \[s\]: the paper's, or 1 s after the move and the load.
     pub fn stop_time(&self) -> f64 {
         match self {
             Scenario::Paper(c) => c.stop_time(),
@@ -125,14 +125,21 @@ impl Scenario {
     fn name(&self) -> String {
         match self {
             Scenario::Paper(c) => format!("the paper's case {}", c.number()),
-            Scenario::Own(m) => format!("your move {} m -> {} m with a load of {} N", m.x_start, m.x_end, m.f_load),
+            Scenario::Own(m) => format!(
+                "your move {} m -> {} m with a load of {} N",
+                m.x_start, m.x_end, m.f_load
+            ),
         }
     }
 
     /// ImsScenario's parameters.
     pub fn parameters(&self) -> Vec<Parameter> {
         match self {
-            Scenario::Paper(c) => vec![("case", Value::Integer(c.number()), "which of the paper's cases".to_string())],
+            Scenario::Paper(c) => vec![(
+                "case",
+                Value::Integer(c.number()),
+                "which of the paper's cases".to_string(),
+            )],
             Scenario::Own(m) => vec![
                 ("case", Value::Integer(4), "your own move and load".to_string()),
                 ("x_start", Value::Real(m.x_start), "m: start of the move".into()),
@@ -140,7 +147,11 @@ impl Scenario {
                 ("t_start", Value::Real(m.t_start), "s: the move starts".into()),
                 ("v_move", Value::Real(m.v), "m/s: cruise speed".into()),
                 ("a_move", Value::Real(m.a), "m/s2: acceleration and deceleration".into()),
-                ("F_load", Value::Real(m.f_load), "N: external load in +x from t_load".into()),
+                (
+                    "F_load",
+                    Value::Real(m.f_load),
+                    "N: external load in +x from t_load".into(),
+                ),
                 ("t_load", Value::Real(m.t_load), "s: the load is applied".into()),
             ],
         }
@@ -220,19 +231,64 @@ impl Datasheet {
             Some(x) => x.is_finite() && (0.0..=self.stroke).contains(&x),
         };
         let rules = [
-            (self.rod < self.bore, format!("rod {} m must be thinner than the bore {} m", self.rod, self.bore)),
-            (self.pt.is_finite() && self.pt >= 0.0, format!("tank pressure {} Pa (absolute) must be >= 0", self.pt)),
-            (self.ps > self.pt, format!("supply pressure {} Pa must exceed the tank pressure {} Pa", self.ps, self.pt)),
+            (
+                self.rod < self.bore,
+                format!("rod {} m must be thinner than the bore {} m", self.rod, self.bore),
+            ),
+            (
+                self.pt.is_finite() && self.pt >= 0.0,
+                format!("tank pressure {} Pa (absolute) must be >= 0", self.pt),
+            ),
+            (
+                self.ps > self.pt,
+                format!(
+                    "supply pressure {} Pa must exceed the tank pressure {} Pa",
+                    self.ps, self.pt
+                ),
+            ),
             (
                 self.p2_hold > self.pt && self.p2_hold < self.ps,
-                format!("rod-side holding pressure {} Pa must lie between tank {} Pa and supply {} Pa", self.p2_hold, self.pt, self.ps),
+                format!(
+                    "rod-side holding pressure {} Pa must lie between tank {} Pa and supply {} Pa",
+                    self.p2_hold, self.pt, self.ps
+                ),
             ),
-            ((1e-4..=0.1).contains(&self.t_s), format!("sample time {} s must lie in [0.1, 100] ms", self.t_s)),
-            (x0_ok, format!("initial position {:?} m must lie in the stroke [0, {}] m", self.x0, self.stroke)),
-            (self.mass_max.is_finite() && self.mass_max >= self.mass_min, format!("maximum mass {} kg must be >= the minimum {} kg", self.mass_max, self.mass_min)),
-            ((self.mass_min..=self.mass_max).contains(&self.mass), format!("mass {} kg must lie in [{}, {}] kg", self.mass, self.mass_min, self.mass_max)),
-            (self.load_min.is_finite() && self.load_max.is_finite() && self.load_max >= self.load_min, format!("load range [{}, {}] N must be finite and ordered", self.load_min, self.load_max)),
-            (self.friction.is_finite() && self.friction >= 0.0, format!("friction {} N.s/m must be >= 0", self.friction)),
+            (
+                (1e-4..=0.1).contains(&self.t_s),
+                format!("sample time {} s must lie in [0.1, 100] ms", self.t_s),
+            ),
+            (
+                x0_ok,
+                format!(
+                    "initial position {:?} m must lie in the stroke [0, {}] m",
+                    self.x0, self.stroke
+                ),
+            ),
+            (
+                self.mass_max.is_finite() && self.mass_max >= self.mass_min,
+                format!(
+                    "maximum mass {} kg must be >= the minimum {} kg",
+                    self.mass_max, self.mass_min
+                ),
+            ),
+            (
+                (self.mass_min..=self.mass_max).contains(&self.mass),
+                format!(
+                    "mass {} kg must lie in [{}, {}] kg",
+                    self.mass, self.mass_min, self.mass_max
+                ),
+            ),
+            (
+                self.load_min.is_finite() && self.load_max.is_finite() && self.load_max >= self.load_min,
+                format!(
+                    "load range [{}, {}] N must be finite and ordered",
+                    self.load_min, self.load_max
+                ),
+            ),
+            (
+                self.friction.is_finite() && self.friction >= 0.0,
+                format!("friction {} N.s/m must be >= 0", self.friction),
+            ),
         ];
         match rules.into_iter().find(|(ok, _)| !ok) {
             Some((_, e)) => Err(e),
@@ -287,10 +343,26 @@ impl Datasheet {
     /// Parameters common to controller and plant: the cylinder's geometry, the pressures and the valves.
     fn shared(&self) -> Vec<Parameter> {
         vec![
-            ("A1", Value::Real(self.a1()), format!("m2: head-side piston area, bore {} mm", self.bore * 1e3)),
-            ("A2", Value::Real(self.a2()), format!("m2: rod-side annulus area, rod {} mm", self.rod * 1e3)),
-            ("V01", Value::Real(self.v01), "m3: head-side dead volume at x = 0".into()),
-            ("V02", Value::Real(self.v02), "m3: rod-side dead volume at x = x_max".into()),
+            (
+                "A1",
+                Value::Real(self.a1()),
+                format!("m2: head-side piston area, bore {} mm", self.bore * 1e3),
+            ),
+            (
+                "A2",
+                Value::Real(self.a2()),
+                format!("m2: rod-side annulus area, rod {} mm", self.rod * 1e3),
+            ),
+            (
+                "V01",
+                Value::Real(self.v01),
+                "m3: head-side dead volume at x = 0".into(),
+            ),
+            (
+                "V02",
+                Value::Real(self.v02),
+                "m3: rod-side dead volume at x = x_max".into(),
+            ),
             ("x_max", Value::Real(self.stroke), "m: stroke".into()),
             ("Ps", Value::Real(self.ps), "Pa, absolute: supply pressure".into()),
             ("Pt", Value::Real(self.pt), "Pa, absolute: tank pressure".into()),
@@ -305,13 +377,20 @@ impl Datasheet {
         self.check()?;
         let (x0, why) = match self.x0 {
             Some(x) => (x, "m: initial position (given)".to_string()),
-            None => (scenario.reference(0.0).x_d, "m: initial position = the reference at t = 0".to_string()),
+            None => (
+                scenario.reference(0.0).x_d,
+                "m: initial position = the reference at t = 0".to_string(),
+            ),
         };
         let mut p = self.shared();
         p.push(("m", Value::Real(self.mass), "kg: moving mass".into()));
         p.push(("b", Value::Real(self.friction), "N.s/m: viscous friction".into()));
         p.push(("x0", Value::Real(x0), why));
-        p.push(("P2_0", Value::Real(self.p2_hold), "Pa, absolute: initial rod-side pressure = the controller's p2_hold".into()));
+        p.push((
+            "P2_0",
+            Value::Real(self.p2_hold),
+            "Pa, absolute: initial rod-side pressure = the controller's p2_hold".into(),
+        ));
         Ok(p)
     }
 
@@ -320,32 +399,84 @@ impl Datasheet {
     /// (theta1 = 1/m, theta3 = F/m, theta2 = b/m; eq. (19)).
     pub fn controller(&self) -> Result<Vec<Parameter>, String> {
         self.check()?;
-        let b = MassAndLoad { m_min: self.mass_min, m_max: self.mass_max, f_min: self.load_min, f_max: self.load_max }
-            .theta_bounds()
-            .map_err(|(name, value, rule)| format!("{name} = {value}: {rule}"))?;
+        let b = MassAndLoad {
+            m_min: self.mass_min,
+            m_max: self.mass_max,
+            f_min: self.load_min,
+            f_max: self.load_max,
+        }
+        .theta_bounds()
+        .map_err(|(name, value, rule)| format!("{name} = {value}: {rule}"))?;
         let theta2 = self.friction / self.mass;
         let theta2_max = f64::max(20.0, 2.0 * self.friction / self.mass_min);
         let mut p = self.shared();
         p.extend([
-            ("T_s", Value::Real(self.t_s), "s: sample time (the loop's communication step)".into()),
-            ("p2_hold", Value::Real(self.p2_hold), "Pa, absolute: rod pressure held by valve 2 (the plant starts there)".into()),
-            ("base_p2", Value::Real(self.p2_hold), "Pa, absolute: mode 4's rod pressure reference, the same".into()),
-            ("theta_min_1", Value::Real(b.theta_min_1), format!("1/kg: 1/m_max, m_max = {} kg", self.mass_max)),
-            ("theta_max_1", Value::Real(b.theta_max_1), format!("1/kg: 1/m_min, m_min = {} kg", self.mass_min)),
-            ("theta_hat_0_1", Value::Real(1.0 / self.mass), format!("1/kg: 1/m, m = {} kg", self.mass)),
+            (
+                "T_s",
+                Value::Real(self.t_s),
+                "s: sample time (the loop's communication step)".into(),
+            ),
+            (
+                "p2_hold",
+                Value::Real(self.p2_hold),
+                "Pa, absolute: rod pressure held by valve 2 (the plant starts there)".into(),
+            ),
+            (
+                "base_p2",
+                Value::Real(self.p2_hold),
+                "Pa, absolute: mode 4's rod pressure reference, the same".into(),
+            ),
+            (
+                "theta_min_1",
+                Value::Real(b.theta_min_1),
+                format!("1/kg: 1/m_max, m_max = {} kg", self.mass_max),
+            ),
+            (
+                "theta_max_1",
+                Value::Real(b.theta_max_1),
+                format!("1/kg: 1/m_min, m_min = {} kg", self.mass_min),
+            ),
+            (
+                "theta_hat_0_1",
+                Value::Real(1.0 / self.mass),
+                format!("1/kg: 1/m, m = {} kg", self.mass),
+            ),
             ("theta_min_2", Value::Real(0.0), "1/s: b/m >= 0".into()),
             ("theta_max_2", Value::Real(theta2_max), "1/s: max(20, 2 b/m_min)".into()),
-            ("theta_hat_0_2", Value::Real(theta2), format!("1/s: b/m, b = {} N.s/m", self.friction)),
+            (
+                "theta_hat_0_2",
+                Value::Real(theta2),
+                format!("1/s: b/m, b = {} N.s/m", self.friction),
+            ),
             (
                 "theta_min_3",
                 Value::Real(b.theta_min_3),
-                format!("m/s2: least F/m over loads [{}, {}] N and the mass range", self.load_min, self.load_max),
+                format!(
+                    "m/s2: least F/m over loads [{}, {}] N and the mass range",
+                    self.load_min, self.load_max
+                ),
             ),
-            ("theta_max_3", Value::Real(b.theta_max_3), "m/s2: greatest F/m over the same ranges".into()),
-            ("theta_hat_0_3", Value::Real(0.0f64.clamp(b.theta_min_3, b.theta_max_3)), "m/s2: no load assumed at the start (within the bounds)".into()),
-            ("m_min", Value::Real(self.mass_min), "kg: the mass range the bounds come from".into()),
+            (
+                "theta_max_3",
+                Value::Real(b.theta_max_3),
+                "m/s2: greatest F/m over the same ranges".into(),
+            ),
+            (
+                "theta_hat_0_3",
+                Value::Real(0.0f64.clamp(b.theta_min_3, b.theta_max_3)),
+                "m/s2: no load assumed at the start (within the bounds)".into(),
+            ),
+            (
+                "m_min",
+                Value::Real(self.mass_min),
+                "kg: the mass range the bounds come from".into(),
+            ),
             ("m_max", Value::Real(self.mass_max), "kg".into()),
-            ("F_min", Value::Real(self.load_min), "N: the load range the bounds come from".into()),
+            (
+                "F_min",
+                Value::Real(self.load_min),
+                "N: the load range the bounds come from".into(),
+            ),
             ("F_max", Value::Real(self.load_max), "N".into()),
         ]);
         Ok(p)

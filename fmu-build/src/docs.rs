@@ -8,16 +8,22 @@ use crate::registry::{find, FmuSpec};
 use crate::ssp::CONNECTIONS;
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
-/// The controller's default sample time T_s [s], from its variable table.
+/// The controller's default sample time T_s \[s\], from its variable table.
 pub fn default_sample_time() -> Option<f64> {
     let spec = find("ImsController")?;
-    (spec.variables)().iter().find(|v| v.name == "T_s").and_then(|v| match v.start {
-        Start::Real(x) => Some(x),
-        _ => None,
-    })
+    (spec.variables)()
+        .iter()
+        .find(|v| v.name == "T_s")
+        .and_then(|v| match v.start {
+            Start::Real(x) => Some(x),
+            _ => None,
+        })
 }
 
 /// The sections added to `f`'s index.html; `licences` are the archive paths of its third-party texts.
@@ -25,8 +31,13 @@ pub fn sections(f: &FmuSpec, licences: &[String]) -> String {
     let mut h = String::new();
     h.push_str("<h2>Wiring</h2>\n<p>The closed loop is ImsScenario &rarr; ImsController &harr; ImsPlant (as in ImsClosedLoop.ssp). \
                 Connect these variables of this FMU:</p>\n<table>\n<tr><th>from</th><th>to</th></tr>\n");
-    for (a, ca, b, cb) in CONNECTIONS.iter().filter(|(a, _, b, _)| *a == f.identifier || *b == f.identifier) {
-        h.push_str(&format!("<tr><td><code>{a}.{ca}</code></td><td><code>{b}.{cb}</code></td></tr>\n"));
+    for (a, ca, b, cb) in CONNECTIONS
+        .iter()
+        .filter(|(a, _, b, _)| *a == f.identifier || *b == f.identifier)
+    {
+        h.push_str(&format!(
+            "<tr><td><code>{a}.{ca}</code></td><td><code>{b}.{cb}</code></td></tr>\n"
+        ));
     }
     h.push_str("</table>\n");
     h.push_str(
@@ -36,7 +47,9 @@ pub fn sections(f: &FmuSpec, licences: &[String]) -> String {
          kPa, bar or MPa are caught by the controller (fault 6). Forces are positive in +x (extension): a load that \
          resists extension is negative.</p>\n",
     );
-    let t_s = default_sample_time().map(|t| format!("{t}")).unwrap_or_else(|| "?".into());
+    let t_s = default_sample_time()
+        .map(|t| format!("{t}"))
+        .unwrap_or_else(|| "?".into());
     h.push_str(&format!(
         "<h2>Sample time</h2>\n<p>ImsController updates at the instants t0 + k*T_s (T_s = {t_s} s by default, parameter \
          <code>T_s</code>). Step the loop at a communication step equal to T_s (or a divisor of it); a step that is not \

@@ -20,11 +20,17 @@ use registry::{FmuSpec, FMUS};
 use sha2::{Digest, Sha256};
 
 pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| PathBuf::from("."))
 }
 
 pub fn target_dir(root: &Path) -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).map(|p| if p.is_absolute() { p } else { root.join(p) }).unwrap_or_else(|| root.join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .map(|p| if p.is_absolute() { p } else { root.join(p) })
+        .unwrap_or_else(|| root.join("target"))
 }
 
 pub fn select(names: &[String]) -> Result<Vec<&'static FmuSpec>, String> {
@@ -42,7 +48,7 @@ pub fn select(names: &[String]) -> Result<Vec<&'static FmuSpec>, String> {
         .collect()
 }
 
-/// The generated files that are committed: modelDescription/<id>.xml and docs/parameters.md.
+/// The generated files that are committed: `modelDescription/<id>.xml` and docs/parameters.md.
 pub fn descriptions(root: &Path) -> Result<Vec<(PathBuf, String)>, String> {
     let mut out = Vec::new();
     let mut params = String::from(
@@ -50,7 +56,10 @@ pub fn descriptions(root: &Path) -> Result<Vec<(PathBuf, String)>, String> {
          (the same tables generate modelDescription.xml); do not edit by hand.\n\n",
     );
     for f in FMUS {
-        out.push((root.join("modelDescription").join(format!("{}.xml", f.identifier)), (f.model_description)()?));
+        out.push((
+            root.join("modelDescription").join(format!("{}.xml", f.identifier)),
+            (f.model_description)()?,
+        ));
         params.push_str(&(f.parameters)());
     }
     out.push((root.join("docs").join("parameters.md"), params));
@@ -60,11 +69,18 @@ pub fn descriptions(root: &Path) -> Result<Vec<(PathBuf, String)>, String> {
 /// Writes `target/fmu/<id>.fmu` with the libraries of `platforms` (built beforehand), the stamped
 /// description, the documentation, the project's licence and the third-party licences of each platform.
 pub fn package(root: &Path, f: &FmuSpec, platforms: &[Platform], stamp: &BuildStamp) -> Result<PathBuf, String> {
-    let mut entries = vec![("modelDescription.xml".to_string(), (f.model_description_stamped)(stamp)?.into_bytes())];
+    let mut entries = vec![(
+        "modelDescription.xml".to_string(),
+        (f.model_description_stamped)(stamp)?.into_bytes(),
+    )];
     for p in platforms {
         let lib = p.built_library(&target_dir(root), f);
         let bytes = std::fs::read(&lib).map_err(|e| {
-            format!("{}: shared library {} is missing ({e}); run fmu-build without --no-cargo", f.identifier, lib.display())
+            format!(
+                "{}: shared library {} is missing ({e}); run fmu-build without --no-cargo",
+                f.identifier,
+                lib.display()
+            )
         })?;
         entries.push((p.archive_path(f), bytes));
     }
@@ -73,7 +89,10 @@ pub fn package(root: &Path, f: &FmuSpec, platforms: &[Platform], stamp: &BuildSt
     let names: Vec<String> = third_party.iter().map(|(n, _)| n.clone()).collect();
     let html = docs::insert(&(f.documentation)(&guid), &docs::sections(f, &names));
     entries.push(("documentation/index.html".to_string(), html.into_bytes()));
-    entries.push(("documentation/licenses/license.txt".to_string(), legal::LICENSE_TEXT.as_bytes().to_vec()));
+    entries.push((
+        "documentation/licenses/license.txt".to_string(),
+        legal::LICENSE_TEXT.as_bytes().to_vec(),
+    ));
     entries.extend(third_party);
     let path = target_dir(root).join("fmu").join(format!("{}.fmu", f.identifier));
     archive::write_zip(&path, &entries)?;
@@ -92,7 +111,10 @@ pub fn write_checksums(dir: &Path) -> Result<PathBuf, String> {
     for p in &files {
         let bytes = std::fs::read(p).map_err(|e| format!("cannot read {}: {e}", p.display()))?;
         let hex: String = Sha256::digest(&bytes).iter().map(|b| format!("{b:02x}")).collect();
-        let name = p.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        let name = p
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_default();
         out.push_str(&format!("{hex}  {name}\n"));
     }
     let path = dir.join("SHA256SUMS");
@@ -136,7 +158,10 @@ mod tests {
     #[test]
     fn committed_descriptions_match_the_variable_tables() {
         let stale = stale_descriptions(&workspace_root()).unwrap();
-        assert!(stale.is_empty(), "stale: {stale:?}; run `cargo run -p fmu-build -- --write-descriptions`");
+        assert!(
+            stale.is_empty(),
+            "stale: {stale:?}; run `cargo run -p fmu-build -- --write-descriptions`"
+        );
     }
 
     #[test]
@@ -153,11 +178,17 @@ mod tests {
 
     #[test]
     fn packaged_descriptions_differ_from_the_golden_ones_only_in_the_stamp() {
-        let stamp = BuildStamp { commit: "0123abc-dirty".into(), date: Some("2026-01-02T03:04:05Z".into()) };
+        let stamp = BuildStamp {
+            commit: "0123abc-dirty".into(),
+            date: Some("2026-01-02T03:04:05Z".into()),
+        };
         for f in FMUS {
             let packaged = (f.model_description_stamped)(&stamp).unwrap();
             assert!(packaged.contains(" generationDateAndTime=\"2026-01-02T03:04:05Z\""));
-            assert!(packaged.contains(&format!("generationTool=\"{} (commit 0123abc-dirty)\"", generation_tool())));
+            assert!(packaged.contains(&format!(
+                "generationTool=\"{} (commit 0123abc-dirty)\"",
+                generation_tool()
+            )));
             assert_ne!(packaged, (f.model_description)().unwrap());
             assert_eq!(without_stamp(&packaged), (f.model_description)().unwrap());
             assert!(packaged.contains(&format!("guid=\"{}\"", (f.guid)().unwrap())));
@@ -168,7 +199,11 @@ mod tests {
     fn descriptions_carry_author_copyright_and_licence() {
         for f in FMUS {
             let xml = (f.model_description)().unwrap();
-            for attr in ["author=\"The ims-fmu authors\"", "copyright=\"Copyright (c) 2026 The ims-fmu authors\"", "license=\"MIT\""] {
+            for attr in [
+                "author=\"The ims-fmu authors\"",
+                "copyright=\"Copyright (c) 2026 The ims-fmu authors\"",
+                "license=\"MIT\"",
+            ] {
                 assert!(xml.contains(attr), "{}: {attr}", f.identifier);
             }
         }
@@ -186,11 +221,17 @@ mod tests {
     #[test]
     fn archives_are_byte_identical_for_identical_inputs() {
         let dir = std::env::temp_dir().join(format!("fmu-build-test-{}", std::process::id()));
-        let entries = vec![("modelDescription.xml".to_string(), b"<x/>".to_vec()), ("a/b.so".to_string(), vec![1, 2, 3])];
+        let entries = vec![
+            ("modelDescription.xml".to_string(), b"<x/>".to_vec()),
+            ("a/b.so".to_string(), vec![1, 2, 3]),
+        ];
         archive::write_zip(&dir.join("a.fmu"), &entries).unwrap();
         std::thread::sleep(std::time::Duration::from_millis(1100));
         archive::write_zip(&dir.join("b.fmu"), &entries).unwrap();
-        assert_eq!(std::fs::read(dir.join("a.fmu")).unwrap(), std::fs::read(dir.join("b.fmu")).unwrap());
+        assert_eq!(
+            std::fs::read(dir.join("a.fmu")).unwrap(),
+            std::fs::read(dir.join("b.fmu")).unwrap()
+        );
         let _ = std::fs::remove_dir_all(dir);
     }
 }

@@ -29,7 +29,9 @@ fn triple(p: &Platform) -> &'static str {
 
 /// The FMU's Cargo.toml: package `ims-plant-fmu` lives in fmus/ims-plant.
 fn manifest(root: &Path, f: &FmuSpec) -> PathBuf {
-    root.join("fmus").join(f.package.trim_end_matches("-fmu")).join("Cargo.toml")
+    root.join("fmus")
+        .join(f.package.trim_end_matches("-fmu"))
+        .join("Cargo.toml")
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, String> {
@@ -40,7 +42,13 @@ fn read(path: &Path) -> Result<Vec<u8>, String> {
 pub fn third_party(root: &Path, target_dir: &Path, f: &FmuSpec, p: &Platform) -> Result<String, String> {
     let (lock, config, template) = (root.join("Cargo.lock"), root.join("about.toml"), root.join(TEMPLATE));
     let mut h = Sha256::new();
-    for part in [read(&lock)?, read(&config)?, read(&template)?, f.package.as_bytes().to_vec(), triple(p).as_bytes().to_vec()] {
+    for part in [
+        read(&lock)?,
+        read(&config)?,
+        read(&template)?,
+        f.package.as_bytes().to_vec(),
+        triple(p).as_bytes().to_vec(),
+    ] {
         h.update((part.len() as u64).to_le_bytes());
         h.update(&part);
     }
@@ -68,7 +76,11 @@ pub fn third_party(root: &Path, target_dir: &Path, f: &FmuSpec, p: &Platform) ->
         .map_err(|e| format!("cannot run cargo about ({e}); install it with `{INSTALL}`"))?;
     if !out.status.success() {
         let stderr = String::from_utf8_lossy(&out.stderr);
-        let hint = if stderr.contains("no such command") { format!("; install it with `{INSTALL}`") } else { String::new() };
+        let hint = if stderr.contains("no such command") {
+            format!("; install it with `{INSTALL}`")
+        } else {
+            String::new()
+        };
         return Err(format!(
             "{}: cargo about generate --target {} failed{hint} (a licence outside about.toml's accepted list fails here too):\n{stderr}",
             f.identifier,
@@ -82,12 +94,25 @@ pub fn third_party(root: &Path, target_dir: &Path, f: &FmuSpec, p: &Platform) ->
 /// The archive entries of `f`'s third-party licences for `platforms`: one
 /// `documentation/licenses/third-party.txt` when every platform links the same crates, otherwise one
 /// `third-party-<platform>.txt` each.
-pub fn entries(root: &Path, target_dir: &Path, f: &FmuSpec, platforms: &[Platform]) -> Result<Vec<(String, Vec<u8>)>, String> {
-    let texts: Vec<(&str, String)> =
-        platforms.iter().map(|p| third_party(root, target_dir, f, p).map(|t| (p.fmi_dir, t))).collect::<Result<_, _>>()?;
+pub fn entries(
+    root: &Path,
+    target_dir: &Path,
+    f: &FmuSpec,
+    platforms: &[Platform],
+) -> Result<Vec<(String, Vec<u8>)>, String> {
+    let texts: Vec<(&str, String)> = platforms
+        .iter()
+        .map(|p| third_party(root, target_dir, f, p).map(|t| (p.fmi_dir, t)))
+        .collect::<Result<_, _>>()?;
     let same = texts.windows(2).all(|w| w[0].1 == w[1].1);
     Ok(match (same, texts.first()) {
-        (true, Some((_, t))) => vec![("documentation/licenses/third-party.txt".to_string(), t.clone().into_bytes())],
-        _ => texts.into_iter().map(|(dir, t)| (format!("documentation/licenses/third-party-{dir}.txt"), t.into_bytes())).collect(),
+        (true, Some((_, t))) => vec![(
+            "documentation/licenses/third-party.txt".to_string(),
+            t.clone().into_bytes(),
+        )],
+        _ => texts
+            .into_iter()
+            .map(|(dir, t)| (format!("documentation/licenses/third-party-{dir}.txt"), t.into_bytes()))
+            .collect(),
     })
 }

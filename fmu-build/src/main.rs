@@ -9,11 +9,15 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 use fmu_build::platform::{build_cross, build_host, Platform, ALL, HOST};
 use fmu_build::ssp::{write_parameter_sets, write_ssp, Datasheet, Scenario, Valve};
-use ims_cases::{Case, Move};
 use fmu_build::{descriptions, package, select, stamp, target_dir, workspace_root, write_checksums};
+use ims_cases::{Case, Move};
 
 #[derive(Parser)]
-#[command(about = "Build and package the project's FMUs and the closed loop's SSP", version, args_conflicts_with_subcommands = true)]
+#[command(
+    about = "Build and package the project's FMUs and the closed loop's SSP",
+    version,
+    args_conflicts_with_subcommands = true
+)]
 struct Args {
     #[command(subcommand)]
     command: Option<Cmd>,
@@ -90,19 +94,19 @@ struct DatasheetArgs {
     /// ... at this pressure drop across one metering edge [bar].
     #[arg(long, requires = "valve2_flow_lpm")]
     valve2_dp_bar: Option<f64>,
-    /// Nominal moving mass: piston, rod and what they carry [kg].
+    /// Nominal moving mass: piston, rod and what they carry \[kg\].
     #[arg(long)]
     mass_kg: f64,
-    /// Smallest moving mass the controller must handle [kg].
+    /// Smallest moving mass the controller must handle \[kg\].
     #[arg(long)]
     mass_min_kg: f64,
-    /// Largest moving mass [kg].
+    /// Largest moving mass \[kg\].
     #[arg(long)]
     mass_max_kg: f64,
-    /// Most negative external load in +x (a load resisting extension is negative) [N].
+    /// Most negative external load in +x (a load resisting extension is negative) \[N\].
     #[arg(long, allow_hyphen_values = true)]
     load_min_n: f64,
-    /// Most positive external load in +x [N].
+    /// Most positive external load in +x \[N\].
     #[arg(long, allow_hyphen_values = true)]
     load_max_n: f64,
     /// Viscous friction [N.s/m].
@@ -127,7 +131,7 @@ struct DatasheetArgs {
     /// ... end position [mm] (giving it selects your own move: ImsScenario's case 4) ...
     #[arg(long)]
     move_to_mm: Option<f64>,
-    /// ... start time [s] ...
+    /// ... start time \[s\] ...
     #[arg(long, default_value_t = 1.0)]
     move_start_s: f64,
     /// ... cruise speed [m/s] ...
@@ -136,10 +140,10 @@ struct DatasheetArgs {
     /// ... acceleration and deceleration [m/s2].
     #[arg(long, default_value_t = 1.0)]
     move_accel_m_per_s2: f64,
-    /// With your own move: the external load in +x from --load-start-s on (negative resists extension) [N].
+    /// With your own move: the external load in +x from --load-start-s on (negative resists extension) \[N\].
     #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     load_n: f64,
-    /// With your own move: time the load is applied [s].
+    /// With your own move: time the load is applied \[s\].
     #[arg(long, default_value_t = 0.0)]
     load_start_s: f64,
     /// Directory for ImsScenario.ssv, ImsController.ssv and ImsPlant.ssv.
@@ -153,8 +157,13 @@ struct DatasheetArgs {
 fn valve(kv: Option<f64>, flow_lpm: Option<f64>, dp_bar: Option<f64>, which: &str) -> Result<Valve, String> {
     match (kv, flow_lpm, dp_bar) {
         (Some(kv), None, None) => Ok(Valve::Kv(kv)),
-        (None, Some(q), Some(dp)) => Ok(Valve::Rated { flow: q / 6e4, dp: dp * 1e5 }),
-        _ => Err(format!("{which}: give --{which}-kv, or --{which}-flow-lpm with --{which}-dp-bar")),
+        (None, Some(q), Some(dp)) => Ok(Valve::Rated {
+            flow: q / 6e4,
+            dp: dp * 1e5,
+        }),
+        _ => Err(format!(
+            "{which}: give --{which}-kv, or --{which}-flow-lpm with --{which}-dp-bar"
+        )),
     }
 }
 
@@ -185,7 +194,10 @@ impl DatasheetArgs {
     fn scenario(&self) -> Result<Scenario, String> {
         match self.move_to_mm {
             Some(to) => {
-                let from = self.move_from_mm.or(self.x0_mm).ok_or("your own move needs --move-from-mm (or --x0-mm)")?;
+                let from = self
+                    .move_from_mm
+                    .or(self.x0_mm)
+                    .ok_or("your own move needs --move-from-mm (or --x0-mm)")?;
                 Ok(Scenario::Own(Move {
                     x_start: from / 1e3,
                     x_end: to / 1e3,
@@ -196,7 +208,9 @@ impl DatasheetArgs {
                     t_load: self.load_start_s,
                 }))
             }
-            None => Case::from_number(self.case.into()).map(Scenario::Paper).ok_or_else(|| format!("no paper case {}", self.case)),
+            None => Case::from_number(self.case.into())
+                .map(Scenario::Paper)
+                .ok_or_else(|| format!("no paper case {}", self.case)),
         }
     }
 }
@@ -204,7 +218,11 @@ impl DatasheetArgs {
 fn parameter_set(root: &std::path::Path, a: &DatasheetArgs) -> Result<(), String> {
     let sheet = a.datasheet()?;
     let scenario = a.scenario()?;
-    let out = if a.out.is_absolute() { a.out.clone() } else { std::env::current_dir().map_err(|e| e.to_string())?.join(&a.out) };
+    let out = if a.out.is_absolute() {
+        a.out.clone()
+    } else {
+        std::env::current_dir().map_err(|e| e.to_string())?.join(&a.out)
+    };
     // An SSP is a runnable experiment: refuse a scenario the cylinder cannot do before writing anything.
     if a.ssp.is_some() {
         sheet.check_scenario(&scenario)?;
@@ -213,7 +231,10 @@ fn parameter_set(root: &std::path::Path, a: &DatasheetArgs) -> Result<(), String
         println!("{}", p.display());
     }
     if let Some(ssp) = &a.ssp {
-        println!("{}", write_ssp(ssp, &target_dir(root).join("fmu"), &sheet, &scenario)?.display());
+        println!(
+            "{}",
+            write_ssp(ssp, &target_dir(root).join("fmu"), &sheet, &scenario)?.display()
+        );
     }
     Ok(())
 }
@@ -256,12 +277,19 @@ fn run(args: Args) -> Result<(), String> {
         return Ok(());
     }
     let fmus = select(&args.names)?;
-    let platforms: &[Platform] = if args.all_platforms { ALL } else { std::slice::from_ref(&HOST) };
+    let platforms: &[Platform] = if args.all_platforms {
+        ALL
+    } else {
+        std::slice::from_ref(&HOST)
+    };
     if !args.no_cargo {
         let names: Vec<&str> = fmus.iter().map(|f| f.identifier).collect();
         let started = std::time::Instant::now();
         if args.all_platforms {
-            eprintln!("fmu-build: building {} for linux64 (glibc 2.17), win64, aarch64-linux", names.join(", "));
+            eprintln!(
+                "fmu-build: building {} for linux64 (glibc 2.17), win64, aarch64-linux",
+                names.join(", ")
+            );
             build_cross(&root, &fmus)?;
         } else {
             eprintln!("fmu-build: building {} for this host (linux64)", names.join(", "));
@@ -276,10 +304,22 @@ fn run(args: Args) -> Result<(), String> {
     }
     if fmus.len() == fmu_build::registry::FMUS.len() {
         let ssp = fmu_dir.join("ImsClosedLoop.ssp");
-        println!("{}", write_ssp(&ssp, &fmu_dir, &Datasheet::project_default(), &Scenario::Paper(Case::One))?.display());
+        println!(
+            "{}",
+            write_ssp(
+                &ssp,
+                &fmu_dir,
+                &Datasheet::project_default(),
+                &Scenario::Paper(Case::One)
+            )?
+            .display()
+        );
     }
     println!("{}", write_checksums(&fmu_dir)?.display());
-    println!("{}", fmu_build::manifest::write(&fmu_dir, &fmus, platforms, &stamp)?.display());
+    println!(
+        "{}",
+        fmu_build::manifest::write(&fmu_dir, &fmus, platforms, &stamp)?.display()
+    );
     Ok(())
 }
 

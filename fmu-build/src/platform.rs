@@ -20,7 +20,13 @@ pub struct Platform {
 }
 
 /// The host build: what the plain `cargo run -p fmu-build` packages.
-pub const HOST: Platform = Platform { fmi_dir: "linux64", target: None, glibc: None, prefix: "lib", ext: "so" };
+pub const HOST: Platform = Platform {
+    fmi_dir: "linux64",
+    target: None,
+    glibc: None,
+    prefix: "lib",
+    ext: "so",
+};
 
 /// What `--all-platforms` packages: Linux x86_64 with a glibc 2.17 floor, Windows x86_64, Linux aarch64.
 pub const ALL: &[Platform] = &[
@@ -31,8 +37,20 @@ pub const ALL: &[Platform] = &[
         prefix: "lib",
         ext: "so",
     },
-    Platform { fmi_dir: "win64", target: Some("x86_64-pc-windows-gnu"), glibc: None, prefix: "", ext: "dll" },
-    Platform { fmi_dir: "aarch64-linux", target: Some("aarch64-unknown-linux-gnu"), glibc: None, prefix: "lib", ext: "so" },
+    Platform {
+        fmi_dir: "win64",
+        target: Some("x86_64-pc-windows-gnu"),
+        glibc: None,
+        prefix: "",
+        ext: "dll",
+    },
+    Platform {
+        fmi_dir: "aarch64-linux",
+        target: Some("aarch64-unknown-linux-gnu"),
+        glibc: None,
+        prefix: "lib",
+        ext: "so",
+    },
 ];
 
 impl Platform {
@@ -71,7 +89,8 @@ fn cargo() -> std::ffi::OsString {
 /// next `cargo run` finds everything fresh too.
 pub fn build_host(root: &Path, fmus: &[&FmuSpec]) -> Result<(), String> {
     let mut cmd = Command::new(cargo());
-    cmd.current_dir(root).args(["build", "--release", "--locked", "--quiet", "-p", "fmu-build"]);
+    cmd.current_dir(root)
+        .args(["build", "--release", "--locked", "--quiet", "-p", "fmu-build"]);
     for f in fmus {
         cmd.args(["-p", f.package]);
     }
@@ -84,7 +103,9 @@ pub fn build_cross(root: &Path, fmus: &[&FmuSpec]) -> Result<(), String> {
     let packages: Vec<&str> = fmus.iter().flat_map(|f| ["-p", f.package]).collect();
     let plain: Vec<&Platform> = ALL.iter().filter(|p| p.glibc.is_none()).collect();
     let mut cmd = Command::new(cargo());
-    cmd.current_dir(root).args(["build", "--release", "--locked", "--quiet"]).args(&packages);
+    cmd.current_dir(root)
+        .args(["build", "--release", "--locked", "--quiet"])
+        .args(&packages);
     for p in &plain {
         cmd.args(["--target", p.target.unwrap_or_default()]);
     }
@@ -102,7 +123,10 @@ pub fn build_cross(root: &Path, fmus: &[&FmuSpec]) -> Result<(), String> {
             .env("PATH", path)
             .args(["zigbuild", "--release", "--locked", "--quiet", "--target", &triple])
             .args(&packages);
-        run_quiet(cmd, &format!("cargo zigbuild --target {triple} (needs cargo-zigbuild and ziglang: scripts/setup.sh)"))?;
+        run_quiet(
+            cmd,
+            &format!("cargo zigbuild --target {triple} (needs cargo-zigbuild and ziglang: scripts/setup.sh)"),
+        )?;
     }
     Ok(())
 }

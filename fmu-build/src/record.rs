@@ -34,7 +34,10 @@ pub fn recorded(xml: &str) -> Result<Vec<Recorded>, String> {
                     let (mut causality, mut initial) = ("local".to_string(), String::new());
                     for a in e.attributes() {
                         let a = a.map_err(|e| format!("modelDescription.xml: {e}"))?;
-                        let value = a.unescape_value().map_err(|e| format!("modelDescription.xml: {e}"))?.into_owned();
+                        let value = a
+                            .unescape_value()
+                            .map_err(|e| format!("modelDescription.xml: {e}"))?
+                            .into_owned();
                         match a.key.as_ref() {
                             b"name" => name = Some(value),
                             b"valueReference" => vr = value.parse::<u32>().ok(),
@@ -44,7 +47,15 @@ pub fn recorded(xml: &str) -> Result<Vec<Recorded>, String> {
                         }
                     }
                     match (name, vr) {
-                        (Some(name), Some(vr)) => open = Some(Recorded { name, vr, ty: String::new(), causality, initial }),
+                        (Some(name), Some(vr)) => {
+                            open = Some(Recorded {
+                                name,
+                                vr,
+                                ty: String::new(),
+                                causality,
+                                initial,
+                            })
+                        }
                         _ => return Err("a ScalarVariable without a name or a valid valueReference".into()),
                     }
                 } else if let Some(mut var) = open.take() {
@@ -72,9 +83,12 @@ pub fn broken(record: &[Recorded], table: &[Variable]) -> Vec<String> {
             Some(v) if v.vr != r.vr => {
                 out.push(format!("'{}' moved from value reference {} to {}", r.name, r.vr, v.vr))
             }
-            Some(v) if v.var_type().name() != r.ty => {
-                out.push(format!("'{}' changed its type from {} to {}", r.name, r.ty, v.var_type().name()))
-            }
+            Some(v) if v.var_type().name() != r.ty => out.push(format!(
+                "'{}' changed its type from {} to {}",
+                r.name,
+                r.ty,
+                v.var_type().name()
+            )),
             Some(_) => {}
         }
     }
@@ -86,7 +100,9 @@ pub fn check(root: &Path) -> Result<Vec<String>, String> {
     let mut out = Vec::new();
     for f in crate::registry::FMUS {
         let path = root.join("modelDescription").join(format!("{}.xml", f.identifier));
-        let Ok(xml) = std::fs::read_to_string(&path) else { continue };
+        let Ok(xml) = std::fs::read_to_string(&path) else {
+            continue;
+        };
         for b in broken(&recorded(&xml)?, (f.variables)()) {
             out.push(format!("{}: {b}", f.identifier));
         }
@@ -107,23 +123,57 @@ mod tests {
     #[test]
     fn reads_names_references_and_types() {
         let r = recorded(XML).unwrap();
-        let short: Vec<_> = r.iter().map(|v| (v.name.as_str(), v.vr, v.ty.as_str(), v.causality.as_str(), v.initial.as_str())).collect();
-        assert_eq!(short, [("u", 0, "Real", "input", ""), ("n", 1, "Integer", "output", "")]);
+        let short: Vec<_> = r
+            .iter()
+            .map(|v| {
+                (
+                    v.name.as_str(),
+                    v.vr,
+                    v.ty.as_str(),
+                    v.causality.as_str(),
+                    v.initial.as_str(),
+                )
+            })
+            .collect();
+        assert_eq!(
+            short,
+            [("u", 0, "Real", "input", ""), ("n", 1, "Integer", "output", "")]
+        );
     }
 
     #[test]
     fn renumbering_removing_and_retyping_are_breaks_appending_is_not() {
         let r = recorded(XML).unwrap();
-        let same = [Variable::real_input("u", 0, 0.0), Variable::integer_output("n", 1), Variable::real_input("new", 2, 0.0)];
+        let same = [
+            Variable::real_input("u", 0, 0.0),
+            Variable::integer_output("n", 1),
+            Variable::real_input("new", 2, 0.0),
+        ];
         assert!(broken(&r, &same).is_empty());
-        let moved = [Variable::real_input("w", 0, 0.0), Variable::real_input("u", 1, 0.0), Variable::integer_output("n", 2)];
+        let moved = [
+            Variable::real_input("w", 0, 0.0),
+            Variable::real_input("u", 1, 0.0),
+            Variable::integer_output("n", 2),
+        ];
         let b = broken(&r, &moved);
-        assert!(b.iter().any(|m| m.contains("'u' moved from value reference 0 to 1")), "{b:?}");
-        assert!(b.iter().any(|m| m.contains("'n' moved from value reference 1 to 2")), "{b:?}");
+        assert!(
+            b.iter().any(|m| m.contains("'u' moved from value reference 0 to 1")),
+            "{b:?}"
+        );
+        assert!(
+            b.iter().any(|m| m.contains("'n' moved from value reference 1 to 2")),
+            "{b:?}"
+        );
         let gone = [Variable::real_input("u", 0, 0.0)];
-        assert_eq!(broken(&r, &gone), vec!["'n' (value reference 1) was removed".to_string()]);
+        assert_eq!(
+            broken(&r, &gone),
+            vec!["'n' (value reference 1) was removed".to_string()]
+        );
         let retyped = [Variable::real_input("u", 0, 0.0), Variable::real_output("n", 1, true)];
-        assert_eq!(broken(&r, &retyped), vec!["'n' changed its type from Integer to Real".to_string()]);
+        assert_eq!(
+            broken(&r, &retyped),
+            vec!["'n' changed its type from Integer to Real".to_string()]
+        );
     }
 
     #[test]
@@ -135,7 +185,12 @@ mod tests {
         );
         // The record is not empty: every FMU's committed description was read.
         for f in crate::registry::FMUS {
-            let xml = std::fs::read_to_string(crate::workspace_root().join("modelDescription").join(format!("{}.xml", f.identifier))).unwrap();
+            let xml = std::fs::read_to_string(
+                crate::workspace_root()
+                    .join("modelDescription")
+                    .join(format!("{}.xml", f.identifier)),
+            )
+            .unwrap();
             assert_eq!(recorded(&xml).unwrap().len(), (f.variables)().len(), "{}", f.identifier);
         }
     }

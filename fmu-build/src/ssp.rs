@@ -10,7 +10,7 @@ use ims_fmu::variables::Variable;
 use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
-pub use crate::datasheet::{Datasheet, Parameter, Scenario, Valve, Value};
+pub use crate::datasheet::{Datasheet, Parameter, Scenario, Value, Valve};
 use crate::registry::{find, FmuSpec};
 
 fn num(x: f64) -> String {
@@ -54,7 +54,10 @@ pub fn ssv(name: &str, params: &[Parameter]) -> Result<String, String> {
         start(&mut w)?;
         w.create_element("ssv:ParameterSet")
             .with_attributes([
-                ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+                (
+                    "xmlns:ssv",
+                    "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+                ),
                 ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
             ])
             .with_attributes(root_attributes(name, &tool))
@@ -65,8 +68,14 @@ pub fn ssv(name: &str, params: &[Parameter]) -> Result<String, String> {
                             .with_attributes([("name", *pname), ("description", text.as_str())])
                             .write_inner_content(|w| {
                                 match value {
-                                    Value::Real(x) => w.create_element("ssv:Real").with_attribute(("value", num(*x).as_str())).write_empty()?,
-                                    Value::Integer(n) => w.create_element("ssv:Integer").with_attribute(("value", n.to_string().as_str())).write_empty()?,
+                                    Value::Real(x) => w
+                                        .create_element("ssv:Real")
+                                        .with_attribute(("value", num(*x).as_str()))
+                                        .write_empty()?,
+                                    Value::Integer(n) => w
+                                        .create_element("ssv:Integer")
+                                        .with_attribute(("value", n.to_string().as_str()))
+                                        .write_empty()?,
                                 };
                                 Ok::<(), std::io::Error>(())
                             })?;
@@ -106,7 +115,7 @@ pub const CONNECTIONS: &[(&str, &str, &str, &str)] = &[
 ];
 
 /// SystemStructure.ssd: elements with the connectors that are connected or parameterized, connections,
-/// parameter bindings to resources/<id>.ssv, and the default experiment (libcosim reads the step from
+/// parameter bindings to `resources/<id>.ssv`, and the default experiment (libcosim reads the step from
 /// its com.opensimulationplatform annotation).
 pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64, step: f64) -> Result<String, String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
@@ -117,7 +126,10 @@ pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64, step: f64) -> Res
             .with_attributes([
                 ("xmlns:ssd", "http://ssp-standard.org/SSP1/SystemStructureDescription"),
                 ("xmlns:ssc", "http://ssp-standard.org/SSP1/SystemStructureCommon"),
-                ("xmlns:ssv", "http://ssp-standard.org/SSP1/SystemStructureParameterValues"),
+                (
+                    "xmlns:ssv",
+                    "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+                ),
                 ("xmlns:osp", "http://opensimulationplatform.com/SSP/OSPAnnotations"),
             ])
             .with_attributes(root_attributes("ImsClosedLoop", &tool))
@@ -125,7 +137,10 @@ pub fn ssd(elements: &[(&FmuSpec, Vec<Parameter>)], stop: f64, step: f64) -> Res
                 w.create_element("ssd:System")
                     .with_attributes([
                         ("name", "ImsClosedLoop"),
-                        ("description", "ImsScenario -> ImsController <-> ImsPlant: the closed loop of the paper's cases"),
+                        (
+                            "description",
+                            "ImsScenario -> ImsController <-> ImsPlant: the closed loop of the paper's cases",
+                        ),
                     ])
                     .write_inner_content(|w| {
                         w.create_element("ssd:Elements").write_inner_content(|w| {
@@ -182,12 +197,18 @@ fn component(w: &mut Xml, spec: &FmuSpec, params: &[Parameter]) -> XmlResult {
     let used: Vec<&Variable> = (spec.variables)()
         .iter()
         .filter(|v| {
-            CONNECTIONS.iter().any(|(a, ca, b, cb)| (*a == id && *ca == v.name) || (*b == id && *cb == v.name))
+            CONNECTIONS
+                .iter()
+                .any(|(a, ca, b, cb)| (*a == id && *ca == v.name) || (*b == id && *cb == v.name))
                 || params.iter().any(|(n, _, _)| *n == v.name)
         })
         .collect();
     w.create_element("ssd:Component")
-        .with_attributes([("name", id), ("type", "application/x-fmu-sharedlibrary"), ("source", source.as_str())])
+        .with_attributes([
+            ("name", id),
+            ("type", "application/x-fmu-sharedlibrary"),
+            ("source", source.as_str()),
+        ])
         .write_inner_content(|w| {
             w.create_element("ssd:Connectors").write_inner_content(|w| {
                 for v in &used {
@@ -217,11 +238,20 @@ fn component(w: &mut Xml, spec: &FmuSpec, params: &[Parameter]) -> XmlResult {
 
 /// The parameter sets of the three FMUs for `sheet` running `scenario`: (spec, parameters) in the order
 /// scenario, controller, plant.
-pub fn parameter_sets(sheet: &Datasheet, scenario: &Scenario) -> Result<Vec<(&'static FmuSpec, Vec<Parameter>)>, String> {
+pub fn parameter_sets(
+    sheet: &Datasheet,
+    scenario: &Scenario,
+) -> Result<Vec<(&'static FmuSpec, Vec<Parameter>)>, String> {
     let spec = |id: &str| find(id).ok_or_else(|| format!("no FMU {id} in the registry"));
     Ok(vec![
-        (spec("ImsScenario")?, for_fmu(spec("ImsScenario")?, &scenario.parameters())?),
-        (spec("ImsController")?, for_fmu(spec("ImsController")?, &sheet.controller()?)?),
+        (
+            spec("ImsScenario")?,
+            for_fmu(spec("ImsScenario")?, &scenario.parameters())?,
+        ),
+        (
+            spec("ImsController")?,
+            for_fmu(spec("ImsController")?, &sheet.controller()?)?,
+        ),
         (spec("ImsPlant")?, for_fmu(spec("ImsPlant")?, &sheet.plant(scenario)?)?),
     ])
 }
@@ -232,12 +262,19 @@ pub fn parameter_sets(sheet: &Datasheet, scenario: &Scenario) -> Result<Vec<(&'s
 pub fn write_ssp(path: &Path, fmu_dir: &Path, sheet: &Datasheet, scenario: &Scenario) -> Result<PathBuf, String> {
     sheet.check_scenario(scenario)?;
     let sets = parameter_sets(sheet, scenario)?;
-    let mut entries = vec![("SystemStructure.ssd".to_string(), ssd(&sets, scenario.stop_time(), sheet.t_s)?.into_bytes())];
+    let mut entries = vec![(
+        "SystemStructure.ssd".to_string(),
+        ssd(&sets, scenario.stop_time(), sheet.t_s)?.into_bytes(),
+    )];
     for (spec, params) in &sets {
         let fmu = fmu_dir.join(format!("{}.fmu", spec.identifier));
-        let bytes = std::fs::read(&fmu).map_err(|e| format!("{} is missing ({e}): package the FMUs first", fmu.display()))?;
+        let bytes =
+            std::fs::read(&fmu).map_err(|e| format!("{} is missing ({e}): package the FMUs first", fmu.display()))?;
         entries.push((format!("resources/{}.fmu", spec.identifier), bytes));
-        entries.push((format!("resources/{}.ssv", spec.identifier), ssv(spec.identifier, params)?.into_bytes()));
+        entries.push((
+            format!("resources/{}.ssv", spec.identifier),
+            ssv(spec.identifier, params)?.into_bytes(),
+        ));
     }
     crate::archive::write_zip(path, &entries)?;
     Ok(path.to_path_buf())
@@ -251,7 +288,8 @@ pub fn write_parameter_sets(dir: &Path, sheet: &Datasheet, scenario: &Scenario) 
     let mut out = Vec::new();
     for (spec, params) in &sets {
         let path = dir.join(format!("{}.ssv", spec.identifier));
-        std::fs::write(&path, ssv(spec.identifier, params)?).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        std::fs::write(&path, ssv(spec.identifier, params)?)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         out.push(path);
     }
     Ok(out)
@@ -288,7 +326,11 @@ mod tests {
 
     #[test]
     fn the_loop_starts_consistently() {
-        let sheet = Datasheet { p2_hold: 4e6, t_s: 0.002, ..Datasheet::project_default() };
+        let sheet = Datasheet {
+            p2_hold: 4e6,
+            t_s: 0.002,
+            ..Datasheet::project_default()
+        };
         let sets = parameter_sets(&sheet, &CASE1).unwrap();
         let (ctrl, plant) = (&sets[1].1, &sets[2].1);
         // The plant starts where the controller holds the rod side, at the reference, sampled at T_s.
@@ -316,7 +358,11 @@ mod tests {
                 let var = (spec.variables)().iter().find(|x| x.name == *name).unwrap();
                 match (v, var.start) {
                     (Value::Real(x), Start::Real(d)) => {
-                        assert!((x - d).abs() <= 1e-15 * d.abs().max(1e-300), "{} {name}: {x} vs {d}", spec.identifier)
+                        assert!(
+                            (x - d).abs() <= 1e-15 * d.abs().max(1e-300),
+                            "{} {name}: {x} vs {d}",
+                            spec.identifier
+                        )
                     }
                     (Value::Integer(n), Start::Integer(d)) => assert_eq!(*n, d),
                     other => panic!("{name}: {other:?}"),
@@ -327,12 +373,24 @@ mod tests {
 
     #[test]
     fn kv_and_rated_flow_give_the_same_valve() {
-        let rated = Valve::Rated { flow: 60.0 / 6e4, dp: 35e5 };
+        let rated = Valve::Rated {
+            flow: 60.0 / 6e4,
+            dp: 35e5,
+        };
         assert!((rated.kv() * (35e5f64).sqrt() - 1e-3).abs() < 1e-15);
-        let sheet = Datasheet { valve1: Valve::Kv(rated.kv()), valve2: rated, ..Datasheet::project_default() };
+        let sheet = Datasheet {
+            valve1: Valve::Kv(rated.kv()),
+            valve2: rated,
+            ..Datasheet::project_default()
+        };
         let ctrl = sheet.controller().unwrap();
         assert_eq!(real(&ctrl, "kv1"), real(&ctrl, "kv2"));
-        let e = Datasheet { valve1: Valve::Kv(-1.0), ..Datasheet::project_default() }.controller().unwrap_err();
+        let e = Datasheet {
+            valve1: Valve::Kv(-1.0),
+            ..Datasheet::project_default()
+        }
+        .controller()
+        .unwrap_err();
         assert!(e.contains("valve 1 kv"), "{e}");
     }
 
@@ -360,20 +418,43 @@ mod tests {
         assert!(e.contains("case 1"), "{e}");
         assert!(e.contains("-32000 N") && e.contains("A1*(Ps - Pt) = 31416 N"), "{e}");
         assert!(e.contains("[0.1, 0.5] m") && e.contains("[0.005, 0.395] m"), "{e}");
-        let own = Scenario::Own(Move { x_start: 0.05, x_end: 0.35, t_start: 0.5, v: 0.2, a: 1.0, f_load: -5e3, t_load: 0.2 });
+        let own = Scenario::Own(Move {
+            x_start: 0.05,
+            x_end: 0.35,
+            t_start: 0.5,
+            v: 0.2,
+            a: 1.0,
+            f_load: -5e3,
+            t_load: 0.2,
+        });
         small().check_scenario(&own).unwrap();
-        let pulling = Scenario::Own(Move { x_start: 0.1, x_end: 0.3, f_load: 25e3, ..Move::CASE3 });
+        let pulling = Scenario::Own(Move {
+            x_start: 0.1,
+            x_end: 0.3,
+            f_load: 25e3,
+            ..Move::CASE3
+        });
         let e = small().check_scenario(&pulling).unwrap_err();
         assert!(e.contains("A2*(Ps - Pt) = 21564 N"), "{e}");
         // The default cylinder runs every paper case.
         for c in [Case::One, Case::Two, Case::Three] {
-            Datasheet::project_default().check_scenario(&Scenario::Paper(c)).unwrap();
+            Datasheet::project_default()
+                .check_scenario(&Scenario::Paper(c))
+                .unwrap();
         }
     }
 
     #[test]
     fn your_own_move_becomes_case_4() {
-        let m = Move { x_start: 0.05, x_end: 0.35, t_start: 0.5, v: 0.2, a: 1.0, f_load: -5e3, t_load: 0.2 };
+        let m = Move {
+            x_start: 0.05,
+            x_end: 0.35,
+            t_start: 0.5,
+            v: 0.2,
+            a: 1.0,
+            f_load: -5e3,
+            t_load: 0.2,
+        };
         let sets = parameter_sets(&small(), &Scenario::Own(m)).unwrap();
         assert_eq!(value(&sets[0].1, "case"), Some(Value::Integer(4)));
         assert_eq!(real(&sets[0].1, "x_end"), 0.35);
@@ -388,7 +469,10 @@ mod tests {
             bore: 0.063,
             rod: 0.036,
             ps: 161e5,
-            valve1: Valve::Rated { flow: 60.0 / 6e4, dp: 35e5 },
+            valve1: Valve::Rated {
+                flow: 60.0 / 6e4,
+                dp: 35e5,
+            },
             mass: 150.0,
             mass_min: 100.0,
             mass_max: 300.0,
@@ -406,17 +490,50 @@ mod tests {
 
     #[test]
     fn nonsense_datasheets_are_refused_with_the_reason() {
-        let e = Datasheet { rod: 0.1, ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
+        let e = Datasheet {
+            rod: 0.1,
+            ..Datasheet::project_default()
+        }
+        .plant(&CASE1)
+        .unwrap_err();
         assert!(e.contains("rod"), "{e}");
-        let e = Datasheet { pt: 30e6, ..Datasheet::project_default() }.controller().unwrap_err();
+        let e = Datasheet {
+            pt: 30e6,
+            ..Datasheet::project_default()
+        }
+        .controller()
+        .unwrap_err();
         assert!(e.contains("supply pressure"), "{e}");
-        let e = Datasheet { mass: 1000.0, ..Datasheet::project_default() }.controller().unwrap_err();
+        let e = Datasheet {
+            mass: 1000.0,
+            ..Datasheet::project_default()
+        }
+        .controller()
+        .unwrap_err();
         assert!(e.contains("mass 1000"), "{e}");
-        let e = Datasheet { valve2: Valve::Rated { flow: f64::NAN, dp: 1e6 }, ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
+        let e = Datasheet {
+            valve2: Valve::Rated {
+                flow: f64::NAN,
+                dp: 1e6,
+            },
+            ..Datasheet::project_default()
+        }
+        .plant(&CASE1)
+        .unwrap_err();
         assert!(e.contains("valve 2 rated flow"), "{e}");
-        let e = Datasheet { p2_hold: 25e6, ..Datasheet::project_default() }.controller().unwrap_err();
+        let e = Datasheet {
+            p2_hold: 25e6,
+            ..Datasheet::project_default()
+        }
+        .controller()
+        .unwrap_err();
         assert!(e.contains("holding pressure"), "{e}");
-        let e = Datasheet { x0: Some(0.7), ..Datasheet::project_default() }.plant(&CASE1).unwrap_err();
+        let e = Datasheet {
+            x0: Some(0.7),
+            ..Datasheet::project_default()
+        }
+        .plant(&CASE1)
+        .unwrap_err();
         assert!(e.contains("initial position"), "{e}");
     }
 }

@@ -11,7 +11,17 @@ use serde_json::Value;
 /// Values differing from `x` that a field of its JSON shape may take (x*1.5 + 0.3125 is a fixed point
 /// only at -0.625).
 fn changed(x: &Value) -> Vec<Value> {
-    const VARIANTS: [&str; 9] = ["C1", "C2", "C3", "Baseline", "DelayRobust", "Printed", "Flow", "Input", "Estimated"];
+    const VARIANTS: [&str; 9] = [
+        "C1",
+        "C2",
+        "C3",
+        "Baseline",
+        "DelayRobust",
+        "Printed",
+        "Flow",
+        "Input",
+        "Estimated",
+    ];
     match x {
         Value::Number(n) if n.is_u64() => vec![Value::from(n.as_u64().unwrap_or(0) + 1)],
         Value::Number(n) => vec![Value::from(n.as_f64().unwrap_or(0.0) * 1.5 + 0.3125)],
@@ -68,7 +78,11 @@ fn every_field_is_declared<P: Clone + PartialEq + std::fmt::Debug, S: Serialize 
         assert_ne!(p, base, "field '{key}' changed");
         let mut v = values.clone();
         write(&mut v, &p);
-        assert_eq!(read(&v).unwrap(), p, "field '{key}' is not carried by a declared variable");
+        assert_eq!(
+            read(&v).unwrap(),
+            p,
+            "field '{key}' is not carried by a declared variable"
+        );
     }
     paths.len()
 }
@@ -77,7 +91,13 @@ fn every_field_is_declared<P: Clone + PartialEq + std::fmt::Debug, S: Serialize 
 fn every_controller_parameter_field_is_declared() {
     use ims_controller_fmu::variables::{read_parameters, write_parameters, VARIABLES};
     let v = Values::from_table(&VARIABLES);
-    let n = every_field_is_declared(&v, read_parameters, write_parameters, |p| &p.control, |p, c| p.control = c);
+    let n = every_field_is_declared(
+        &v,
+        read_parameters,
+        write_parameters,
+        |p| &p.control,
+        |p, c| p.control = c,
+    );
     assert!(n >= 60, "{n} fields");
 }
 

@@ -28,8 +28,17 @@ fn every_platform_gets_the_texts_of_the_crates_it_links() {
         assert!(text(i).contains("postcard ") && text(i).contains("Permission is hereby granted"));
     }
     // The host build alone: one file.
-    let host = entries(&root, &target_dir(&root), spec, std::slice::from_ref(&fmu_build::platform::HOST)).unwrap();
+    let host = entries(
+        &root,
+        &target_dir(&root),
+        spec,
+        std::slice::from_ref(&fmu_build::platform::HOST),
+    )
+    .unwrap();
     assert_eq!(host.len(), 1);
     assert_eq!(host[0].0, "documentation/licenses/third-party.txt");
-    assert_eq!(host[0].1, files[0].1, "the host build links what the glibc-floor linux64 build links");
+    assert_eq!(
+        host[0].1, files[0].1,
+        "the host build links what the glibc-floor linux64 build links"
+    );
 }

@@ -14,7 +14,11 @@ struct Parsed {
 }
 
 fn attr(e: &quick_xml::events::BytesStart, key: &[u8]) -> Option<String> {
-    e.attributes().flatten().find(|a| a.key.as_ref() == key).and_then(|a| a.unescape_value().ok()).map(|v| v.into_owned())
+    e.attributes()
+        .flatten()
+        .find(|a| a.key.as_ref() == key)
+        .and_then(|a| a.unescape_value().ok())
+        .map(|v| v.into_owned())
 }
 
 fn parse(xml: &str) -> Parsed {
@@ -24,11 +28,16 @@ fn parse(xml: &str) -> Parsed {
     loop {
         match reader.read_event().unwrap() {
             Event::Start(e) | Event::Empty(e) => match e.name().as_ref() {
-                b"Outputs" | b"InitialUnknowns" | b"Derivatives" => section = String::from_utf8_lossy(e.name().as_ref()).into_owned(),
+                b"Outputs" | b"InitialUnknowns" | b"Derivatives" => {
+                    section = String::from_utf8_lossy(e.name().as_ref()).into_owned()
+                }
                 b"Unknown" => {
                     let index: usize = attr(&e, b"index").unwrap().parse().unwrap();
-                    let deps = attr(&e, b"dependencies")
-                        .map(|d| d.split_whitespace().map(|i| i.parse::<usize>().unwrap()).collect::<Vec<_>>());
+                    let deps = attr(&e, b"dependencies").map(|d| {
+                        d.split_whitespace()
+                            .map(|i| i.parse::<usize>().unwrap())
+                            .collect::<Vec<_>>()
+                    });
                     match section.as_str() {
                         "Outputs" => p.outputs.push((index, deps)),
                         "InitialUnknowns" => p.initial_unknowns.push(index),
@@ -52,18 +61,37 @@ fn model_structure_indices_point_at_the_right_variables() {
         let xml = std::fs::read_to_string(root.join("modelDescription").join(format!("{}.xml", f.identifier))).unwrap();
         let p = parse(&xml);
         // The variables in document order, read by the record of released value references.
-        let vars: Vec<(String, String, String)> =
-            recorded(&xml).unwrap().into_iter().map(|v| (v.name, v.causality, v.initial)).collect();
+        let vars: Vec<(String, String, String)> = recorded(&xml)
+            .unwrap()
+            .into_iter()
+            .map(|v| (v.name, v.causality, v.initial))
+            .collect();
         let id = f.identifier;
         let outputs: Vec<usize> = (1..=vars.len()).filter(|&i| vars[i - 1].1 == "output").collect();
         assert!(!outputs.is_empty(), "{id}");
-        assert_eq!(p.outputs.iter().map(|o| o.0).collect::<Vec<_>>(), outputs, "{id}: Outputs lists every output, in order");
+        assert_eq!(
+            p.outputs.iter().map(|o| o.0).collect::<Vec<_>>(),
+            outputs,
+            "{id}: Outputs lists every output, in order"
+        );
         for (index, deps) in &p.outputs {
-            let deps = deps.as_ref().unwrap_or_else(|| panic!("{id}: output {index} states its dependencies"));
+            let deps = deps
+                .as_ref()
+                .unwrap_or_else(|| panic!("{id}: output {index} states its dependencies"));
             let table = &(f.variables)()[index - 1];
-            assert_eq!(table.name, vars[index - 1].0, "{id}: index {index} is the table's variable");
+            assert_eq!(
+                table.name,
+                vars[index - 1].0,
+                "{id}: index {index} is the table's variable"
+            );
             for d in deps {
-                assert_eq!(vars[d - 1].1, "input", "{id}: output '{}' depends on '{}'", vars[index - 1].0, vars[d - 1].0);
+                assert_eq!(
+                    vars[d - 1].1,
+                    "input",
+                    "{id}: output '{}' depends on '{}'",
+                    vars[index - 1].0,
+                    vars[d - 1].0
+                );
             }
             let expected: Vec<String> = match table.dependencies {
                 ims_fmu::variables::Dependencies::None => vec![],

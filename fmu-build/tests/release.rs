@@ -23,23 +23,41 @@ fn latest_changelog_section(changelog: &str) -> Option<String> {
 #[test]
 fn the_workspace_version_is_the_latest_changelog_section() {
     let changelog = read("CHANGELOG.md");
-    assert_eq!(latest_changelog_section(&changelog).as_deref(), Some(VERSION), "add a `## [{VERSION}]` section to CHANGELOG.md");
+    assert_eq!(
+        latest_changelog_section(&changelog).as_deref(),
+        Some(VERSION),
+        "add a `## [{VERSION}]` section to CHANGELOG.md"
+    );
     let cargo = read("Cargo.toml");
     assert!(cargo.contains(&format!("version = \"{VERSION}\"")), "Cargo.toml");
-    assert!(read("CITATION.cff").lines().any(|l| l == format!("version: {VERSION}")), "CITATION.cff");
+    assert!(
+        read("CITATION.cff").lines().any(|l| l == format!("version: {VERSION}")),
+        "CITATION.cff"
+    );
 }
 
 #[test]
 fn every_committed_description_carries_the_workspace_version() {
     for f in FMUS {
         let xml = read(&format!("modelDescription/{}.xml", f.identifier));
-        assert!(xml.contains(&format!(" version=\"{VERSION}\"")), "{}: version", f.identifier);
-        assert!(xml.contains(&format!("generationTool=\"ims-fmu fmu-build {VERSION}\"")), "{}: generationTool", f.identifier);
+        assert!(
+            xml.contains(&format!(" version=\"{VERSION}\"")),
+            "{}: version",
+            f.identifier
+        );
+        assert!(
+            xml.contains(&format!("generationTool=\"ims-fmu fmu-build {VERSION}\"")),
+            "{}: generationTool",
+            f.identifier
+        );
     }
 }
 
 #[test]
 fn the_changelog_reader_skips_unreleased() {
-    assert_eq!(latest_changelog_section("# C\n## [Unreleased]\n- x\n## [1.2.3] - 2026\n## [1.2.2]\n").as_deref(), Some("1.2.3"));
+    assert_eq!(
+        latest_changelog_section("# C\n## [Unreleased]\n- x\n## [1.2.3] - 2026\n## [1.2.2]\n").as_deref(),
+        Some("1.2.3")
+    );
     assert_eq!(latest_changelog_section("## [Unreleased]\n"), None);
 }

@@ -23,25 +23,42 @@ fn err(span: Span, msg: impl std::fmt::Display) -> syn::Error {
 
 /// The description of one component: the doc lines joined, `{i}` and `{LIST}` replaced.
 fn description(var: &Var, index: Option<usize>, lists: &[List]) -> syn::Result<String> {
-    let text = var.doc.iter().map(|l| l.value().trim().to_string()).filter(|l| !l.is_empty()).collect::<Vec<_>>().join(" ");
+    let text = var
+        .doc
+        .iter()
+        .map(|l| l.value().trim().to_string())
+        .filter(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ");
     let Some(i) = index else { return Ok(text) };
     let mut out = String::new();
     let mut rest = text.as_str();
     while let Some(open) = rest.find('{') {
         out.push_str(&rest[..open]);
         let after = &rest[open + 1..];
-        let close = after.find('}').ok_or_else(|| err(var.name.span(), "an unclosed `{` in the description"))?;
+        let close = after
+            .find('}')
+            .ok_or_else(|| err(var.name.span(), "an unclosed `{` in the description"))?;
         let key = &after[..close];
         if key == "i" {
             out.push_str(&i.to_string());
         } else {
-            let list = lists
-                .iter()
-                .find(|l| l.name == key)
-                .ok_or_else(|| err(var.name.span(), format!("the description names `{{{key}}}`, which is neither `{{i}}` nor a `let` list")))?;
+            let list = lists.iter().find(|l| l.name == key).ok_or_else(|| {
+                err(
+                    var.name.span(),
+                    format!("the description names `{{{key}}}`, which is neither `{{i}}` nor a `let` list"),
+                )
+            })?;
             let n = var.len.unwrap_or(1);
             if list.items.len() != n {
-                return Err(err(list.name.span(), format!("list `{key}` has {} items, but `{}` has {n} components", list.items.len(), var.name)));
+                return Err(err(
+                    list.name.span(),
+                    format!(
+                        "list `{key}` has {} items, but `{}` has {n} components",
+                        list.items.len(),
+                        var.name
+                    ),
+                ));
             }
             out.push_str(&list.items[i - 1].value());
         }
@@ -57,7 +74,10 @@ fn start_of(var: &Var, index: Option<usize>) -> syn::Result<Option<Expr>> {
         (Some(i), Expr::Array(a)) => {
             let n = var.len.unwrap_or(1);
             if a.elems.len() != n {
-                return Err(syn::Error::new_spanned(a, format!("{} start values for {n} components", a.elems.len())));
+                return Err(syn::Error::new_spanned(
+                    a,
+                    format!("{} start values for {n} components", a.elems.len()),
+                ));
             }
             Ok(a.elems.iter().nth(i - 1).cloned())
         }
@@ -72,11 +92,16 @@ fn unit_of(var: &Var, index: Option<usize>, lists: &[List]) -> syn::Result<Optio
         Some(Unit::Same(u)) => return Ok(Some(u.clone())),
         Some(Unit::Each(us)) => (us.as_slice(), var.name.span()),
         Some(Unit::List(name)) => {
-            let list = lists.iter().find(|l| l.name == *name).ok_or_else(|| err(name.span(), format!("no `let {name}` list")))?;
+            let list = lists
+                .iter()
+                .find(|l| l.name == *name)
+                .ok_or_else(|| err(name.span(), format!("no `let {name}` list")))?;
             (list.items.as_slice(), name.span())
         }
     };
-    let Some(i) = index else { return Err(err(span, "a list of units needs a vector `Real[N]`")) };
+    let Some(i) = index else {
+        return Err(err(span, "a list of units needs a vector `Real[N]`"));
+    };
     if items.len() != n {
         return Err(err(span, format!("{} units for {n} components", items.len())));
     }
@@ -94,7 +119,10 @@ fn variability(var: &Var) -> syn::Result<Variability> {
         Causality::Input | Causality::Output => matches!(v, Variability::Discrete | Variability::Continuous),
     };
     if !legal {
-        return Err(err(var.name.span(), format!("this variability is not allowed for {}", var.causality.word())));
+        return Err(err(
+            var.name.span(),
+            format!("this variability is not allowed for {}", var.causality.word()),
+        ));
     }
     if v == Variability::Continuous && var.ty != Ty::Real {
         return Err(err(var.name.span(), "only Real variables can be continuous"));
@@ -118,7 +146,10 @@ fn scalar_entry(s: &Scalar, lists: &[List], inputs: &[String]) -> syn::Result<To
         (Ty::Boolean, Some(e)) => quote!(Start::Boolean(#e)),
         (Ty::String, Some(e)) => quote!(Start::String(#e)),
         (_, None) if var.causality != Causality::Output => {
-            return Err(err(var.name.span(), format!("{} need a start value `= ...`", var.causality.word())))
+            return Err(err(
+                var.name.span(),
+                format!("{} need a start value `= ...`", var.causality.word()),
+            ))
         }
         (Ty::Real, None) => quote!(Start::NoneReal),
         (Ty::Integer, None) => quote!(Start::NoneInteger),
@@ -225,7 +256,10 @@ fn view_code(view: &View, vars: &[&Var], first_vr: &[u32], lists: &[List]) -> sy
         }
         if view.generate {
             if segs.len() != 1 {
-                return Err(err(segs[1].span(), "a generated view has one field per variable: no `a.b` paths"));
+                return Err(err(
+                    segs[1].span(),
+                    "a generated view has one field per variable: no `a.b` paths",
+                ));
             }
             let field = &segs[0];
             let ty = match (var.ty, var.len) {
@@ -279,13 +313,23 @@ pub fn expand(input: Input) -> syn::Result<TokenStream> {
         first_vr.push(vr);
         match var.len {
             None => {
-                scalars.push(Scalar { var, name: var.name.to_string(), vr, index: None });
+                scalars.push(Scalar {
+                    var,
+                    name: var.name.to_string(),
+                    vr,
+                    index: None,
+                });
                 vr += 1;
             }
             Some(0) => return Err(err(var.len_span, "a vector needs at least one component")),
             Some(n) => {
                 for i in 1..=n {
-                    scalars.push(Scalar { var, name: format!("{}_{i}", var.name), vr, index: Some(i) });
+                    scalars.push(Scalar {
+                        var,
+                        name: format!("{}_{i}", var.name),
+                        vr,
+                        index: Some(i),
+                    });
                     vr += 1;
                 }
             }
@@ -294,17 +338,30 @@ pub fn expand(input: Input) -> syn::Result<TokenStream> {
     let mut seen = HashSet::new();
     for s in &scalars {
         if !seen.insert(s.name.clone()) {
-            return Err(err(s.var.name.span(), format!("the variable name `{}` is declared twice", s.name)));
+            return Err(err(
+                s.var.name.span(),
+                format!("the variable name `{}` is declared twice", s.name),
+            ));
         }
     }
     let mut consts = HashSet::new();
     for var in &input.vars {
         if !consts.insert(var.name.to_string().to_uppercase()) {
-            return Err(err(var.name.span(), format!("`{}` differs from another name only in case", var.name)));
+            return Err(err(
+                var.name.span(),
+                format!("`{}` differs from another name only in case", var.name),
+            ));
         }
     }
-    let inputs: Vec<String> = scalars.iter().filter(|s| s.var.causality == Causality::Input).map(|s| s.name.clone()).collect();
-    let entries = scalars.iter().map(|s| scalar_entry(s, &input.lists, &inputs)).collect::<syn::Result<Vec<_>>>()?;
+    let inputs: Vec<String> = scalars
+        .iter()
+        .filter(|s| s.var.causality == Causality::Input)
+        .map(|s| s.name.clone())
+        .collect();
+    let entries = scalars
+        .iter()
+        .map(|s| scalar_entry(s, &input.lists, &inputs))
+        .collect::<syn::Result<Vec<_>>>()?;
     let count = scalars.len();
 
     let vr_consts = input.vars.iter().zip(&first_vr).map(|(var, vr)| {
@@ -318,19 +375,34 @@ pub fn expand(input: Input) -> syn::Result<TokenStream> {
 
     let mut views = Vec::new();
     for c in [Causality::Input, Causality::Output, Causality::Parameter] {
-        let (vars, vrs): (Vec<&Var>, Vec<u32>) =
-            input.vars.iter().zip(&first_vr).filter(|(v, _)| v.causality == c).map(|(v, r)| (v, *r)).unzip();
+        let (vars, vrs): (Vec<&Var>, Vec<u32>) = input
+            .vars
+            .iter()
+            .zip(&first_vr)
+            .filter(|(v, _)| v.causality == c)
+            .map(|(v, r)| (v, *r))
+            .unzip();
         let declared: Vec<&View> = input.views.iter().filter(|v| v.causality == c).collect();
         match (declared.as_slice(), vars.is_empty()) {
             ([], true) => {}
             ([], false) => {
                 return Err(err(
                     vars[0].name.span(),
-                    format!("{} are declared but no view: add `{}: Type;` or `{}: struct Name;`", c.word(), c.word(), c.word()),
+                    format!(
+                        "{} are declared but no view: add `{}: Type;` or `{}: struct Name;`",
+                        c.word(),
+                        c.word(),
+                        c.word()
+                    ),
                 ))
             }
             ([view], _) => views.push(view_code(view, &vars, &vrs, &input.lists)?),
-            ([_, second, ..], _) => return Err(syn::Error::new_spanned(&second.path, format!("a second view of the {}", c.word()))),
+            ([_, second, ..], _) => {
+                return Err(syn::Error::new_spanned(
+                    &second.path,
+                    format!("a second view of the {}", c.word()),
+                ))
+            }
         }
     }
 

@@ -27,7 +27,7 @@
 //! ```
 //!
 //! Each declaration is `input`, `output` or `parameter`, the FMI name, optionally `=> path` (the field
-//! in the view, `a.b` for nested structs; default: the name), the type (`Real`, `Real[N]`, `Integer`,
+//! in the view, `a.b` for nested structs; default: the name), the type (`Real`, `Real\[N\]`, `Integer`,
 //! `Boolean`, `String`), optionally the variability (`fixed`, `tunable`, `discrete`, `continuous`), the
 //! start value, then `unit`, `display`, `range lo..=hi`, `min`, `max` and `depends` (`inputs`, or a
 //! list). Doc comments are the description.
@@ -85,27 +85,90 @@ mod tests {
 
     #[test]
     fn mistakes_are_compile_errors_that_say_what_is_wrong() {
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0; parameter a: Real = 2.0; }, "declared twice");
-        assert_error(quote! { parameters: struct P; parameter w: Real[2] = 1.0; parameter w_1: Real = 2.0; }, "declared twice");
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0; parameter A: Real = 2.0; }, "only in case");
-        assert_error(quote! { parameters: struct P; parameter w: Real[3] = [1.0, 2.0]; }, "2 start values for 3 components");
-        assert_error(quote! { parameters: struct P; parameter w: Real[2] = 0.0, unit ["m"]; }, "1 units for 2 components");
-        assert_error(quote! { parameters: struct P; parameter w: Real[2] = 0.0, unit U; }, "no `let U` list");
-        assert_error(quote! { parameters: struct P; #[doc = "of {L}"] parameter w: Real[2] = 0.0; }, "neither `{i}` nor a `let` list");
-        assert_error(quote! { parameters: struct P; let L = ["a"]; #[doc = "of {L}"] parameter w: Real[2] = 0.0; }, "list `L` has 1 items");
-        assert_error(quote! { parameters: struct P; parameter n: Integer[2] = 0; }, "only Real variables can be vectors");
-        assert_error(quote! { parameters: struct P; parameter a: Real; }, "need a start value");
-        assert_error(quote! { parameters: struct P; parameter a: Real discrete = 1.0; }, "not allowed for parameters");
-        assert_error(quote! { outputs: struct O; output n: Integer continuous; }, "only Real variables can be continuous");
-        assert_error(quote! { outputs: struct O; inputs: struct I; input u: Real = 0.0; output y: Real, depends [v]; }, "`v` is not an input");
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0, depends inputs; }, "only outputs carry dependencies");
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0; parameter a: Real = 2.0; },
+            "declared twice",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter w: Real[2] = 1.0; parameter w_1: Real = 2.0; },
+            "declared twice",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0; parameter A: Real = 2.0; },
+            "only in case",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter w: Real[3] = [1.0, 2.0]; },
+            "2 start values for 3 components",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter w: Real[2] = 0.0, unit ["m"]; },
+            "1 units for 2 components",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter w: Real[2] = 0.0, unit U; },
+            "no `let U` list",
+        );
+        assert_error(
+            quote! { parameters: struct P; #[doc = "of {L}"] parameter w: Real[2] = 0.0; },
+            "neither `{i}` nor a `let` list",
+        );
+        assert_error(
+            quote! { parameters: struct P; let L = ["a"]; #[doc = "of {L}"] parameter w: Real[2] = 0.0; },
+            "list `L` has 1 items",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter n: Integer[2] = 0; },
+            "only Real variables can be vectors",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real; },
+            "need a start value",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real discrete = 1.0; },
+            "not allowed for parameters",
+        );
+        assert_error(
+            quote! { outputs: struct O; output n: Integer continuous; },
+            "only Real variables can be continuous",
+        );
+        assert_error(
+            quote! { outputs: struct O; inputs: struct I; input u: Real = 0.0; output y: Real, depends [v]; },
+            "`v` is not an input",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0, depends inputs; },
+            "only outputs carry dependencies",
+        );
         assert_error(quote! { parameter a: Real = 1.0; }, "no view");
-        assert_error(quote! { parameters: struct P; parameters: struct Q; parameter a: Real = 1.0; }, "a second view");
-        assert_error(quote! { parameters: struct P; parameter a => b.c: Real = 1.0; }, "no `a.b` paths");
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0, display "bar"; }, "a display unit needs a unit");
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0, range 0.0..1.0; }, "closed range");
-        assert_error(quote! { parameters: struct P; parameter a: Float = 1.0; }, "expected Real, Integer, Boolean or String");
-        assert_error(quote! { variable a: Real = 1.0; }, "expected `input`, `output` or `parameter`");
-        assert_error(quote! { parameters: struct P; parameter a: Real = 1.0, colour "red"; }, "expected one of `unit`");
+        assert_error(
+            quote! { parameters: struct P; parameters: struct Q; parameter a: Real = 1.0; },
+            "a second view",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a => b.c: Real = 1.0; },
+            "no `a.b` paths",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0, display "bar"; },
+            "a display unit needs a unit",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0, range 0.0..1.0; },
+            "closed range",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Float = 1.0; },
+            "expected Real, Integer, Boolean or String",
+        );
+        assert_error(
+            quote! { variable a: Real = 1.0; },
+            "expected `input`, `output` or `parameter`",
+        );
+        assert_error(
+            quote! { parameters: struct P; parameter a: Real = 1.0, colour "red"; },
+            "expected one of `unit`",
+        );
     }
 }

@@ -98,10 +98,16 @@ fn docs(input: ParseStream) -> syn::Result<Vec<LitStr>> {
     let mut doc = Vec::new();
     for attr in input.call(syn::Attribute::parse_outer)? {
         if !attr.path().is_ident("doc") {
-            return Err(syn::Error::new_spanned(attr, "only doc comments may precede a declaration"));
+            return Err(syn::Error::new_spanned(
+                attr,
+                "only doc comments may precede a declaration",
+            ));
         }
         if let syn::Meta::NameValue(nv) = &attr.meta {
-            if let Expr::Lit(syn::ExprLit { lit: syn::Lit::Str(s), .. }) = &nv.value {
+            if let Expr::Lit(syn::ExprLit {
+                lit: syn::Lit::Str(s), ..
+            }) = &nv.value
+            {
                 doc.push(s.clone());
             }
         }
@@ -132,7 +138,11 @@ fn strings(input: ParseStream) -> syn::Result<Vec<LitStr>> {
 
 impl Parse for Input {
     fn parse(input: ParseStream) -> syn::Result<Self> {
-        let mut out = Input { views: Vec::new(), lists: Vec::new(), vars: Vec::new() };
+        let mut out = Input {
+            views: Vec::new(),
+            lists: Vec::new(),
+            vars: Vec::new(),
+        };
         while !input.is_empty() {
             let doc = docs(input)?;
             if input.peek(Token![let]) {
@@ -153,7 +163,12 @@ impl Parse for Input {
                 }
                 let path: Path = input.parse()?;
                 input.parse::<Token![;]>()?;
-                out.views.push(View { causality: c, generate, path, doc });
+                out.views.push(View {
+                    causality: c,
+                    generate,
+                    path,
+                    doc,
+                });
                 continue;
             }
             let Some(causality) = causality(&word.to_string()) else {
@@ -184,7 +199,12 @@ impl Var {
             "Integer" => Ty::Integer,
             "Boolean" => Ty::Boolean,
             "String" => Ty::String,
-            _ => return Err(syn::Error::new(ty_word.span(), "expected Real, Integer, Boolean or String")),
+            _ => {
+                return Err(syn::Error::new(
+                    ty_word.span(),
+                    "expected Real, Integer, Boolean or String",
+                ))
+            }
         };
         let (mut len, mut len_span) = (None, ty_word.span());
         if input.peek(syn::token::Bracket) {
@@ -262,7 +282,10 @@ impl Var {
                     } else {
                         let w: Ident = input.parse()?;
                         if w != "inputs" {
-                            return Err(syn::Error::new(w.span(), "expected `inputs` or a list `[a, b]` of inputs"));
+                            return Err(syn::Error::new(
+                                w.span(),
+                                "expected `inputs` or a list `[a, b]` of inputs",
+                            ));
                         }
                         Depends::AllInputs
                     }

@@ -6,7 +6,10 @@ use crate::model::{Model, COMMON_LOG_CATEGORIES};
 use crate::variables::{Causality, Start, Variable};
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn start_text(v: &Variable) -> String {
@@ -45,7 +48,11 @@ pub fn documentation_html<M: Model>(guid: &str) -> String {
     h.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n");
     h.push_str(&format!("<title>{}</title>\n", esc(info.identifier)));
     h.push_str("<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}table{border-collapse:collapse}td,th{border:1px solid #bbb;padding:.2em .5em;text-align:left;vertical-align:top}</style>\n</head>\n<body>\n");
-    h.push_str(&format!("<h1>{}</h1>\n<p>{}</p>\n", esc(info.identifier), esc(info.description)));
+    h.push_str(&format!(
+        "<h1>{}</h1>\n<p>{}</p>\n",
+        esc(info.identifier),
+        esc(info.description)
+    ));
     for para in info.documentation.split("\n\n").filter(|p| !p.trim().is_empty()) {
         h.push_str(&format!("<p>{}</p>\n", esc(para.trim())));
     }

@@ -4,8 +4,8 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 
 use super::{legal, BuildStamp};
-use crate::units;
 use crate::model::{Model, COMMON_LOG_CATEGORIES};
+use crate::units;
 use crate::variables::{Causality, Dependencies, Start, Variable};
 
 fn num(x: f64) -> String {
@@ -239,16 +239,20 @@ fn typed(v: &Variable) -> Typed {
             display_unit: v.display_unit,
             min: v.min.map(num),
             max: v.max.map(num),
-            start: if let Start::Real(x) = v.start { Some(num(x)) } else { None },
+            start: if let Start::Real(x) = v.start {
+                Some(num(x))
+            } else {
+                None
+            },
         }),
         Start::Integer(_) | Start::NoneInteger => Typed::Integer(IntegerAttrs {
             min: v.min.map(|x| x as i64),
             max: v.max.map(|x| x as i64),
             start: if let Start::Integer(n) = v.start { Some(n) } else { None },
         }),
-        Start::Boolean(_) | Start::NoneBoolean => {
-            Typed::Boolean(BooleanAttrs { start: if let Start::Boolean(b) = v.start { Some(b) } else { None } })
-        }
+        Start::Boolean(_) | Start::NoneBoolean => Typed::Boolean(BooleanAttrs {
+            start: if let Start::Boolean(b) = v.start { Some(b) } else { None },
+        }),
         Start::String(s) => Typed::String(StringAttrs { start: Some(s) }),
     }
 }
@@ -269,8 +273,19 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
             .iter()
             .map(|u| UnitXml {
                 name: u.name,
-                base: u.has_base.then_some(BaseUnit { kg: u.kg, m: u.m, s: u.s }),
-                display: u.display.iter().map(|(n, f)| DisplayUnit { name: n, factor: num(*f) }).collect(),
+                base: u.has_base.then_some(BaseUnit {
+                    kg: u.kg,
+                    m: u.m,
+                    s: u.s,
+                }),
+                display: u
+                    .display
+                    .iter()
+                    .map(|(n, f)| DisplayUnit {
+                        name: n,
+                        factor: num(*f),
+                    })
+                    .collect(),
             })
             .collect(),
     };
@@ -300,7 +315,10 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
             matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
                 && v.initial().is_some_and(|i| i != crate::variables::Initial::Exact)
         })
-        .map(|(i, _)| Unknown { index: i + 1, dependencies: None })
+        .map(|(i, _)| Unknown {
+            index: i + 1,
+            dependencies: None,
+        })
         .collect();
     FmiModelDescription {
         fmi_version: "2.0",
@@ -354,7 +372,10 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
                     description: v.description,
                     causality: v.causality.name(),
                     variability: v.variability.name(),
-                    initial: v.initial().filter(|_| v.causality != Causality::Input).map(|i| i.name()),
+                    initial: v
+                        .initial()
+                        .filter(|_| v.causality != Causality::Input)
+                        .map(|i| i.name()),
                     typed: typed(v),
                 })
                 .collect(),
@@ -371,7 +392,9 @@ fn render<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> Result<String, 
     let mut ser = quick_xml::se::Serializer::with_root(&mut body, Some("fmiModelDescription"))
         .map_err(|e| format!("XML serializer: {e}"))?;
     ser.indent(' ', 2);
-    describe::<M>(guid, stamp).serialize(ser).map_err(|e| format!("cannot write modelDescription.xml: {e}"))?;
+    describe::<M>(guid, stamp)
+        .serialize(ser)
+        .map_err(|e| format!("cannot write modelDescription.xml: {e}"))?;
     Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
 }
 
@@ -381,11 +404,18 @@ fn render<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> Result<String, 
 pub fn guid<M: Model>() -> Result<String, String> {
     let digest = Sha256::digest(render::<M>(String::new(), None)?.as_bytes());
     let h: String = digest[..16].iter().map(|b| format!("{b:02x}")).collect();
-    Ok(format!("{{{}-{}-{}-{}-{}}}", &h[0..8], &h[8..12], &h[12..16], &h[16..20], &h[20..32]))
+    Ok(format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &h[0..8],
+        &h[8..12],
+        &h[12..16],
+        &h[16..20],
+        &h[20..32]
+    ))
 }
 
 /// modelDescription.xml of model `M` without the build stamp: the committed golden copy
-/// (modelDescription/<id>.xml). It differs from the packaged one only in `generationTool` (no commit) and
+/// (`modelDescription/<id>.xml`). It differs from the packaged one only in `generationTool` (no commit) and
 /// the absent `generationDateAndTime`.
 pub fn model_description_xml<M: Model>() -> Result<String, String> {
     render::<M>(guid::<M>()?, None)

@@ -40,7 +40,16 @@ impl CLogger {
         let msg = c_string(message);
         // SAFETY: the importer promised a valid logger for the instance's lifetime; all pointers are to
         // live NUL-terminated strings owned here for the duration of the call.
-        unsafe { (self.logger)(self.env, self.name.as_ptr(), status_code(status), cat.as_ptr(), c"%s".as_ptr(), msg.as_ptr()) }
+        unsafe {
+            (self.logger)(
+                self.env,
+                self.name.as_ptr(),
+                status_code(status),
+                cat.as_ptr(),
+                c"%s".as_ptr(),
+                msg.as_ptr(),
+            )
+        }
     }
 }
 

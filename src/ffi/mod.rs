@@ -21,8 +21,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::core::Core;
 use crate::instance::Instance;
 use crate::machine::{Call, Phase};
-use crate::values::Incoming;
 use crate::model::{Model, Status, LOG_ERROR, LOG_FATAL};
+use crate::values::Incoming;
 use crate::variables::VarType;
 use logger::{c_string, status_code, CLogger};
 use types::*;
@@ -63,7 +63,10 @@ fn install_panic_hook() {
                 return previous(info);
             }
             let text = panic_text(info.payload());
-            let at = info.location().map(|l| format!(" at {}:{}", l.file(), l.line())).unwrap_or_default();
+            let at = info
+                .location()
+                .map(|l| format!(" at {}:{}", l.file(), l.line()))
+                .unwrap_or_default();
             PANIC_TEXT.with(|t| *t.borrow_mut() = Some(format!("{text}{at}")));
         }));
     });
@@ -75,7 +78,11 @@ fn catch<T>(f: impl FnOnce() -> T) -> Result<T, String> {
     IN_ENTRY.with(|d| d.set(d.get() + 1));
     let r = catch_unwind(AssertUnwindSafe(f));
     IN_ENTRY.with(|d| d.set(d.get().saturating_sub(1)));
-    r.map_err(|payload| PANIC_TEXT.with(|t| t.borrow_mut().take()).unwrap_or_else(|| panic_text(payload.as_ref())))
+    r.map_err(|payload| {
+        PANIC_TEXT
+            .with(|t| t.borrow_mut().take())
+            .unwrap_or_else(|| panic_text(payload.as_ref()))
+    })
 }
 
 /// The message a panic was raised with.
@@ -119,7 +126,6 @@ unsafe fn c_text<'a>(s: fmi2String) -> Result<Option<&'a str>, String> {
     let c = unsafe { CStr::from_ptr(s) };
     c.to_str().map(Some).map_err(|_| c.to_string_lossy().into_owned())
 }
-
 
 unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
@@ -171,14 +177,24 @@ pub unsafe fn instantiate<M: Model>(
             return std::ptr::null_mut();
         }
         let functions = &*functions;
-        let Some(logger) = functions.logger else { return std::ptr::null_mut() };
+        let Some(logger) = functions.logger else {
+            return std::ptr::null_mut();
+        };
         // The logger gets the importer's own bytes back, whatever their encoding.
-        let raw_name = if instance_name.is_null() { c"".into() } else { CStr::from_ptr(instance_name).to_owned() };
+        let raw_name = if instance_name.is_null() {
+            c"".into()
+        } else {
+            CStr::from_ptr(instance_name).to_owned()
+        };
         let (name, name_ok) = match c_text(instance_name) {
             Ok(n) => (n.unwrap_or("").to_owned(), true),
             Err(lossy) => (lossy, false),
         };
-        let clog = CLogger { logger, env: functions.component_environment, name: raw_name };
+        let clog = CLogger {
+            logger,
+            env: functions.component_environment,
+            name: raw_name,
+        };
         let refuse = |msg: &str| {
             clog.call(Status::Error, LOG_ERROR, &format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
@@ -200,14 +216,24 @@ pub unsafe fn instantiate<M: Model>(
             Ok(Some(g)) if g == guid => {}
             Ok(Some(g)) => return refuse(&format!("GUID {g} does not match this FMU's GUID {guid}")),
             Ok(None) => return refuse("fmuGUID is NULL"),
-            Err(lossy) => return refuse(&format!("fmuGUID is not valid UTF-8 ('{lossy}'); this FMU's GUID is {guid}")),
+            Err(lossy) => {
+                return refuse(&format!(
+                    "fmuGUID is not valid UTF-8 ('{lossy}'); this FMU's GUID is {guid}"
+                ))
+            }
         }
         if !name_ok {
             let msg = format!("fmi2Instantiate: instanceName is not valid UTF-8; messages show it as '{name}'");
             clog.call(Status::Warning, crate::model::LOG_WARNING, &msg);
         }
         let inst = Instance::<M>::new(&name, Box::new(clog), logging_on != 0);
-        let slot = Box::new(Slot { magic: MAGIC, guid, inst, states: Vec::new(), strings: Vec::new() });
+        let slot = Box::new(Slot {
+            magic: MAGIC,
+            guid,
+            inst,
+            states: Vec::new(),
+            strings: Vec::new(),
+        });
         Box::into_raw(slot) as fmi2Component
     });
     r.unwrap_or(std::ptr::null_mut())
@@ -238,7 +264,9 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> fmi2Status {
     unsafe {
         guard::<M>(c, |slot| {
-            let Some(cats) = slice(categories, n) else { return null_arg(slot, "fmi2SetDebugLogging", "categories") };
+            let Some(cats) = slice(categories, n) else {
+                return null_arg(slot, "fmi2SetDebugLogging", "categories");
+            };
             let mut names = Vec::with_capacity(n);
             for (i, &p) in cats.iter().enumerate() {
                 match c_text(p) {
@@ -304,30 +332,62 @@ unsafe fn get_typed<M: Model, T>(
 ) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, func, "vr") };
-            let Some(out) = slice_mut(v, n) else { return null_arg(s, func, "value") };
+            let Some(vr) = slice(vr, n) else {
+                return null_arg(s, func, "vr");
+            };
+            let Some(out) = slice_mut(v, n) else {
+                return null_arg(s, func, "value");
+            };
             status_of(s.inst.get_with(vt, vr, func, |vals, i, r| out[i] = read(vals, r)))
         })
     }
 }
 
-pub unsafe fn get_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Real,
+) -> fmi2Status {
     unsafe { get_typed::<M, _>(c, VarType::Real, "fmi2GetReal", vr, n, v, |vals, r| vals.r(r)) }
 }
 
-pub unsafe fn get_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe { get_typed::<M, _>(c, VarType::Integer, "fmi2GetInteger", vr, n, v, |vals, r| vals.i(r)) }
 }
 
-pub unsafe fn get_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status {
-    unsafe { get_typed::<M, _>(c, VarType::Boolean, "fmi2GetBoolean", vr, n, v, |vals, r| vals.b(r) as fmi2Boolean) }
+pub unsafe fn get_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        get_typed::<M, _>(c, VarType::Boolean, "fmi2GetBoolean", vr, n, v, |vals, r| {
+            vals.b(r) as fmi2Boolean
+        })
+    }
 }
 
-pub unsafe fn get_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, "fmi2GetString", "vr") };
-            let Some(out) = slice_mut(v, n) else { return null_arg(s, "fmi2GetString", "value") };
+            let Some(vr) = slice(vr, n) else {
+                return null_arg(s, "fmi2GetString", "vr");
+            };
+            let Some(out) = slice_mut(v, n) else {
+                return null_arg(s, "fmi2GetString", "value");
+            };
             // The returned pointers stay valid until the next fmi2GetString of this instance.
             let mut strings = Vec::with_capacity(n);
             let st = s.inst.get_with(VarType::String, vr, "fmi2GetString", |vals, _, r| {
@@ -358,30 +418,61 @@ unsafe fn set_typed<M: Model, T: Copy>(
     };
     unsafe {
         guard::<M>(c, |s| {
-            let Some(vr) = slice(vr, n) else { return null_arg(s, func, "vr") };
-            let Some(vals) = slice(v, n) else { return null_arg(s, func, "value") };
-            if let Some((i, why)) = vals.iter().enumerate().find_map(|(i, &x)| conv(x).err().map(|e| (i, e))) {
+            let Some(vr) = slice(vr, n) else {
+                return null_arg(s, func, "vr");
+            };
+            let Some(vals) = slice(v, n) else {
+                return null_arg(s, func, "value");
+            };
+            if let Some((i, why)) = vals
+                .iter()
+                .enumerate()
+                .find_map(|(i, &x)| conv(x).err().map(|e| (i, e)))
+            {
                 return status_of(s.inst.invalid_argument(func, &format!("value[{i}] {why}")));
             }
             // Checked above: every value converts; the fallback is never used.
-            status_of(s.inst.set_with(vt, vr, |i| conv(vals[i]).unwrap_or(Incoming::Real(f64::NAN))))
+            status_of(
+                s.inst
+                    .set_with(vt, vr, |i| conv(vals[i]).unwrap_or(Incoming::Real(f64::NAN))),
+            )
         })
     }
 }
 
-pub unsafe fn set_real<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status {
+pub unsafe fn set_real<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Real,
+) -> fmi2Status {
     unsafe { set_typed::<M, f64>(c, VarType::Real, vr, n, v, |x| Ok(Incoming::Real(x))) }
 }
 
-pub unsafe fn set_integer<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status {
+pub unsafe fn set_integer<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Integer,
+) -> fmi2Status {
     unsafe { set_typed::<M, i32>(c, VarType::Integer, vr, n, v, |x| Ok(Incoming::Integer(x))) }
 }
 
-pub unsafe fn set_boolean<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status {
+pub unsafe fn set_boolean<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2Boolean,
+) -> fmi2Status {
     unsafe { set_typed::<M, i32>(c, VarType::Boolean, vr, n, v, |x| Ok(Incoming::Boolean(x != 0))) }
 }
 
-pub unsafe fn set_string<M: Model>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status {
+pub unsafe fn set_string<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    v: *const fmi2String,
+) -> fmi2Status {
     // SAFETY of the 'static: the strings are copied by `Instance::set` before this call returns.
     unsafe {
         set_typed::<M, fmi2String>(c, VarType::String, vr, n, v, |p| match c_text(p) {
@@ -417,7 +508,10 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
     unsafe {
         guard::<M>(c, |s| {
             let Some(i) = known(s, state) else {
-                return status_of(s.inst.fail("fmi2SetFMUstate: invalid argument: FMUstate is not a state of this instance"));
+                return status_of(
+                    s.inst
+                        .fail("fmi2SetFMUstate: invalid argument: FMUstate is not a state of this instance"),
+                );
             };
             let core = &*s.states[i];
             status_of(s.inst.set_state(core))
@@ -435,7 +529,10 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
                 return FMI2_OK;
             }
             let Some(i) = known(s, *state) else {
-                return status_of(s.inst.fail("fmi2FreeFMUstate: invalid argument: FMUstate is not a state of this instance"));
+                return status_of(
+                    s.inst
+                        .fail("fmi2FreeFMUstate: invalid argument: FMUstate is not a state of this instance"),
+                );
             };
             drop(Box::from_raw(s.states.swap_remove(i)));
             *state = std::ptr::null_mut();
@@ -472,14 +569,20 @@ fn serialized<M: Model>(s: &mut Slot<M>, state: fmi2FMUstate, func: &str) -> Res
         return Err(FMI2_ERROR);
     }
     let Some(i) = known(s, state) else {
-        return Err(status_of(s.inst.fail(&format!("{func}: invalid argument: FMUstate is not a state of this instance"))));
+        return Err(status_of(s.inst.fail(&format!(
+            "{func}: invalid argument: FMUstate is not a state of this instance"
+        ))));
     };
     // SAFETY: pointers in `states` are live boxes owned by this slot.
     let core = unsafe { &*s.states[i] };
     crate::state::serialize(core, &s.guid).map_err(|e| status_of(s.inst.fail(&format!("{func}: {e}"))))
 }
 
-pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
             if size.is_null() {
@@ -496,7 +599,12 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(c: fmi2Component, state: fmi2F
     }
 }
 
-pub unsafe fn serialize_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate, out: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe fn serialize_fmu_state<M: Model>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     unsafe {
         guard::<M>(c, |s| {
             let bytes = match serialized(s, state, "fmi2SerializeFMUstate") {
@@ -553,7 +661,10 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, why: &str) -> 
             if !s.inst.allow(call) {
                 return FMI2_ERROR;
             }
-            status_of(s.inst.fail(&format!("{}: not supported by this FMU ({why})", call.fmi_name())))
+            status_of(
+                s.inst
+                    .fail(&format!("{}: not supported by this FMU ({why})", call.fmi_name())),
+            )
         })
     }
 }
@@ -586,7 +697,10 @@ unsafe fn status_query<M: Model, T>(
                     *value = v;
                     FMI2_OK
                 }
-                None => status_of(s.inst.invalid_argument(func, &format!("status kind {kind} is not available from it"))),
+                None => status_of(
+                    s.inst
+                        .invalid_argument(func, &format!("status kind {kind} is not available from it")),
+                ),
             }
         })
     }
@@ -596,20 +710,38 @@ pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value
     // Steps are never asynchronous, so the last step's status is all there is to report.
     unsafe {
         status_query::<M, _>(c, "fmi2GetStatus", kind, value, |s| {
-            (kind == FMI2_DO_STEP_STATUS).then(|| if s.inst.phase() == Phase::StepFailed { FMI2_DISCARD } else { FMI2_OK })
+            (kind == FMI2_DO_STEP_STATUS).then(|| {
+                if s.inst.phase() == Phase::StepFailed {
+                    FMI2_DISCARD
+                } else {
+                    FMI2_OK
+                }
+            })
         })
     }
 }
 
 pub unsafe fn get_real_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    unsafe { status_query::<M, _>(c, "fmi2GetRealStatus", kind, value, |s| (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| s.inst.time())) }
+    unsafe {
+        status_query::<M, _>(c, "fmi2GetRealStatus", kind, value, |s| {
+            (kind == FMI2_LAST_SUCCESSFUL_TIME).then(|| s.inst.time())
+        })
+    }
 }
 
-pub unsafe fn get_integer_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe fn get_integer_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     unsafe { status_query::<M, _>(c, "fmi2GetIntegerStatus", kind, value, |_| None) }
 }
 
-pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe fn get_boolean_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     unsafe {
         status_query::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |s| {
             (kind == FMI2_TERMINATED).then_some(s.inst.core.terminate_requested as fmi2Boolean)
@@ -617,7 +749,11 @@ pub unsafe fn get_boolean_status<M: Model>(c: fmi2Component, kind: fmi2StatusKin
     }
 }
 
-pub unsafe fn get_string_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe fn get_string_status<M: Model>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     unsafe {
         status_query::<M, _>(c, "fmi2GetStringStatus", kind, value, |_| {
             (kind == FMI2_PENDING_STATUS).then(|| c"no step is pending: steps are never asynchronous".as_ptr())
@@ -633,80 +769,271 @@ macro_rules! export_fmi2 {
         mod __fmi2_exports {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
             use super::*;
+            use std::ffi::c_char;
             use $crate::ffi as f;
             use $crate::ffi::types::*;
             use $crate::machine::Call;
-            use std::ffi::c_char;
             type M = $model;
 
             #[no_mangle]
-            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char { f::get_types_platform() }
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+                f::get_types_platform()
+            }
             #[no_mangle]
-            pub extern "C" fn fmi2GetVersion() -> *const c_char { f::get_version() }
+            pub extern "C" fn fmi2GetVersion() -> *const c_char {
+                f::get_version()
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, on: fmi2Boolean, n: usize, cats: *const fmi2String) -> fmi2Status { f::set_debug_logging::<M>(c, on, n, cats) }
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                on: fmi2Boolean,
+                n: usize,
+                cats: *const fmi2String,
+            ) -> fmi2Status {
+                f::set_debug_logging::<M>(c, on, n, cats)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Instantiate(name: fmi2String, ty: fmi2Type, guid: fmi2String, res: fmi2String, cb: *const fmi2CallbackFunctions, visible: fmi2Boolean, logging: fmi2Boolean) -> fmi2Component { f::instantiate::<M>(name, ty, guid, res, cb, visible, logging) }
+            pub unsafe extern "C" fn fmi2Instantiate(
+                name: fmi2String,
+                ty: fmi2Type,
+                guid: fmi2String,
+                res: fmi2String,
+                cb: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                logging: fmi2Boolean,
+            ) -> fmi2Component {
+                f::instantiate::<M>(name, ty, guid, res, cb, visible, logging)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) { f::free_instance::<M>(c) }
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                f::free_instance::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetupExperiment(c: fmi2Component, td: fmi2Boolean, tol: fmi2Real, t0: fmi2Real, sd: fmi2Boolean, t1: fmi2Real) -> fmi2Status { f::setup_experiment::<M>(c, td, tol, t0, sd, t1) }
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                td: fmi2Boolean,
+                tol: fmi2Real,
+                t0: fmi2Real,
+                sd: fmi2Boolean,
+                t1: fmi2Real,
+            ) -> fmi2Status {
+                f::setup_experiment::<M>(c, td, tol, t0, sd, t1)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status { f::enter_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::enter_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status { f::exit_initialization_mode::<M>(c) }
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::exit_initialization_mode::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status { f::terminate::<M>(c) }
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                f::terminate::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status { f::reset::<M>(c) }
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                f::reset::<M>(c)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Real) -> fmi2Status { f::get_real::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Integer) -> fmi2Status { f::get_integer::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                f::get_integer::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2Boolean) -> fmi2Status { f::get_boolean::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                f::get_boolean::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *mut fmi2String) -> fmi2Status { f::get_string::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                f::get_string::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Real) -> fmi2Status { f::set_real::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Real,
+            ) -> fmi2Status {
+                f::set_real::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Integer) -> fmi2Status { f::set_integer::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Integer,
+            ) -> fmi2Status {
+                f::set_integer::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2Boolean) -> fmi2Status { f::set_boolean::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2Boolean,
+            ) -> fmi2Status {
+                f::set_boolean::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, v: *const fmi2String) -> fmi2Status { f::set_string::<M>(c, vr, n, v) }
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                n: usize,
+                v: *const fmi2String,
+            ) -> fmi2Status {
+                f::set_string::<M>(c, vr, n, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { f::get_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                f::get_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status { f::set_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, s: fmi2FMUstate) -> fmi2Status {
+                f::set_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status { f::free_fmu_state::<M>(c, s) }
+            pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, s: *mut fmi2FMUstate) -> fmi2Status {
+                f::free_fmu_state::<M>(c, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, s: fmi2FMUstate, size: *mut usize) -> fmi2Status { f::serialized_fmu_state_size::<M>(c, s, size) }
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                f::serialized_fmu_state_size::<M>(c, s, size)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, s: fmi2FMUstate, b: *mut fmi2Byte, size: usize) -> fmi2Status { f::serialize_fmu_state::<M>(c, s, b, size) }
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                s: fmi2FMUstate,
+                b: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                f::serialize_fmu_state::<M>(c, s, b, size)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, b: *const fmi2Byte, size: usize, s: *mut fmi2FMUstate) -> fmi2Status { f::deserialize_fmu_state::<M>(c, b, size, s) }
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                b: *const fmi2Byte,
+                size: usize,
+                s: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                f::deserialize_fmu_state::<M>(c, b, size, s)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: fmi2Component, _u: *const fmi2ValueReference, _nu: usize, _k: *const fmi2ValueReference, _nk: usize, _dk: *const fmi2Real, _du: *mut fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::DirectionalDerivative, "providesDirectionalDerivative is false") }
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _u: *const fmi2ValueReference,
+                _nu: usize,
+                _k: *const fmi2ValueReference,
+                _nk: usize,
+                _dk: *const fmi2Real,
+                _du: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::unsupported::<M>(
+                    c,
+                    Call::DirectionalDerivative,
+                    "providesDirectionalDerivative is false",
+                )
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *const fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::SetRealInputDerivatives, "canInterpolateInputs is false") }
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *const fmi2Real,
+            ) -> fmi2Status {
+                f::unsupported::<M>(c, Call::SetRealInputDerivatives, "canInterpolateInputs is false")
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: fmi2Component, _vr: *const fmi2ValueReference, _n: usize, _o: *const fmi2Integer, _v: *mut fmi2Real) -> fmi2Status { f::unsupported::<M>(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _n: usize,
+                _o: *const fmi2Integer,
+                _v: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::unsupported::<M>(c, Call::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0")
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2DoStep(c: fmi2Component, t: fmi2Real, h: fmi2Real, nsp: fmi2Boolean) -> fmi2Status { f::do_step::<M>(c, t, h, nsp) }
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                t: fmi2Real,
+                h: fmi2Real,
+                nsp: fmi2Boolean,
+            ) -> fmi2Status {
+                f::do_step::<M>(c, t, h, nsp)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status { f::unsupported::<M>(c, Call::CancelStep, "steps are never asynchronous") }
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                f::unsupported::<M>(c, Call::CancelStep, "steps are never asynchronous")
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Status) -> fmi2Status { f::get_status::<M>(c, k, v) }
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Status,
+            ) -> fmi2Status {
+                f::get_status::<M>(c, k, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Real) -> fmi2Status { f::get_real_status::<M>(c, k, v) }
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real_status::<M>(c, k, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Integer) -> fmi2Status { f::get_integer_status::<M>(c, k, v) }
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Integer,
+            ) -> fmi2Status {
+                f::get_integer_status::<M>(c, k, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2Boolean) -> fmi2Status { f::get_boolean_status::<M>(c, k, v) }
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                f::get_boolean_status::<M>(c, k, v)
+            }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, k: fmi2StatusKind, v: *mut fmi2String) -> fmi2Status { f::get_string_status::<M>(c, k, v) }
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                k: fmi2StatusKind,
+                v: *mut fmi2String,
+            ) -> fmi2Status {
+                f::get_string_status::<M>(c, k, v)
+            }
         }
     };
 }

@@ -154,7 +154,9 @@ pub trait Stimulus {
     fn value(&mut self, rng: &mut Rng, var: &Variable) -> f64;
     /// A communication step size.
     fn step_size(&mut self, rng: &mut Rng) -> f64 {
-        *[0.005, 0.005, 0.005, 0.001, 0.003, 0.02, 1e-16, 0.5].get(rng.below(8)).unwrap_or(&0.005)
+        *[0.005, 0.005, 0.005, 0.001, 0.003, 0.02, 1e-16, 0.5]
+            .get(rng.below(8))
+            .unwrap_or(&0.005)
     }
     /// Called after every successful fmi2DoStep with the instance (e.g. "no plausibility fault").
     fn after_step(&mut self, _read: &dyn Fn(VarType, &str) -> f64) -> Result<(), String> {
@@ -197,7 +199,12 @@ struct Saved {
 
 impl Oracle {
     fn saved(&self) -> Saved {
-        Saved { s: self.s, time: self.time, start: self.start, stop: self.stop }
+        Saved {
+            s: self.s,
+            time: self.time,
+            start: self.start,
+            stop: self.stop,
+        }
     }
     fn restore(&mut self, v: Saved) {
         self.s = v.s;
@@ -221,7 +228,14 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
     while rep.calls < calls {
         let fmu = Fmu::<M>::new(rng.chance(0.1));
         rep.instances += 1;
-        let mut o = Oracle { s: S::Instantiated, time: 0.0, start: 0.0, stop: None, states: Vec::new(), blobs: Vec::new() };
+        let mut o = Oracle {
+            s: S::Instantiated,
+            time: 0.0,
+            start: 0.0,
+            stop: None,
+            states: Vec::new(),
+            blobs: Vec::new(),
+        };
         let life = 50 + rng.below(2000) as u64;
         for _ in 0..life {
             if rep.calls >= calls {
@@ -247,7 +261,11 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                 history.remove(0);
             }
             if let Err(why) = outcome {
-                panic!("seed {seed}, call {}: {why}\nlast calls:\n{}", rep.calls, history.join("\n"));
+                panic!(
+                    "seed {seed}, call {}: {why}\nlast calls:\n{}",
+                    rep.calls,
+                    history.join("\n")
+                );
             }
         }
     }
@@ -345,11 +363,19 @@ fn call<M: Model>(
     let st = unsafe {
         match f {
             F::SetDebugLogging => {
-                let cats = [if bad { c"noSuchCategory".as_ptr() } else { c"logEvents".as_ptr() }];
+                let cats = [if bad {
+                    c"noSuchCategory".as_ptr()
+                } else {
+                    c"logEvents".as_ptr()
+                }];
                 ffi::set_debug_logging::<M>(c, rng.below(2) as i32, 1, cats.as_ptr())
             }
             F::SetupExperiment => {
-                let start = if bad { f64::NAN } else { [0.0, 0.0, 1.5, -2.0, 1e4][rng.below(5)] };
+                let start = if bad {
+                    f64::NAN
+                } else {
+                    [0.0, 0.0, 1.5, -2.0, 1e4][rng.below(5)]
+                };
                 let stop = start + rng.range(0.1, 100.0);
                 let has_stop = rng.chance(0.3);
                 let st = ffi::setup_experiment::<M>(c, 0, 0.0, start, has_stop as i32, stop);
@@ -387,7 +413,14 @@ fn call<M: Model>(
             F::Reset => {
                 let st = ffi::reset::<M>(c);
                 if st == FMI2_OK {
-                    *o = Oracle { s: S::Instantiated, time: 0.0, start: 0.0, stop: None, states: std::mem::take(&mut o.states), blobs: std::mem::take(&mut o.blobs) };
+                    *o = Oracle {
+                        s: S::Instantiated,
+                        time: 0.0,
+                        start: 0.0,
+                        stop: None,
+                        states: std::mem::take(&mut o.states),
+                        blobs: std::mem::take(&mut o.blobs),
+                    };
                 }
                 st
             }
@@ -403,7 +436,11 @@ fn call<M: Model>(
                 if bad || n == 0 {
                     expect = if ok { Expect::BadArgument } else { Expect::Illegal };
                     // Past the table, or a variable of another type.
-                    let other = vars.iter().filter(|v| v.var_type() != vt).map(|v| v.vr).nth(rng.below(3));
+                    let other = vars
+                        .iter()
+                        .filter(|v| v.var_type() != vt)
+                        .map(|v| v.vr)
+                        .nth(rng.below(3));
                     vrs.push(match other {
                         Some(vr) if rng.below(2) == 0 => vr,
                         _ => vars.len() as u32 + rng.below(5) as u32,
@@ -510,7 +547,10 @@ fn call<M: Model>(
                     let st = ffi::set_fmu_state::<M>(c, p);
                     if ok {
                         if st != FMI2_OK {
-                            return Err(format!("restoring a state of this instance returned {st}: {}", entry_text(fmu)));
+                            return Err(format!(
+                                "restoring a state of this instance returned {st}: {}",
+                                entry_text(fmu)
+                            ));
                         }
                         rep.restores += 1;
                         o.restore(saved);
@@ -565,7 +605,11 @@ fn call<M: Model>(
                 }
             }
             F::DeSerializeFMUstate => {
-                let blob = if o.blobs.is_empty() { None } else { Some(o.blobs[rng.below(o.blobs.len())].clone()) };
+                let blob = if o.blobs.is_empty() {
+                    None
+                } else {
+                    Some(o.blobs[rng.below(o.blobs.len())].clone())
+                };
                 match blob {
                     Some((mut bytes, saved)) => {
                         if bad {
@@ -580,14 +624,18 @@ fn call<M: Model>(
                             }
                         }
                         let mut p: fmi2FMUstate = std::ptr::null_mut();
-                        let st = ffi::deserialize_fmu_state::<M>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut p);
+                        let st =
+                            ffi::deserialize_fmu_state::<M>(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut p);
                         if st == FMI2_OK {
                             if bad {
                                 return Err("a corrupted serialized state was accepted".into());
                             }
                             o.states.push((p, saved));
                         } else if ok && !bad {
-                            return Err(format!("deserializing a state of this FMU returned {st}: {}", entry_text(fmu)));
+                            return Err(format!(
+                                "deserializing a state of this FMU returned {st}: {}",
+                                entry_text(fmu)
+                            ));
                         }
                         st
                     }
@@ -628,7 +676,8 @@ fn call<M: Model>(
                             o.time = t + h;
                             rep.steps_ok += 1;
                             let read = |vt: VarType, name: &str| read_var(fmu, vars, vt, name);
-                            stim.after_step(&read).map_err(|e| format!("after a step of {h} s at t = {t} s: {e}"))?;
+                            stim.after_step(&read)
+                                .map_err(|e| format!("after a step of {h} s at t = {t} s: {e}"))?;
                         }
                         FMI2_DISCARD => {
                             rep.steps_refused += 1;
@@ -652,7 +701,9 @@ fn call<M: Model>(
                 let mut s: fmi2String = std::ptr::null();
                 let st = match f {
                     F::GetStatus => ffi::get_status::<M>(c, if bad { 3 } else { FMI2_DO_STEP_STATUS }, &mut st_out),
-                    F::GetRealStatus => ffi::get_real_status::<M>(c, if bad { 0 } else { FMI2_LAST_SUCCESSFUL_TIME }, &mut r),
+                    F::GetRealStatus => {
+                        ffi::get_real_status::<M>(c, if bad { 0 } else { FMI2_LAST_SUCCESSFUL_TIME }, &mut r)
+                    }
                     F::GetIntegerStatus => {
                         // No integer status kind exists: always an argument error when legal.
                         if ok {
@@ -660,7 +711,9 @@ fn call<M: Model>(
                         }
                         ffi::get_integer_status::<M>(c, FMI2_DO_STEP_STATUS, &mut st_out)
                     }
-                    F::GetBooleanStatus => ffi::get_boolean_status::<M>(c, if bad { 0 } else { FMI2_TERMINATED }, &mut st_out),
+                    F::GetBooleanStatus => {
+                        ffi::get_boolean_status::<M>(c, if bad { 0 } else { FMI2_TERMINATED }, &mut st_out)
+                    }
                     _ => ffi::get_string_status::<M>(c, if bad { 0 } else { FMI2_PENDING_STATUS }, &mut s),
                 };
                 if ok && !bad && f == F::GetRealStatus && (st != FMI2_OK || r != o.time) {
@@ -683,7 +736,11 @@ fn call<M: Model>(
                 if ok && (st != FMI2_ERROR || !entry_text(fmu).contains("not supported")) {
                     return Err(format!("{f:?} returned {st}: {}", entry_text(fmu)));
                 }
-                return if ok { Ok(st) } else { check_status(st, &Expect::Illegal, fmu).map(|_| st) };
+                return if ok {
+                    Ok(st)
+                } else {
+                    check_status(st, &Expect::Illegal, fmu).map(|_| st)
+                };
             }
         }
     };
@@ -691,7 +748,10 @@ fn call<M: Model>(
     if !matches!(expect, Expect::Fine) {
         // Refused calls change nothing.
         if o.s != s_before || o.time != time_before {
-            return Err(format!("the oracle moved on a refused call ({s_before:?} -> {:?})", o.s));
+            return Err(format!(
+                "the oracle moved on a refused call ({s_before:?} -> {:?})",
+                o.s
+            ));
         }
         let mut now = 0.0;
         let live = unsafe { ffi::get_real_status::<M>(c, FMI2_LAST_SUCCESSFUL_TIME, &mut now) };
@@ -704,7 +764,9 @@ fn call<M: Model>(
 
 /// Reads one variable by name (Real, Integer or Boolean), NaN when it cannot be read.
 fn read_var<M: Model>(fmu: &Fmu<M>, vars: &[Variable], vt: VarType, name: &str) -> f64 {
-    let Some(v) = vars.iter().find(|v| v.var_type() == vt && v.name == name) else { return f64::NAN };
+    let Some(v) = vars.iter().find(|v| v.var_type() == vt && v.name == name) else {
+        return f64::NAN;
+    };
     match vt {
         VarType::Real => fmu.get_real(v.vr).1,
         VarType::Integer => fmu.get_int(v.vr).1 as f64,
@@ -729,5 +791,8 @@ pub fn start_value(var: &Variable) -> f64 {
 
 /// The number of fuzzed calls per FMU: `IMS_FUZZ_CALLS` if set, else `default`.
 pub fn calls_from_env(default: u64) -> u64 {
-    std::env::var("IMS_FUZZ_CALLS").ok().and_then(|s| s.parse().ok()).unwrap_or(default)
+    std::env::var("IMS_FUZZ_CALLS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(default)
 }

@@ -46,7 +46,13 @@ unsafe extern "C" fn record(
 ) {
     let env = unsafe { &*(env as *const Env) };
     let e = unsafe {
-        Entry { status, category: text(category), format: text(format), message: text(message), instance: text(name) }
+        Entry {
+            status,
+            category: text(category),
+            format: text(format),
+            message: text(message),
+            instance: text(name),
+        }
     };
     if let Ok(mut log) = env.log.lock() {
         log.push(e);
@@ -77,14 +83,29 @@ pub struct Fmu<M: Model> {
 
 impl<M: Model> Fmu<M> {
     pub fn new(logging_on: bool) -> Self {
-        let env = Box::new(Env { log: Mutex::new(Vec::new()) });
+        let env = Box::new(Env {
+            log: Mutex::new(Vec::new()),
+        });
         let cb = Box::new(callbacks(&env));
         let guid = CString::new(crate::description::guid::<M>().unwrap_or_default()).unwrap_or_default();
         let c = unsafe {
-            ffi::instantiate::<M>(c"inst".as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), c"file:///tmp".as_ptr(), &*cb, 0, logging_on as c_int)
+            ffi::instantiate::<M>(
+                c"inst".as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid.as_ptr(),
+                c"file:///tmp".as_ptr(),
+                &*cb,
+                0,
+                logging_on as c_int,
+            )
         };
         assert!(!c.is_null(), "fmi2Instantiate failed");
-        Fmu { c, env, _cb: cb, _m: std::marker::PhantomData }
+        Fmu {
+            c,
+            env,
+            _cb: cb,
+            _m: std::marker::PhantomData,
+        }
     }
 
     pub fn log(&self) -> Vec<Entry> {
@@ -99,7 +120,12 @@ impl<M: Model> Fmu<M> {
 
     /// The last warning or error message.
     pub fn last_error(&self) -> String {
-        self.log().iter().rev().find(|e| e.status >= FMI2_WARNING).map(|e| e.message.clone()).unwrap_or_default()
+        self.log()
+            .iter()
+            .rev()
+            .find(|e| e.status >= FMI2_WARNING)
+            .map(|e| e.message.clone())
+            .unwrap_or_default()
     }
 
     pub fn setup(&self) -> fmi2Status {
@@ -153,14 +179,21 @@ impl<M: Model> Fmu<M> {
     #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
         let mut n = 0usize;
-        assert_eq!(unsafe { ffi::serialized_fmu_state_size::<M>(self.c, s, &mut n) }, FMI2_OK);
+        assert_eq!(
+            unsafe { ffi::serialized_fmu_state_size::<M>(self.c, s, &mut n) },
+            FMI2_OK
+        );
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { ffi::serialize_fmu_state::<M>(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) }, FMI2_OK);
+        assert_eq!(
+            unsafe { ffi::serialize_fmu_state::<M>(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) },
+            FMI2_OK
+        );
         buf
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (fmi2Status, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let st = unsafe { ffi::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        let st =
+            unsafe { ffi::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
         (st, s)
     }
 }

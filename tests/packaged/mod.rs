@@ -7,8 +7,15 @@ use fmi::traits::FmiImport;
 
 /// target/fmu/<identifier>.fmu; fails the test with the command to build it when it is missing.
 pub fn fmu(identifier: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target").join("fmu").join(format!("{identifier}.fmu"));
-    assert!(p.exists(), "{} is missing: run `cargo run --release -p fmu-build` first", p.display());
+    let p = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("target")
+        .join("fmu")
+        .join(format!("{identifier}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo run --release -p fmu-build` first",
+        p.display()
+    );
     p
 }
 

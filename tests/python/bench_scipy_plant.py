@@ -7,13 +7,12 @@ The target is the worst relative error in x, P1, P2 that the Rust plant reaches 
 tolerance on this profile (README of physics/ims-hydraulics); for each method the loosest
 rtol in a decade ladder that meets it is reported.
 """
+
 import argparse
 import time
 
-import numpy as np
-
 from plant_profiles import H, sampled
-from plant_reference import Params, simulate, relative_errors, reference_atol
+from plant_reference import Params, reference_atol, relative_errors, simulate
 
 
 def main():

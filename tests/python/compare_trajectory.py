@@ -3,13 +3,13 @@
 usage: python compare_trajectory.py file.csv [more.csv ...]
 Exit code 1 if any relative error in x, P1, P2 exceeds 1e-6.
 """
+
 import json
 import sys
 import time
 
 import numpy as np
-
-from plant_reference import Params, simulate, relative_errors
+from plant_reference import Params, relative_errors, simulate
 
 H = 0.005
 
@@ -46,10 +46,13 @@ def main(paths):
         err = relative_errors(test, ref[1:, :4])
         worst = max(worst, err["x"], err["P1"], err["P2"])
         aux_err = float(np.max(np.abs(d["x_ddot"] - aux[:, 0]) / np.maximum(np.abs(aux[:, 0]), 1.0)))
-        print(f"{path}: tau={p.tau_spool} " + " ".join(f"{k}={v:.2e}" for k, v in err.items())
-              + f" x_ddot={aux_err:.2e}; x {ref[:,0].min():.3f}..{ref[:,0].max():.3f} m, "
-              f"P1 {ref[:,2].min()/1e6:.3f}..{ref[:,2].max()/1e6:.2f} MPa, "
-              f"P2 {ref[:,3].min()/1e6:.3f}..{ref[:,3].max()/1e6:.2f} MPa; ref nfev {nfev} ({wall:.1f} s)")
+        print(
+            f"{path}: tau={p.tau_spool} "
+            + " ".join(f"{k}={v:.2e}" for k, v in err.items())
+            + f" x_ddot={aux_err:.2e}; x {ref[:, 0].min():.3f}..{ref[:, 0].max():.3f} m, "
+            f"P1 {ref[:, 2].min() / 1e6:.3f}..{ref[:, 2].max() / 1e6:.2f} MPa, "
+            f"P2 {ref[:, 3].min() / 1e6:.3f}..{ref[:, 3].max() / 1e6:.2f} MPa; ref nfev {nfev} ({wall:.1f} s)"
+        )
     print(f"worst relative error (x, P1, P2): {worst:.3e}")
     return 0 if worst < 1e-6 else 1
 

@@ -1,4 +1,5 @@
 """Shared fixtures of the Python tests: they drive the packaged FMUs in target/fmu with fmpy."""
+
 import pathlib
 import sys
 

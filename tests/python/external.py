@@ -3,10 +3,10 @@
 `require(name)` returns the command's path, or fails (skips, where the caller allows it) with the package
 that provides it, the same words the set-up uses.
 """
+
 import shutil
 
 import pytest
-
 from conftest import ROOT
 
 TABLE = ROOT / "scripts" / "tools.tsv"

@@ -1,15 +1,18 @@
 """Small helpers over fmpy's FMU2Slave for the tests."""
-import shutil
-import tempfile
-import threading
 
+import shutil
+import threading
 from ctypes import CFUNCTYPE, c_char_p, c_int, c_void_p, cast
 
 from fmpy import calloc, extract, free, read_model_description
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
-                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
-
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+)
 
 # The FMUs call the logger with the format "%s" and the message as its one variadic argument. ctypes
 # cannot receive varargs, but on x86_64 a pointer passed as the first variadic argument arrives exactly

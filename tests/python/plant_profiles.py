@@ -4,6 +4,7 @@
 Each profile: (duration [s], x0 [m], function t -> (u_v1, u_v2, F_ext)), sampled at the start
 of every 5 ms communication step and held over it.
 """
+
 import math
 
 import numpy as np
@@ -21,8 +22,16 @@ def case1(t):
     return u, -u, f
 
 
-_STEPS = [(0.0, 0.0, 0.0), (0.3, -0.3, -10e3), (0.0, 0.0, -10e3), (-0.4, 0.4, 5e3),
-          (0.5, 0.5, -20e3), (-0.2, -0.2, -20e3), (0.05, -1.0, 0.0), (-1.0, 0.05, -30e3)]
+_STEPS = [
+    (0.0, 0.0, 0.0),
+    (0.3, -0.3, -10e3),
+    (0.0, 0.0, -10e3),
+    (-0.4, 0.4, 5e3),
+    (0.5, 0.5, -20e3),
+    (-0.2, -0.2, -20e3),
+    (0.05, -1.0, 0.0),
+    (-1.0, 0.05, -30e3),
+]
 
 
 def steps(t):
@@ -31,17 +40,22 @@ def steps(t):
 
 def sines(t):
     w = 2 * math.pi
-    return (0.35 * math.sin(w * 0.7 * t),
-            -0.3 * math.sin(w * 0.7 * t + 0.3) + 0.05 * math.sin(w * 5.0 * t),
-            -15e3 + 12e3 * math.sin(w * 1.3 * t))
+    return (
+        0.35 * math.sin(w * 0.7 * t),
+        -0.3 * math.sin(w * 0.7 * t + 0.3) + 0.05 * math.sin(w * 5.0 * t),
+        -15e3 + 12e3 * math.sin(w * 1.3 * t),
+    )
 
 
 def ramps(t):
     def r(t0, t1, a, b):
         return a if t <= t0 else b if t >= t1 else a + (b - a) * (t - t0) / (t1 - t0)
-    return (r(0.2, 1.2, -0.3, 0.4) + r(1.6, 2.6, 0.0, -0.6),
-            r(0.2, 1.2, 0.3, -0.4) + r(1.6, 2.6, 0.0, 0.6),
-            r(0.0, 3.0, 3e3, -40e3))
+
+    return (
+        r(0.2, 1.2, -0.3, 0.4) + r(1.6, 2.6, 0.0, -0.6),
+        r(0.2, 1.2, 0.3, -0.4) + r(1.6, 2.6, 0.0, 0.6),
+        r(0.0, 3.0, 3e3, -40e3),
+    )
 
 
 def reverse(t):

@@ -13,10 +13,11 @@ robustness terms), not translated from the Rust code:
 
 Units SI. The state is y = [x, v, P1, P2, s1, s2].
 """
+
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, asdict, fields
+from dataclasses import asdict, dataclass, fields
 
 import numpy as np
 from scipy.integrate import solve_ivp
@@ -111,8 +112,16 @@ def reference_atol(p: Params, scale: float = 1e-12) -> np.ndarray:
     return np.array([scale, scale, scale * p.Ps, scale * p.Ps, scale, scale])
 
 
-def simulate(p: Params, inputs: np.ndarray, h: float, y0=None, method: str = "DOP853",
-             rtol: float = 1e-10, atol=None, first_step_carry: bool = False):
+def simulate(
+    p: Params,
+    inputs: np.ndarray,
+    h: float,
+    y0=None,
+    method: str = "DOP853",
+    rtol: float = 1e-10,
+    atol=None,
+    first_step_carry: bool = False,
+):
     """Simulates a piecewise-constant input profile.
 
     inputs: array (n, 3) of [u_v1, u_v2, F_ext] held over [k*h, (k+1)*h].
@@ -130,8 +139,16 @@ def simulate(p: Params, inputs: np.ndarray, h: float, y0=None, method: str = "DO
     for k, (u1, u2, f) in enumerate(inputs):
         u1 = min(max(u1, -1.0), 1.0)
         u2 = min(max(u2, -1.0), 1.0)
-        sol = solve_ivp(lambda t, yy: rhs(p, yy, u1, u2, f)[0], (0.0, h), y, method=method,
-                        rtol=rtol, atol=atol, t_eval=None, dense_output=False)
+        sol = solve_ivp(
+            lambda t, yy: rhs(p, yy, u1, u2, f)[0],
+            (0.0, h),
+            y,
+            method=method,
+            rtol=rtol,
+            atol=atol,
+            t_eval=None,
+            dense_output=False,
+        )
         if not sol.success:
             raise RuntimeError(f"solve_ivp failed at step {k}: {sol.message}")
         nfev += sol.nfev

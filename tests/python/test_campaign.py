@@ -1,12 +1,13 @@
 """Campaign specs, sampling and the Dask distribution (tools/campaign.py, tools/ims_batch)."""
+
 import subprocess
 import sys
 
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
-
 from conftest import ROOT
+
 from ims_batch import campaign as C
 from ims_batch import spec as S
 
@@ -76,12 +77,14 @@ def test_unused_velocity_needs_the_estimating_controller(fmu_dir):
     else:
         with pytest.raises(S.SpecError, match="controller.velocity_source"):
             parse(text + "[controller]\nvelocity_source = 1\n", fmu_dir)
-        (_, cfg), = S.expand(parse(text, fmu_dir))
+        ((_, cfg),) = S.expand(parse(text, fmu_dir))
         assert cfg["controller"]["velocity_source"] == 2
 
 
 # ------------------------------------------------------------------ sampling
-GRID = BASE + """
+GRID = (
+    BASE
+    + """
 runs = 4
 seed = 11
 [plant]
@@ -94,6 +97,7 @@ k1 = { values = [20.0, 30.0] }
 delay = { values = [0, 1, 2] }
 x_noise = 1e-6
 """
+)
 
 
 def test_grid_times_draws_sampled_up_front(fmu_dir):
@@ -118,9 +122,9 @@ def test_grid_times_draws_sampled_up_front(fmu_dir):
 
 
 def test_campaign_default_plant_tolerance(fmu_dir):
-    (values, cfg), = S.expand(parse(BASE, fmu_dir))
+    ((values, cfg),) = S.expand(parse(BASE, fmu_dir))
     assert values["plant.tolerance"] == cfg["plant"]["tolerance"] == S.CAMPAIGN_TOLERANCE
-    (values, cfg), = S.expand(parse(BASE + "[plant]\ntolerance = 1e-11\n", fmu_dir))
+    ((values, cfg),) = S.expand(parse(BASE + "[plant]\ntolerance = 1e-11\n", fmu_dir))
     assert cfg["plant"]["tolerance"] == 1e-11
 
 
@@ -131,7 +135,9 @@ def test_draws_of_a_run_depend_only_on_seed_and_index(fmu_dir):
 
 
 # ------------------------------------------------------------------ Dask: deterministic whatever the workers
-CAMPAIGN = BASE + """
+CAMPAIGN = (
+    BASE
+    + """
 runs = 6
 seed = 3
 metrics = ["rms_e_mm", "max_abs_e_mm", "P_max_MPa", "P_min_MPa", "fault_samples", "F_hat_final_N", "x_pp_um"]
@@ -145,6 +151,7 @@ x_noise = 2e-6
 p_noise = 2e4
 velocity = "difference"
 """
+)
 
 
 def _table(path):
@@ -167,14 +174,16 @@ def test_local_cluster_of_two_workers_gives_the_table_of_one(fmu_dir, tmp_path):
     assert all("beta_e" in e for e in two["error"][6:])
     assert all(v is None for v in two["rms_e_mm"][6:])
     rms = np.array(two["rms_e_mm"][:6])
-    assert np.all(np.isfinite(rms)) and np.all(rms > 0) and len(set(rms)) == 6   # noise differs per run
+    assert np.all(np.isfinite(rms)) and np.all(rms > 0) and len(set(rms)) == 6  # noise differs per run
     assert all(f == 0 for f in two["fault_samples"][:6])
     for col in ("plant.m", "plant.beta_e", "plant.tolerance", "sensor.x_noise", "seed", "status", "error"):
         assert col in two
 
 
 def test_native_and_fmpy_campaigns_agree_without_noise(fmu_dir, tmp_path):
-    text = BASE + """
+    text = (
+        BASE
+        + """
 runs = 2
 seed = 5
 window = [0.5, 1.5]
@@ -183,6 +192,7 @@ m = { uniform = [350.0, 450.0] }
 [controller]
 k1 = { values = [20.0, 30.0] }
 """
+    )
     spec = parse(text, fmu_dir)
     quiet = dict(workers=1, fmu_dir=fmu_dir, progress=False, log=lambda *_: None)
     C.execute(spec, tmp_path / "n", runner="native", **quiet)
@@ -197,7 +207,10 @@ k1 = { values = [20.0, 30.0] }
 def test_cli_refuses_a_bad_spec_with_the_key(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text(BASE + "[plant]\nmass = 1.0\n")
-    r = subprocess.run([sys.executable, str(ROOT / "tools" / "campaign.py"), str(bad), "--out", str(tmp_path / "o")],
-                       capture_output=True, text=True)
+    r = subprocess.run(
+        [sys.executable, str(ROOT / "tools" / "campaign.py"), str(bad), "--out", str(tmp_path / "o")],
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode == 2
     assert "plant.mass" in r.stderr and "no parameter 'mass'" in r.stderr

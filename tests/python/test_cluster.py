@@ -8,6 +8,7 @@ content-addressed bundle. Then a worker is killed while it holds tasks (every ru
 once, the log says tasks were retried), a run that crashes its runner process is a row with status = error
 while the worker goes on, and a TLS scheduler with self-made certificates refuses a client without them.
 """
+
 import hashlib
 import json
 import shutil
@@ -16,13 +17,13 @@ import ssl
 import subprocess
 import time
 
+import cluster_procs as CP
 import psutil
 import pyarrow.parquet as pq
 import pytest
-
-import cluster_procs as CP
 from conftest import FMU_DIR
 from external import require
+
 from ims_batch import campaign as C
 from ims_batch import fmus
 from ims_batch import spec as S
@@ -71,17 +72,34 @@ def client_dir(tmp_path_factory):
 def local_table(tmp_path_factory):
     """The same spec on this checkout's LocalCluster of two workers: the reference table."""
     out = tmp_path_factory.mktemp("local")
-    C.execute(S.parse(SPEC, FMU_DIR), out, workers=2, fmu_dir=FMU_DIR, batch_size=BATCH, progress=False,
-              log=lambda *_: None)
+    C.execute(
+        S.parse(SPEC, FMU_DIR), out, workers=2, fmu_dir=FMU_DIR, batch_size=BATCH, progress=False, log=lambda *_: None
+    )
     return pq.read_table(out / "runs.parquet")
 
 
 def campaign(env_bin, client_dir, out, *args, env=None, timeout=300):
     """`ims-campaign` of the wheel, run in the client directory; (exit status, its output)."""
-    cmd = [str(env_bin / "ims-campaign"), "spec.toml", "--out", str(out), "--fmu-dir", ".", "--no-progress",
-           "--batch", str(BATCH), *args]
-    r = subprocess.run(cmd, cwd=client_dir, env=CP.clean_env(env_bin, client_dir, **(env or {})),
-                       capture_output=True, text=True, timeout=timeout)
+    cmd = [
+        str(env_bin / "ims-campaign"),
+        "spec.toml",
+        "--out",
+        str(out),
+        "--fmu-dir",
+        ".",
+        "--no-progress",
+        "--batch",
+        str(BATCH),
+        *args,
+    ]
+    r = subprocess.run(
+        cmd,
+        cwd=client_dir,
+        env=CP.clean_env(env_bin, client_dir, **(env or {})),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
     return r.returncode, r.stdout + r.stderr
 
 
@@ -91,12 +109,13 @@ def cluster(env_bin, tmp_path_factory):
     with CP.Cluster(env_bin, d) as c:
         c.start_scheduler()
         for i in (1, 2):
-            c.add_worker(f"w{i}", IMS_FMU_CACHE=d / f"cache-w{i}")   # one FMU cache per "machine"
+            c.add_worker(f"w{i}", IMS_FMU_CACHE=d / f"cache-w{i}")  # one FMU cache per "machine"
         yield c
 
 
-def test_campaign_through_an_external_scheduler_equals_the_local_cluster(cluster, env_bin, client_dir,
-                                                                         local_table, tmp_path):
+def test_campaign_through_an_external_scheduler_equals_the_local_cluster(
+    cluster, env_bin, client_dir, local_table, tmp_path
+):
     status, log = campaign(env_bin, client_dir, tmp_path / "out", "--scheduler", cluster.address)
     assert status == 0, log
     assert f"on 2 worker(s) at {cluster.address}" in log
@@ -110,21 +129,41 @@ def test_campaign_through_an_external_scheduler_equals_the_local_cluster(cluster
     for d in cached:
         if d.is_dir():
             for name in fmus.NAMES:
-                assert hashlib.sha256((d / name).read_bytes()).digest() == \
-                    hashlib.sha256((FMU_DIR / name).read_bytes()).digest()
+                assert (
+                    hashlib.sha256((d / name).read_bytes()).digest()
+                    == hashlib.sha256((FMU_DIR / name).read_bytes()).digest()
+                )
     runners = [c.exe() for w in ("w1", "w2") for c in psutil.Process(cluster.procs[w].pid).children()]
     assert runners and set(runners) == {str(env_bin / "ims-runner")}, runners
 
 
 def test_a_worker_lost_mid_campaign_costs_no_run(cluster, env_bin, client_dir, local_table, tmp_path):
     out = tmp_path / "out"
-    cmd = [str(env_bin / "ims-campaign"), "spec.toml", "--out", str(out), "--fmu-dir", ".", "--no-progress",
-           "--batch", str(BATCH), "--scheduler", cluster.address]
-    p = subprocess.Popen(cmd, cwd=client_dir, env=CP.clean_env(env_bin, client_dir), stdout=subprocess.PIPE,
-                         stderr=subprocess.STDOUT, text=True)
+    cmd = [
+        str(env_bin / "ims-campaign"),
+        "spec.toml",
+        "--out",
+        str(out),
+        "--fmu-dir",
+        ".",
+        "--no-progress",
+        "--batch",
+        str(BATCH),
+        "--scheduler",
+        cluster.address,
+    ]
+    p = subprocess.Popen(
+        cmd,
+        cwd=client_dir,
+        env=CP.clean_env(env_bin, client_dir),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     # Kill worker 2 once it is running a batch (its runner process is busy): it holds tasks.
     w2 = psutil.Process(cluster.procs["w2"].pid)
     t0 = time.monotonic()
+
     def busy():
         try:
             return any(c.cpu_percent(interval=0.05) > 0 for c in w2.children())
@@ -147,7 +186,7 @@ def test_a_worker_lost_mid_campaign_costs_no_run(cluster, env_bin, client_dir, l
 
 # A runner that crashes like an FMU dereferencing a bad pointer: it forwards the protocol to the wheel's
 # ims-runner, but dies of SIGSEGV on a request with a run whose plant mass is 333 kg.
-CRASHER = '''
+CRASHER = """
 import json, os, signal, subprocess, sys
 real = subprocess.Popen([os.environ["IMS_RUNNER_REAL"]] + sys.argv[1:], stdin=subprocess.PIPE,
                         stdout=subprocess.PIPE)
@@ -162,7 +201,7 @@ for line in sys.stdin.buffer:
     n = sum(k for r in resp.get("results", []) for _, k in r.get("signals", []))
     out.write(reply + real.stdout.read(8 * n))
     out.flush()
-'''
+"""
 
 
 def test_a_run_that_crashes_its_runner_is_an_error_row_and_the_worker_goes_on(env_bin, tmp_path):
@@ -170,13 +209,22 @@ def test_a_run_that_crashes_its_runner_is_an_error_row_and_the_worker_goes_on(en
     d.mkdir()
     for name in fmus.NAMES:
         shutil.copy(FMU_DIR / name, d / name)
-    (d / "spec.toml").write_text(SPEC.replace("runs = 240", "runs = 3").replace(
-        "m = { uniform = [350.0, 450.0] }", "m = { values = [400.0, 333.0, 420.0] }"))
+    (d / "spec.toml").write_text(
+        SPEC.replace("runs = 240", "runs = 3").replace(
+            "m = { uniform = [350.0, 450.0] }", "m = { values = [400.0, 333.0, 420.0] }"
+        )
+    )
     crasher = tmp_path / "crashing-runner"
     crasher.write_text(f"#!{env_bin / 'python'}\n{CRASHER}")
     crasher.chmod(0o755)
-    status, log = campaign(env_bin, d, tmp_path / "out", "--workers", "1",
-                           env={"IMS_RUNNER": crasher, "IMS_RUNNER_REAL": env_bin / "ims-runner"})
+    status, log = campaign(
+        env_bin,
+        d,
+        tmp_path / "out",
+        "--workers",
+        "1",
+        env={"IMS_RUNNER": crasher, "IMS_RUNNER_REAL": env_bin / "ims-runner"},
+    )
     assert status == 0, log
     rows = pq.read_table(tmp_path / "out" / "runs.parquet").to_pylist()
     assert [r["run"] for r in rows] == list(range(9))
@@ -192,14 +240,44 @@ def test_a_run_that_crashes_its_runner_is_an_error_row_and_the_worker_goes_on(en
 
 def make_certificates(d):
     """A CA and one certificate for 127.0.0.1 signed by it (openssl), shared by scheduler, worker, client."""
+
     def ssl(*args):
         subprocess.run([require("openssl"), *args], cwd=d, check=True, capture_output=True)
-    ssl("req", "-x509", "-newkey", "rsa:2048", "-nodes", "-keyout", "ca.key", "-out", "ca.pem", "-days", "2",
-        "-subj", "/CN=ims-fmu test CA")
+
+    ssl(
+        "req",
+        "-x509",
+        "-newkey",
+        "rsa:2048",
+        "-nodes",
+        "-keyout",
+        "ca.key",
+        "-out",
+        "ca.pem",
+        "-days",
+        "2",
+        "-subj",
+        "/CN=ims-fmu test CA",
+    )
     ssl("req", "-newkey", "rsa:2048", "-nodes", "-keyout", "node.key", "-out", "node.csr", "-subj", "/CN=127.0.0.1")
     (d / "san.ext").write_text("subjectAltName=IP:127.0.0.1\n")
-    ssl("x509", "-req", "-in", "node.csr", "-CA", "ca.pem", "-CAkey", "ca.key", "-CAcreateserial",
-        "-out", "node.pem", "-days", "2", "-extfile", "san.ext")
+    ssl(
+        "x509",
+        "-req",
+        "-in",
+        "node.csr",
+        "-CA",
+        "ca.pem",
+        "-CAkey",
+        "ca.key",
+        "-CAcreateserial",
+        "-out",
+        "node.pem",
+        "-days",
+        "2",
+        "-extfile",
+        "san.ext",
+    )
     return {"ca": d / "ca.pem", "cert": d / "node.pem", "key": d / "node.key"}
 
 
@@ -215,8 +293,15 @@ def test_a_tls_scheduler_with_self_made_certificates(env_bin, client_dir, local_
         assert status == 0, log
         assert pq.read_table(tmp_path / "out" / "runs.parquet").equals(local_table, check_metadata=True)
         # Without the --tls-* options the campaign does not get in.
-        status, log = campaign(env_bin, client_dir, tmp_path / "refused", "--scheduler", address,
-                               env={"DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "3s"}, timeout=120)
+        status, log = campaign(
+            env_bin,
+            client_dir,
+            tmp_path / "refused",
+            "--scheduler",
+            address,
+            env={"DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT": "3s"},
+            timeout=120,
+        )
         assert status != 0 and not (tmp_path / "refused" / "runs.parquet").exists(), log
         # The scheduler itself refuses a TLS client that trusts the CA but has no certificate of its own, and
         # keeps the connection of one that has.
@@ -234,7 +319,7 @@ def tls_handshake(host, port, ca, client_cert=None):
     with socket.create_connection((host, port), timeout=5) as raw:
         try:
             with ctx.wrap_socket(raw) as t:
-                t.settimeout(3.0)   # a refusal arrives at once; an open session stays silent
+                t.settimeout(3.0)  # a refusal arrives at once; an open session stays silent
                 return "refused" if t.recv(1) == b"" else "open"
         except (ssl.SSLError, ConnectionResetError):
             return "refused"

@@ -1,12 +1,13 @@
 """ImsController through fmpy: sampled-data semantics, safe state, parameter checks, and the closed-loop
 behaviour of the printed structure and of modes 2 and 3 (the default structure's claims are in
 test_paper_claims.py)."""
+
 import math
 
 import numpy as np
 import pytest
-
 from fmu_util import Slave
+
 from ims_cosim import run
 
 PRINTED = {"structure": 2, "k1": 13.7, "k2": 56.9, "k3": 51.8, "kp2": 20.3, "w3": 1e-10, "gamma_3": 300.0}
@@ -15,8 +16,13 @@ INPUTS = ("x", "x_dot", "P1", "P2", "x_d")
 
 def meas(k):
     s = 0.001 * k
-    return {"x": 0.1 + 0.05 * math.sin(s), "x_dot": 0.05 * math.cos(s), "P1": 5e6, "P2": 3e6,
-            "x_d": 0.1 + 0.1 * (1 - math.cos(2 * s))}
+    return {
+        "x": 0.1 + 0.05 * math.sin(s),
+        "x_dot": 0.05 * math.cos(s),
+        "P1": 5e6,
+        "P2": 3e6,
+        "x_d": 0.1 + 0.1 * (1 - math.cos(2 * s)),
+    }
 
 
 def test_short_master_steps_hold_outputs_between_samples(controller_fmu):
@@ -91,7 +97,9 @@ def test_bad_inputs_close_both_valves_and_warn(controller_fmu, bad):
     assert status == 1, "fmi2Warning"
     u1, u2, fault = c.get("u_v1", "u_v2", "fault")
     assert (u1, u2) == (0.0, 0.0) and fault in (1, 3)
-    outs = c.fmu.getReal([v.valueReference for v in c.md.modelVariables if v.causality == "output" and v.type == "Real"])
+    outs = c.fmu.getReal(
+        [v.valueReference for v in c.md.modelVariables if v.causality == "output" and v.type == "Real"]
+    )
     assert all(math.isfinite(x) for x in outs), "outputs are never NaN"
     assert c.get("theta_hat_3") == theta_before, "the control law's state is kept"
     assert any(m[0] == 1 and ("non-finite" in m[2] or "plausible" in m[2]) for m in c.messages), c.messages
@@ -102,16 +110,19 @@ def test_bad_inputs_close_both_valves_and_warn(controller_fmu, bad):
     c.close()
 
 
-@pytest.mark.parametrize("params,name", [
-    ({"A2": 0.01}, "'A2'"),
-    ({"v_max": -0.1}, "'v_max'"),
-    ({"T_s": 0.0}, "T_s"),
-    ({"theta_hat_0_3": 1e3}, "'theta_hat_0_3'"),
-    ({"mode": 5}, "mode"),
-    ({"velocity_source": 3}, "velocity_source"),
-    ({"meas_delay": 9}, "meas_delay"),
-    ({"psi_min": 1.5}, "psi_min"),
-])
+@pytest.mark.parametrize(
+    "params,name",
+    [
+        ({"A2": 0.01}, "'A2'"),
+        ({"v_max": -0.1}, "'v_max'"),
+        ({"T_s": 0.0}, "T_s"),
+        ({"theta_hat_0_3": 1e3}, "'theta_hat_0_3'"),
+        ({"mode": 5}, "mode"),
+        ({"velocity_source": 3}, "velocity_source"),
+        ({"meas_delay": 9}, "meas_delay"),
+        ({"psi_min": 1.5}, "psi_min"),
+    ],
+)
 def test_impossible_parameters_are_rejected_naming_them(controller_fmu, params, name):
     c = Slave(controller_fmu)
     errors = c.init_refused(**params)
@@ -142,5 +153,5 @@ def test_mode_3_does_not_plan(master):
     d = run(3, mode=3, master=master)
     # x_r is the reference itself (sampled x_d, one sample later under Jacobi).
     lag = 1 if master == "jacobi" else 0
-    assert np.array_equal(d["x_r"][1 + lag:], d["x_d"][1:len(d["x_d"]) - lag])
+    assert np.array_equal(d["x_r"][1 + lag :], d["x_d"][1 : len(d["x_d"]) - lag])
     assert np.max(np.abs(d["x_r_dot"])) > 0.59, "C3 follows the reference's 0.6 m/s"

@@ -1,6 +1,7 @@
 """ims_cosim.run (FMUs reused through fmi2Reset, the scenario tabled, raw calls writing in place) against a
 plain reference master written here: fresh instances per run, fmpy's high-level calls, one value at a
 time. Every column must agree to the bit, whatever ran before in the same process."""
+
 import shutil
 
 import numpy as np
@@ -17,8 +18,9 @@ class Slave:
         md = read_model_description(str(path))
         self.dir = extract(str(path))
         self.v = {v.name: v for v in md.modelVariables}
-        self.f = FMU2Slave(guid=md.guid, unzipDirectory=self.dir, modelIdentifier=md.coSimulation.modelIdentifier,
-                           instanceName=name)
+        self.f = FMU2Slave(
+            guid=md.guid, unzipDirectory=self.dir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name
+        )
         self.f.instantiate()
 
     def set(self, name, value):
@@ -30,7 +32,9 @@ class Slave:
 
     def get(self, name):
         v = self.v[name]
-        return float(self.f.getInteger([v.valueReference])[0] if v.type == "Integer" else self.f.getReal([v.valueReference])[0])
+        return float(
+            self.f.getInteger([v.valueReference])[0] if v.type == "Integer" else self.f.getReal([v.valueReference])[0]
+        )
 
     def close(self):
         self.f.terminate()
@@ -39,8 +43,9 @@ class Slave:
 
 
 def reference(fmu_dir, case, mode, master, plant, sensor=lambda y: list(y), h=0.005, stop=1.0):
-    s, c, p = (Slave(fmu_dir / f"{i}.fmu", n) for i, n in
-               (("ImsScenario", "s"), ("ImsController", "c"), ("ImsPlant", "p")))
+    s, c, p = (
+        Slave(fmu_dir / f"{i}.fmu", n) for i, n in (("ImsScenario", "s"), ("ImsController", "c"), ("ImsPlant", "p"))
+    )
     try:
         s.set("case", case)
         c.set("mode", mode)
@@ -60,8 +65,13 @@ def reference(fmu_dir, case, mode, master, plant, sensor=lambda y: list(y), h=0.
         rows, t = [], 0.0
 
         def sample():
-            rows.append([t] + [s.get(k) for k in ("x_d", "x_d_dot", "F_ext")] + [p.get(k) for k in ("x", "x_dot", "P1", "P2")]
-                        + [c.get(k) for k in COLUMNS[8:]])
+            rows.append(
+                [t]
+                + [s.get(k) for k in ("x_d", "x_d_dot", "F_ext")]
+                + [p.get(k) for k in ("x", "x_dot", "P1", "P2")]
+                + [c.get(k) for k in COLUMNS[8:]]
+            )
+
         sample()
         for k in range(n):
             u1, u2, fe, xd = c.get("u_v1"), c.get("u_v2"), s.get("F_ext"), s.get("x_d")
@@ -102,14 +112,17 @@ class Delay2:
         return self.line[max(0, len(self.line) - 3)]
 
 
-@pytest.mark.parametrize("case, mode, master, plant", [
-    (1, 1, "gauss-seidel", {}),
-    (2, 3, "jacobi", {"m": 480.0, "tolerance": 1e-9}),
-    (3, 1, "jacobi", {}),
-])
+@pytest.mark.parametrize(
+    "case, mode, master, plant",
+    [
+        (1, 1, "gauss-seidel", {}),
+        (2, 3, "jacobi", {"m": 480.0, "tolerance": 1e-9}),
+        (3, 1, "jacobi", {}),
+    ],
+)
 def test_harness_equals_the_reference_master(controller_fmu, case, mode, master, plant):
     fmu_dir = controller_fmu.parent
-    run(3, mode=2, master="jacobi", fmu_dir=fmu_dir, stop=0.3, plant={"m": 300.0})   # something else first
+    run(3, mode=2, master="jacobi", fmu_dir=fmu_dir, stop=0.3, plant={"m": 300.0})  # something else first
     d = run(case, mode=mode, master=master, plant=plant, fmu_dir=fmu_dir, stop=1.0)
     ref = reference(fmu_dir, case, mode, master, plant)
     got = np.column_stack([d[k] for k in COLUMNS])

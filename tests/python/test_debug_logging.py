@@ -1,8 +1,8 @@
 """fmi2SetDebugLogging through the C ABI of each packaged FMU: with categories, exactly those categories
 are output (FMI 2.0: "only debug messages according to the categories argument shall be output"); errors
 are always reported."""
-import pytest
 
+import pytest
 from fmu_util import Slave
 
 IDS = ["ImsScenario", "ImsPlant", "ImsController"]
@@ -16,6 +16,7 @@ def _steps(s, t0, n, h=0.005):
 @pytest.fixture(params=IDS)
 def fmu(request):
     from conftest import fmu_path
+
     return fmu_path(request.param)
 
 
@@ -56,6 +57,7 @@ def test_errors_are_reported_whatever_the_categories(fmu):
     s.messages.clear()
     # A call out of sequence (a step before initialization) is an error with a message.
     from fmpy.fmi1 import FMICallException
+
     with pytest.raises(FMICallException):
         s.fmu.doStep(0.0, 0.005)
     assert any(m[0] >= 3 and "illegal call sequence" in m[2] for m in s.messages), s.messages

@@ -1,12 +1,12 @@
 """Documents that state facts about the packaged FMUs agree with them."""
+
 import re
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 
 import pytest
-from fmpy import read_model_description
-
 from conftest import FMU_DIR, ROOT
+from fmpy import read_model_description
 
 
 def _default_experiments_table():
@@ -32,7 +32,10 @@ def test_cases_doc_states_the_ssps_default_experiment():
     exp = root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
     step = next(e for e in exp.iter() if e.tag.endswith("FixedStepAlgorithm"))
     assert _default_experiments_table()["ImsClosedLoop.ssp"] == (
-        float(exp.get("startTime")), float(exp.get("stopTime")), float(step.get("baseStepSize")))
+        float(exp.get("startTime")),
+        float(exp.get("stopTime")),
+        float(step.get("baseStepSize")),
+    )
 
 
 @pytest.mark.parametrize("ident", ["ImsScenario", "ImsPlant", "ImsController"])
@@ -79,7 +82,8 @@ def _doc_texts():
 # `structure = 3` (the default) | `T_s` = 5 ms by default | `case` = 1 (default)
 QUOTED_DEFAULT = re.compile(
     r"`(\w+)(?:`\s*=\s*|\s*=\s*)([-+]?[\d.]+(?:e[-+]?\d+)?)\s*(ms|s|mm|m|bar|MPa|kN|N)?`?\s*"
-    r"(?:\((?:the )?default\)|by default)")
+    r"(?:\((?:the )?default\)|by default)"
+)
 
 
 def test_defaults_quoted_in_the_docs_are_the_fmus_defaults():
@@ -97,7 +101,9 @@ def test_defaults_quoted_in_the_docs_are_the_fmus_defaults():
 @pytest.mark.parametrize("ident", IDS)
 def test_index_html_lists_every_variable_with_its_modeldescription_start(ident):
     html = _index_html(ident)
-    rows = dict(re.findall(r"<tr><td><code>(\w+)</code></td><td>\w+</td><td>\w+</td><td>[^<]*</td><td>([^<]*)</td>", html))
+    rows = dict(
+        re.findall(r"<tr><td><code>(\w+)</code></td><td>\w+</td><td>\w+</td><td>[^<]*</td><td>([^<]*)</td>", html)
+    )
     md = read_model_description(str(FMU_DIR / f"{ident}.fmu"))
     for v in md.modelVariables:
         assert v.name in rows, f"{ident}: {v.name} missing from index.html"
@@ -134,5 +140,8 @@ def test_index_html_covers_wiring_units_and_sample_time(ident):
         assert f"<h2>{heading}</h2>" in html, (ident, heading)
     assert "absolute" in html and "101325 Pa" in html
     if ident == "ImsController":
-        for wire in ("ImsPlant.P1</code></td><td><code>ImsController.P1", "ImsController.u_v1</code></td><td><code>ImsPlant.u_v1"):
+        for wire in (
+            "ImsPlant.P1</code></td><td><code>ImsController.P1",
+            "ImsController.u_v1</code></td><td><code>ImsPlant.u_v1",
+        ):
             assert wire in html

@@ -5,12 +5,11 @@ This checks that the benchmark runs and that its instruction count is calibrated
 1 000 000 instructions is counted as 1 000 000); the figures themselves are reported in the README, never
 asserted here.
 """
+
 import math
 import os
 import re
 import subprocess
-
-import pytest
 
 from conftest import ROOT
 from external import require
@@ -22,8 +21,9 @@ def test_cortex_m4f_benchmark_runs_and_its_count_is_calibrated():
     require("qemu-system-arm")
     env = dict(os.environ, CARGO_TARGET_DIR=str(ROOT / "target" / "embedded"))
     # Not --locked: the crate has its own Cargo.lock, which follows ims-control's dependencies as they change.
-    r = subprocess.run(["cargo", "run", "--release", "-q"], cwd=CRATE, env=env, capture_output=True, text=True,
-                       timeout=900)
+    r = subprocess.run(
+        ["cargo", "run", "--release", "-q"], cwd=CRATE, env=env, capture_output=True, text=True, timeout=900
+    )
     assert r.returncode == 0, r.stdout + r.stderr
     cal = re.search(r"calibration: 1000000 instructions counted as (\d+)", r.stdout)
     assert cal and int(cal.group(1)) == 1_000_000, r.stdout

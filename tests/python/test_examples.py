@@ -1,10 +1,10 @@
 """examples/own_cylinder.py: a user's cylinder from its datasheet and their own trajectory and load, run
 through `fmu-build parameter-set` and `ims_cosim.run` with x_d(t), F_ext(t) and the .ssv files."""
+
 import sys
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "examples"))
@@ -43,8 +43,15 @@ def test_the_parameter_sets_start_the_plant_at_the_controllers_rod_pressure(resu
 def test_the_old_start_pressure_moved_the_piston_before_the_load(result):
     out, _ = result
     plant = {**read_ssv(out / "ImsPlant.ssv"), "P2_0": 2e6}
-    r = run(x_d=example.x_d, F_ext=example.F_ext, h=example.T_S, stop=0.2, master="jacobi",
-            controller=out / "ImsController.ssv", plant=plant)
+    r = run(
+        x_d=example.x_d,
+        F_ext=example.F_ext,
+        h=example.T_S,
+        stop=0.2,
+        master="jacobi",
+        controller=out / "ImsController.ssv",
+        plant=plant,
+    )
     # Measured: 0.082 mm with P2_0 = 20 bar against the controller's 31 bar.
     assert float(np.max(np.abs(r["x"] - r["x_r"]))) > 1e-5
 
@@ -53,8 +60,14 @@ def test_imsscenario_case_4_from_the_ssv_gives_the_same_loop(result):
     out, r = result
     s = read_ssv(out / "ImsScenario.ssv")
     assert s["case"] == 4 and s["x_end"] == example.X1 and s["F_load"] == example.LOAD
-    r4 = run(scenario=out / "ImsScenario.ssv", h=example.T_S, stop=4.0, master="jacobi",
-             controller=out / "ImsController.ssv", plant=out / "ImsPlant.ssv")
+    r4 = run(
+        scenario=out / "ImsScenario.ssv",
+        h=example.T_S,
+        stop=4.0,
+        master="jacobi",
+        controller=out / "ImsController.ssv",
+        plant=out / "ImsPlant.ssv",
+    )
     assert float(np.max(np.abs(r4["x_d"] - r["x_d"]))) < 1e-12
     assert float(np.max(np.abs(r4["F_ext"] - r["F_ext"]))) == 0.0
     assert float(np.max(np.abs(r4["x"] - r["x"]))) < 1e-9

@@ -1,5 +1,6 @@
 """Conformance of every packaged FMU: fmpy validation, exported symbols, shared-library dependencies,
 GUID, capability flags, state replay, reset, many instances and threads."""
+
 import pathlib
 import re
 import subprocess
@@ -8,11 +9,10 @@ import threading
 import zipfile
 
 import pytest
-from fmpy import extract
-from fmpy.validation import validate_fmu
-
 from conftest import FMU_DIR, ROOT
 from external import require
+from fmpy import extract
+from fmpy.validation import validate_fmu
 from fmu_util import Slave
 
 FMUS = ["ImsScenario", "ImsPlant", "ImsController"]
@@ -60,14 +60,23 @@ def test_archive_layout_and_committed_description(fmu):
         license_text = z.read("documentation/licenses/license.txt").decode()
     binaries = [n for n in names if n.startswith("binaries/")]
     third_party = [n for n in names if n.startswith("documentation/licenses/third-party")]
-    assert names == ["modelDescription.xml", *binaries, "documentation/index.html",
-                     "documentation/licenses/license.txt", *third_party]
+    assert names == [
+        "modelDescription.xml",
+        *binaries,
+        "documentation/index.html",
+        "documentation/licenses/license.txt",
+        *third_party,
+    ]
     platforms = sorted({b.split("/")[1] for b in binaries})
-    assert third_party == ["documentation/licenses/third-party.txt"] or \
-        sorted(third_party) == sorted(f"documentation/licenses/third-party-{p}.txt" for p in platforms)
+    assert third_party == ["documentation/licenses/third-party.txt"] or sorted(third_party) == sorted(
+        f"documentation/licenses/third-party-{p}.txt" for p in platforms
+    )
     assert f"binaries/linux64/{ident}.so" in binaries
-    assert set(binaries) <= {f"binaries/linux64/{ident}.so", f"binaries/win64/{ident}.dll",
-                             f"binaries/aarch64-linux/{ident}.so"}
+    assert set(binaries) <= {
+        f"binaries/linux64/{ident}.so",
+        f"binaries/win64/{ident}.dll",
+        f"binaries/aarch64-linux/{ident}.so",
+    }
     committed = (ROOT / "modelDescription" / f"{ident}.xml").read_text()
     assert _without_stamp(xml) == committed, "the committed modelDescription is stale"
     assert license_text == (ROOT / "LICENSE").read_text()
@@ -76,9 +85,17 @@ def test_archive_layout_and_committed_description(fmu):
 def test_description_is_stamped_with_the_commit_and_its_date(fmu):
     with zipfile.ZipFile(fmu) as z:
         xml = z.read("modelDescription.xml").decode()
-    head = subprocess.run([require("git"), "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
-    date = subprocess.run([require("git"), "log", "-1", "--format=%cd", "--date=format-local:%Y-%m-%dT%H:%M:%SZ"], cwd=ROOT,
-                          capture_output=True, text=True, check=True, env={"TZ": "UTC", "PATH": "/usr/bin:/bin"}).stdout
+    head = subprocess.run(
+        [require("git"), "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True
+    ).stdout
+    date = subprocess.run(
+        [require("git"), "log", "-1", "--format=%cd", "--date=format-local:%Y-%m-%dT%H:%M:%SZ"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+        env={"TZ": "UTC", "PATH": "/usr/bin:/bin"},
+    ).stdout
     m = re.search(r'generationTool="ims-fmu fmu-build ([0-9.]+) \(commit ([0-9a-f]{40})(-dirty)?\)"', xml)
     assert m, "generationTool lacks the version or the commit"
     assert m.group(2) == head.strip(), "packaged from another commit: rebuild with `cargo run --release -p fmu-build`"
@@ -90,8 +107,7 @@ def test_description_is_stamped_with_the_commit_and_its_date(fmu):
 def test_fmpy_simulate_with_no_options_runs_without_a_warning(fmu, tmp_path):
     """`fmpy simulate X.fmu`, as an integrator first tries it: exit 0, no warning nor error in its output."""
     fmpy_cli = pathlib.Path(sys.executable).with_name("fmpy")
-    r = subprocess.run([str(fmpy_cli), "simulate", str(fmu)], cwd=tmp_path, capture_output=True, text=True,
-                       timeout=300)
+    r = subprocess.run([str(fmpy_cli), "simulate", str(fmu)], cwd=tmp_path, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
     text = (r.stdout + r.stderr).lower()
     assert "warning" not in text and "error" not in text, r.stdout + r.stderr
@@ -112,7 +128,9 @@ def _library(fmu, tmp_path):
 
 def test_every_fmi2_function_is_exported(fmu, tmp_path):
     so = _library(fmu, tmp_path)
-    out = subprocess.run([require("nm"), "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        [require("nm"), "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
+    ).stdout
     exported = {line.split()[-1] for line in out.splitlines() if " T " in line}
     missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]
     assert missing == []
@@ -123,8 +141,17 @@ def test_ldd_finds_every_dependency(fmu, tmp_path):
     out = subprocess.run([require("ldd"), str(so)], capture_output=True, text=True, check=True).stdout
     assert "not found" not in out
     libs = {line.split()[0] for line in out.splitlines() if line.strip()}
-    allowed = ("linux-vdso", "libc.so", "libm.so", "libgcc_s.so", "ld-linux", "/lib64/ld-linux", "libpthread.so",
-               "libdl.so", "librt.so")
+    allowed = (
+        "linux-vdso",
+        "libc.so",
+        "libm.so",
+        "libgcc_s.so",
+        "ld-linux",
+        "/lib64/ld-linux",
+        "libpthread.so",
+        "libdl.so",
+        "librt.so",
+    )
     assert all(any(lib.startswith(a) for a in allowed) for lib in libs), libs
 
 
@@ -134,8 +161,12 @@ def test_wrong_guid_is_refused(fmu):
 
     md = read_model_description(str(fmu))
     d = extract(str(fmu))
-    slave = FMU2Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=d,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="x")
+    slave = FMU2Slave(
+        guid="{00000000-0000-0000-0000-000000000000}",
+        unzipDirectory=d,
+        modelIdentifier=md.coSimulation.modelIdentifier,
+        instanceName="x",
+    )
     with pytest.raises(Exception):
         slave.instantiate()
 
@@ -164,7 +195,9 @@ def _drive(slave, n, t0, h, inputs):
             slave.set(**{name: value})
         slave.fmu.doStep(t, h)
         t += h
-        rows.append([float(x).hex() for x in slave.fmu.getReal([slave.vr(o) for o in outs if slave.vars[o].type == "Real"])])
+        rows.append(
+            [float(x).hex() for x in slave.fmu.getReal([slave.vr(o) for o in outs if slave.vars[o].type == "Real"])]
+        )
     return rows, t
 
 
@@ -262,6 +295,8 @@ def test_fmpy_simulate_fmu_runs_the_default_experiment(fmu):
     assert len(result) > 500
     from fmpy import read_model_description
 
-    assert float(result["time"][-1]) == pytest.approx(float(read_model_description(str(fmu)).defaultExperiment.stopTime))
+    assert float(result["time"][-1]) == pytest.approx(
+        float(read_model_description(str(fmu)).defaultExperiment.stopTime)
+    )
     for name in result.dtype.names:
         assert all(math.isfinite(float(x)) for x in result[name]), name

@@ -3,6 +3,7 @@
 Closed loop ImsScenario -> ImsController <-> ImsPlant with the controller's default parameters (only `mode`
 is set). Metrics and targets: tools/ims_cosim/metrics.py (shared with tools/reproduce.py).
 """
+
 import numpy as np
 import pytest
 
@@ -18,8 +19,11 @@ def runs(request, scenario_fmu, plant_fmu, controller_fmu):
     master = request.param
     if master not in _CACHE:
         fmu_dir = controller_fmu.parent
-        _CACHE[master] = {(case, mode): run(case, mode=mode, master=master, fmu_dir=fmu_dir)
-                          for case, modes in M.RUNS.items() for mode in modes}
+        _CACHE[master] = {
+            (case, mode): run(case, mode=mode, master=master, fmu_dir=fmu_dir)
+            for case, modes in M.RUNS.items()
+            for mode in modes
+        }
     return _CACHE[master]
 
 
@@ -107,8 +111,11 @@ def test_case3_same_steady_state_accuracy(runs, mode):
 
 
 def test_all_claims_pass(runs):
-    failed = [f"case {c.case} {c.runs}: {c.name} = {c.fmt_value()} (target {c.target})"
-              for c in M.claims(runs) if c.passed is False]
+    failed = [
+        f"case {c.case} {c.runs}: {c.name} = {c.fmt_value()} (target {c.target})"
+        for c in M.claims(runs)
+        if c.passed is False
+    ]
     assert not failed, "\n".join(failed)
 
 

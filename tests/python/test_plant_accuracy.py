@@ -6,21 +6,37 @@ Criterion: max |fmu - ref| / max(|ref|, floor) < 1e-6 for x, P1, P2 at every com
 point, with floors 1e-2 m and 1e5 Pa (so near-zero positions and near-floor pressures are
 judged on 1e-8 m and 0.1 Pa absolute).
 """
+
 import pathlib
 
 import numpy as np
 import pytest
-
-from plant_profiles import H, PROFILES, sampled
-from plant_reference import Params, simulate, relative_errors
+from plant_profiles import PROFILES, H, sampled
+from plant_reference import Params, relative_errors, simulate
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU = ROOT / "target" / "fmu" / "ImsPlant.fmu"
 
 pytestmark = pytest.mark.skipif(not FMU.exists(), reason=f"{FMU} not built yet (run fmu-build first)")
 
-REAL_PARAMS = ["m", "b", "A1", "A2", "beta_e", "kv1", "kv2", "V01", "V02", "x_max", "Ps", "Pt",
-               "x0", "P2_0", "tau_spool", "p_cr"]
+REAL_PARAMS = [
+    "m",
+    "b",
+    "A1",
+    "A2",
+    "beta_e",
+    "kv1",
+    "kv2",
+    "V01",
+    "V02",
+    "x_max",
+    "Ps",
+    "Pt",
+    "x0",
+    "P2_0",
+    "tau_spool",
+    "p_cr",
+]
 OUTPUTS = ["x", "x_dot", "P1", "P2", "x_ddot", "Q1", "Q2"]
 
 
@@ -31,8 +47,9 @@ def run_fmu(p: Params, inputs: np.ndarray, tolerance=None):
     md = read_model_description(str(FMU))
     vr = {v.name: v.valueReference for v in md.modelVariables}
     unzipdir = extract(str(FMU))
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="plant")
+    fmu = FMU2Slave(
+        guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.coSimulation.modelIdentifier, instanceName="plant"
+    )
     fmu.instantiate()
     try:
         d = p.as_dict()
@@ -78,8 +95,21 @@ def test_fmu_matches_reference(name, tau):
 def test_fmu_parameters_are_applied():
     # Non-default plant and initial conditions, no equilibrium start.
     x0, inputs = sampled("steps")
-    p = Params(x0=0.2, m=650.0, b=3500.0, beta_e=0.8e9, kv1=1.5e-6, kv2=1.9e-6, V01=7e-4, V02=4e-4,
-               Ps=18e6, Pt=0.5e6, P2_0=3e6, p_cr=2e5, init_equilibrium=False)
+    p = Params(
+        x0=0.2,
+        m=650.0,
+        b=3500.0,
+        beta_e=0.8e9,
+        kv1=1.5e-6,
+        kv2=1.9e-6,
+        V01=7e-4,
+        V02=4e-4,
+        Ps=18e6,
+        Pt=0.5e6,
+        P2_0=3e6,
+        p_cr=2e5,
+        init_equilibrium=False,
+    )
     ref, _, _ = simulate(p, inputs, H)
     got = run_fmu(p, inputs)
     err = relative_errors(got[:, :4], ref[:, :4])

@@ -1,13 +1,14 @@
 """ImsPlant through fmpy: bad inputs and impossible parameters, solver statistics, direction of motion."""
+
 import math
 
 import pytest
-
 from fmu_util import Slave
 
 
-@pytest.mark.parametrize("bad", [{"u_v1": float("nan")}, {"u_v2": float("-inf")}, {"F_ext": float("inf")},
-                                 {"F_ext": -1e12}])
+@pytest.mark.parametrize(
+    "bad", [{"u_v1": float("nan")}, {"u_v2": float("-inf")}, {"F_ext": float("inf")}, {"F_ext": -1e12}]
+)
 def test_refused_inputs_keep_the_state_and_the_instance_usable(plant_fmu, bad):
     """A NaN, infinite or implausible input is refused when set (fmi2Discard: the standard's fmi2Error
     would end the instance), the previous value is kept, and the next step with finite inputs works."""
@@ -25,8 +26,9 @@ def test_refused_inputs_keep_the_state_and_the_instance_usable(plant_fmu, bad):
     assert status == 2, "fmi2Discard"
     assert p.get(name) == kept, "the previous value is kept"
     assert p.get("x", "x_dot", "P1", "P2") == before, "the plant state is unchanged"
-    assert any(m[0] == 2 and f"'{name}'" in m[2] and ("not a finite number" in m[2] or "F_ext_max" in m[2])
-               for m in p.messages), p.messages
+    assert any(
+        m[0] == 2 and f"'{name}'" in m[2] and ("not a finite number" in m[2] or "F_ext_max" in m[2]) for m in p.messages
+    ), p.messages
     p.set(u_v1=0.2, u_v2=-0.2, F_ext=-5e3)
     p.fmu.doStep(t, 0.005)
     assert p.get("x") != before[0], "the instance steps on"
@@ -45,11 +47,14 @@ def test_a_tiny_step_does_not_poison_the_next(plant_fmu):
     p.close()
 
 
-@pytest.mark.parametrize("params,culprit", [
-    ({"P2_0": 25e6}, "'P2_0' = 2.5e+07"),
-    ({"F_ext": 50e3}, "'F_ext' = 50000"),
-    ({"F_ext": -200e3}, "'F_ext' = -200000"),
-])
+@pytest.mark.parametrize(
+    "params,culprit",
+    [
+        ({"P2_0": 25e6}, "'P2_0' = 2.5e+07"),
+        ({"F_ext": 50e3}, "'F_ext' = 50000"),
+        ({"F_ext": -200e3}, "'F_ext' = -200000"),
+    ],
+)
 def test_initialization_errors_name_the_culprit_and_its_value(plant_fmu, params, culprit):
     p = Slave(plant_fmu)
     errors = p.init_refused(**params)
@@ -57,14 +62,17 @@ def test_initialization_errors_name_the_culprit_and_its_value(plant_fmu, params,
     p.close()
 
 
-@pytest.mark.parametrize("params,name", [
-    ({"A2": 7e-3}, "A2"),
-    ({"V01": 0.0}, "V01"),
-    ({"Ps": 2e5, "Pt": 3e5}, "Ps"),
-    ({"x0": 0.8}, "x0"),
-    ({"x0": -0.1}, "x0"),
-    ({"m": -1.0}, "'m'"),
-])
+@pytest.mark.parametrize(
+    "params,name",
+    [
+        ({"A2": 7e-3}, "A2"),
+        ({"V01": 0.0}, "V01"),
+        ({"Ps": 2e5, "Pt": 3e5}, "Ps"),
+        ({"x0": 0.8}, "x0"),
+        ({"x0": -0.1}, "x0"),
+        ({"m": -1.0}, "'m'"),
+    ],
+)
 def test_impossible_parameters_are_rejected_naming_them(plant_fmu, params, name):
     p = Slave(plant_fmu)
     errors = p.init_refused(**params)

@@ -14,6 +14,7 @@ The cross-platform parts need `cargo run --release -p fmu-build -- --all-platfor
 after a host-only build they are skipped, unless IMS_REQUIRE_ALL_PLATFORMS=1 (set by scripts/test.sh), which
 turns a missing platform into a failure.
 """
+
 import csv
 import os
 import re
@@ -23,11 +24,10 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy import read_model_description
-
 from conftest import FMU_DIR, ROOT
-from test_fmu_conformance import COMMON, COSIM
 from external import require
+from fmpy import read_model_description
+from test_fmu_conformance import COMMON, COSIM
 
 REL_TOL = 1e-9
 IDENTS = {"scenario": "ImsScenario", "controller": "ImsController", "plant": "ImsPlant"}
@@ -76,8 +76,10 @@ def _compile(platform):
     cc = require(cc) if platform == "linux64" else _tool(cc)
     BUILD.mkdir(parents=True, exist_ok=True)
     out = BUILD / exe
-    subprocess.run([cc, "-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", str(out),
-                    str(SRC / "closed_loop.c"), *flags], check=True)
+    subprocess.run(
+        [cc, "-O2", "-std=c99", "-Wall", "-Wextra", "-Werror", "-o", str(out), str(SRC / "closed_loop.c"), *flags],
+        check=True,
+    )
     return out
 
 
@@ -91,8 +93,11 @@ def _config(work, platform, path, stop=7.0):
             _missing(f"{ident}.fmu has no binaries/{platform}: build with `fmu-build -- --all-platforms`")
         md = read_model_description(str(work / ident / "modelDescription.xml"))
         vrs = {v.name: v.valueReference for v in md.modelVariables}
-        lines += [f"{role}.lib={ident}/binaries/{platform}/{ident}.{ext}", f"{role}.guid={md.guid}",
-                  f"{role}.resources=file:///{ident}/resources"]
+        lines += [
+            f"{role}.lib={ident}/binaries/{platform}/{ident}.{ext}",
+            f"{role}.guid={md.guid}",
+            f"{role}.resources=file:///{ident}/resources",
+        ]
         lines += [f"{role}.vr.{name}={vrs[name]}" for name in VARS[role]]
     path.write_text("\n".join(lines) + "\n")
     return path
@@ -126,7 +131,8 @@ def _record(platform, diffs):
     BUILD.mkdir(parents=True, exist_ok=True)
     worst = max(diffs, key=diffs.get)
     line = f"{platform}: largest relative difference {diffs[worst]:.3g} ({worst}); " + ", ".join(
-        f"{k} {v:.2g}" for k, v in diffs.items())
+        f"{k} {v:.2g}" for k, v in diffs.items()
+    )
     with open(BUILD / "differences.txt", "a") as fh:
         fh.write(line + "\n")
     print(line)
@@ -146,8 +152,18 @@ def test_native_harness_reproduces_fmpy_bit_for_bit(linux_trajectory):
     from ims_cosim import run
 
     ref = run(case=1, mode=1, master="gauss-seidel")
-    for ours, theirs in [("t", "t"), ("x_d", "x_d"), ("F_ext", "F_ext"), ("x", "x"), ("x_dot", "x_dot"),
-                         ("P1", "P1"), ("P2", "P2"), ("u_v1", "u_v1"), ("u_v2", "u_v2"), ("F_hat", "F_hat")]:
+    for ours, theirs in [
+        ("t", "t"),
+        ("x_d", "x_d"),
+        ("F_ext", "F_ext"),
+        ("x", "x"),
+        ("x_dot", "x_dot"),
+        ("P1", "P1"),
+        ("P2", "P2"),
+        ("u_v1", "u_v1"),
+        ("u_v2", "u_v2"),
+        ("F_hat", "F_hat"),
+    ]:
         np.testing.assert_array_equal(linux_trajectory[ours], ref[theirs], err_msg=ours)
     # Case 1's claim holds in the C importer as well: F_hat settles near the -32 kN load.
     late = linux_trajectory["t"] > 6.0
@@ -157,8 +173,13 @@ def test_native_harness_reproduces_fmpy_bit_for_bit(linux_trajectory):
 
 def _wine_env():
     prefix = ROOT / "target" / "wine-prefix"
-    env = dict(os.environ, WINEPREFIX=str(prefix), WINEDEBUG="-all", WINEARCH="win64",
-               WINEDLLOVERRIDES="bcryptprimitives=n,b;mscoree=;mshtml=")
+    env = dict(
+        os.environ,
+        WINEPREFIX=str(prefix),
+        WINEDEBUG="-all",
+        WINEARCH="win64",
+        WINEDLLOVERRIDES="bcryptprimitives=n,b;mscoree=;mshtml=",
+    )
     env.pop("DISPLAY", None)
     if not (prefix / "system.reg").exists():
         subprocess.run([_tool("wineboot"), "--init"], env=env, capture_output=True, timeout=300, check=True)
@@ -169,8 +190,17 @@ def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory):
     wine = _tool("wine")
     exe = _compile("win64")
     # The ProcessPrng stand-in, beside the harness only (see tests/acceptance/wine/bcryptprimitives.c).
-    subprocess.run([_tool("x86_64-w64-mingw32-gcc"), "-O2", "-shared", "-o", str(unpacked / "bcryptprimitives.dll"),
-                    str(SRC / "wine" / "bcryptprimitives.c")], check=True)
+    subprocess.run(
+        [
+            _tool("x86_64-w64-mingw32-gcc"),
+            "-O2",
+            "-shared",
+            "-o",
+            str(unpacked / "bcryptprimitives.dll"),
+            str(SRC / "wine" / "bcryptprimitives.c"),
+        ],
+        check=True,
+    )
     shutil.copy(exe, unpacked / exe.name)
     cfg = _config(unpacked, "win64", unpacked / "win64.cfg")
     env = _wine_env()
@@ -197,8 +227,11 @@ def _elf_needed_and_glibc(so):
     dyn = subprocess.run([_tool("readelf"), "-dW", str(so)], capture_output=True, text=True, check=True).stdout
     needed = sorted(line.split("[")[1].rstrip("]") for line in dyn.splitlines() if "(NEEDED)" in line)
     syms = subprocess.run([_tool("readelf"), "-VW", str(so)], capture_output=True, text=True, check=True).stdout
-    versions = {tuple(int(x) for x in tok.split("_")[1].split(".")) for tok in syms.split()
-                if tok.startswith("GLIBC_") and tok[6:7].isdigit()}
+    versions = {
+        tuple(int(x) for x in tok.split("_")[1].split("."))
+        for tok in syms.split()
+        if tok.startswith("GLIBC_") and tok[6:7].isdigit()
+    }
     return needed, max(versions) if versions else None
 
 
@@ -210,8 +243,14 @@ def test_linux64_glibc_floor_is_2_17_without_libgcc_s(unpacked, ident):
     needed, floor = _elf_needed_and_glibc(so)
     assert floor is not None and floor <= (2, 17), floor
     assert not any("libgcc_s" in n for n in needed), needed
-    assert set(needed) <= {"libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1",
-                           "ld-linux-x86-64.so.2"}, needed
+    assert set(needed) <= {
+        "libc.so.6",
+        "libm.so.6",
+        "libdl.so.2",
+        "libpthread.so.0",
+        "librt.so.1",
+        "ld-linux-x86-64.so.2",
+    }, needed
 
 
 @pytest.mark.parametrize("ident", list(IDENTS.values()))
@@ -219,11 +258,22 @@ def test_win64_dll_needs_only_system_dlls_and_exports_fmi2(unpacked, ident):
     dll = unpacked / ident / "binaries" / "win64" / f"{ident}.dll"
     if not dll.exists():
         _missing(f"{ident}.fmu has no binaries/win64")
-    dump = subprocess.run([_tool("x86_64-w64-mingw32-objdump"), "-p", str(dll)], capture_output=True, text=True,
-                          check=True).stdout
+    dump = subprocess.run(
+        [_tool("x86_64-w64-mingw32-objdump"), "-p", str(dll)], capture_output=True, text=True, check=True
+    ).stdout
     dlls = {line.split(":")[1].strip().lower() for line in dump.splitlines() if "DLL Name:" in line}
-    system = {"kernel32.dll", "ntdll.dll", "msvcrt.dll", "bcryptprimitives.dll", "advapi32.dll", "userenv.dll",
-              "ws2_32.dll", "api-ms-win-core-synch-l1-2-0.dll", "shell32.dll", "ole32.dll"}
+    system = {
+        "kernel32.dll",
+        "ntdll.dll",
+        "msvcrt.dll",
+        "bcryptprimitives.dll",
+        "advapi32.dll",
+        "userenv.dll",
+        "ws2_32.dll",
+        "api-ms-win-core-synch-l1-2-0.dll",
+        "shell32.dll",
+        "ole32.dll",
+    }
     assert dlls <= system, dlls - system
     exported = set(re.findall(r"\bfmi2\w+", dump))
     missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]

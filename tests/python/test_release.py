@@ -1,6 +1,7 @@
 """The packaged FMUs tell builds apart: their `version` is the workspace version and the latest CHANGELOG
 section, target/fmu/MANIFEST.json lists each one's version, GUID, commit, platforms and SHA-256, and each
 carries the licence texts of the crates in its binaries for every platform it has."""
+
 import hashlib
 import json
 import re
@@ -8,9 +9,8 @@ import tomllib
 import zipfile
 
 import pytest
-from fmpy import read_model_description
-
 from conftest import FMU_DIR, ROOT
+from fmpy import read_model_description
 
 IDS = ["ImsScenario", "ImsPlant", "ImsController"]
 

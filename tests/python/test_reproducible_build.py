@@ -1,4 +1,5 @@
 """Two builds of the same source give byte-identical archives, on every platform they carry."""
+
 import hashlib
 import subprocess
 import zipfile
@@ -7,8 +8,11 @@ from conftest import FMU_DIR, ROOT
 
 ARCHIVES = ("ImsScenario.fmu", "ImsPlant.fmu", "ImsController.fmu", "ImsClosedLoop.ssp")
 # Rust target of each binaries/ directory (linux64 of --all-platforms comes from the glibc-floor build).
-TARGETS = {"win64": "x86_64-pc-windows-gnu", "aarch64-linux": "aarch64-unknown-linux-gnu",
-           "linux64": "x86_64-unknown-linux-gnu"}
+TARGETS = {
+    "win64": "x86_64-pc-windows-gnu",
+    "aarch64-linux": "aarch64-unknown-linux-gnu",
+    "linux64": "x86_64-unknown-linux-gnu",
+}
 
 
 def digest(name):
@@ -26,24 +30,32 @@ def test_rebuilding_gives_byte_identical_archives():
     must come out byte for byte the same (this covers the PE header time stamp of the DLLs)."""
     platforms = _platforms()
     all_platforms = platforms != ["linux64"]
-    cmd = ["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build"] + (["--", "--all-platforms"]
-                                                                                if all_platforms else [])
+    cmd = ["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build"] + (
+        ["--", "--all-platforms"] if all_platforms else []
+    )
     # The reference: packaged from this very tree (its build stamp included), with what is built now.
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
     first = {name: digest(name) for name in ARCHIVES + ("SHA256SUMS",)}
-    subprocess.run(["cargo", "clean", "--release", "-p", "ims-scenario-fmu"], cwd=ROOT, check=True,
-                   capture_output=True)
+    subprocess.run(["cargo", "clean", "--release", "-p", "ims-scenario-fmu"], cwd=ROOT, check=True, capture_output=True)
     if all_platforms:
         for p in platforms:
-            subprocess.run(["cargo", "clean", "--release", "--target", TARGETS[p], "-p", "ims-scenario-fmu"],
-                           cwd=ROOT, check=True, capture_output=True)
+            subprocess.run(
+                ["cargo", "clean", "--release", "--target", TARGETS[p], "-p", "ims-scenario-fmu"],
+                cwd=ROOT,
+                check=True,
+                capture_output=True,
+            )
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True)
     assert _platforms() == platforms
     assert {name: digest(name) for name in first} == first
 
 
 def test_fmu_build_names_an_unknown_fmu():
-    r = subprocess.run(["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build", "--", "NoSuchFmu"],
-                       cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run(
+        ["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build", "--", "NoSuchFmu"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert r.returncode != 0
     assert "unknown FMU 'NoSuchFmu'" in r.stderr and "ImsController" in r.stderr

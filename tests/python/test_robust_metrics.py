@@ -1,5 +1,6 @@
 """Metrics and target evaluation of the robustness campaign (tools/ims_cosim/robust_metrics.py) against
 signals and records whose values are computed by hand."""
+
 import math
 
 import numpy as np
@@ -14,10 +15,21 @@ def signals(stop=7.0, **over):
     """A resting run at 0.1 m with the Case 1 load step; columns overridden by arrays or functions of t."""
     n = int(round(stop / H))
     t = np.arange(n + 1) * H
-    d = {"t": t, "x": np.full_like(t, 0.1), "x_dot": np.zeros_like(t), "P1": np.full_like(t, 5e6),
-         "P2": np.full_like(t, 3e6), "x_d": np.full_like(t, 0.1), "x_r": np.full_like(t, 0.1), "z1": np.zeros_like(t),
-         "u_v1": np.zeros_like(t), "u_v2": np.zeros_like(t), "F_ext": np.where(t >= 2.0 - 1e-9, -32e3, 0.0),
-         "F_hat": np.where(t >= 2.0 - 1e-9, -32e3, 0.0), "fault": np.zeros_like(t)}
+    d = {
+        "t": t,
+        "x": np.full_like(t, 0.1),
+        "x_dot": np.zeros_like(t),
+        "P1": np.full_like(t, 5e6),
+        "P2": np.full_like(t, 3e6),
+        "x_d": np.full_like(t, 0.1),
+        "x_r": np.full_like(t, 0.1),
+        "z1": np.zeros_like(t),
+        "u_v1": np.zeros_like(t),
+        "u_v2": np.zeros_like(t),
+        "F_ext": np.where(t >= 2.0 - 1e-9, -32e3, 0.0),
+        "F_hat": np.where(t >= 2.0 - 1e-9, -32e3, 0.0),
+        "fault": np.zeros_like(t),
+    }
     for k, v in over.items():
         d[k] = v(t) if callable(v) else v
     return d
@@ -52,7 +64,7 @@ def test_hold_peak_to_peak_and_total_variation():
     assert RM.tv_rate(d, "u_v1", 6.5, 7.0) == pytest.approx(100 * 0.02 / 0.5, rel=1e-12)
     m = RM.run_metrics(d, 1)
     assert m["hold_p2p"] == pytest.approx(10e-6, rel=1e-9) and m["hold_tv_u1"] == pytest.approx(4.0)
-    assert not m["holds"]                     # TV 4 1/s >= 0.2
+    assert not m["holds"]  # TV 4 1/s >= 0.2
 
 
 def test_hold_criterion_is_strict():
@@ -76,19 +88,24 @@ def test_load_entry_time_of_a_ramp():
 
 
 def test_final_load_error_and_pressure_extremes_and_faults():
-    d = signals(F_hat=lambda t: np.where(t >= 2.0, -28.8e3, 0.0), P1=lambda t: 5e6 + 1e6 * np.sin(t),
-                fault=lambda t: (np.abs(t - 3.0) < 0.012).astype(float))
+    d = signals(
+        F_hat=lambda t: np.where(t >= 2.0, -28.8e3, 0.0),
+        P1=lambda t: 5e6 + 1e6 * np.sin(t),
+        fault=lambda t: (np.abs(t - 3.0) < 0.012).astype(float),
+    )
     m = RM.run_metrics(d, 1)
     assert m["load_final_err"] == pytest.approx(0.10, rel=1e-12)
     assert m["P_max"] == pytest.approx(6e6, rel=1e-6) and m["P_min"] == pytest.approx(3e6)
-    assert m["fault_samples"] == 5             # t = 2.990 ... 3.010
+    assert m["fault_samples"] == 5  # t = 2.990 ... 3.010
     assert m["finite"]
     bad = signals(x=lambda t: np.where(t > 5, np.nan, 0.1))
     assert not RM.run_metrics(bad, 1)["finite"]
 
 
 def test_case3_settle_time():
-    d = signals(stop=4.0, x=lambda t: 0.5 - 2e-3 * np.exp(-(t - 2.0).clip(0) * 10) * (t >= 2.0), x_d=lambda t: 0.5 + 0 * t)
+    d = signals(
+        stop=4.0, x=lambda t: 0.5 - 2e-3 * np.exp(-(t - 2.0).clip(0) * 10) * (t >= 2.0), x_d=lambda t: 0.5 + 0 * t
+    )
     d["x"][: int(2.0 / H)] = 0.1
     m = RM.run_metrics(d, 3)
     # 2 mm * exp(-10 (t - 2)) <= 0.5 mm from t = 2 + ln(4)/10 = 2.1386 s: first sample after is 2.140 s.
@@ -98,16 +115,23 @@ def test_case3_settle_time():
 
 # ------------------------------------------------------------------ evaluation of records
 def rec(set_, group, case, mode, master, metrics, plant_index=None):
-    cfg = {"set": set_, "group": group, "case": case, "mode": mode, "master": master,
-           "plant_index": plant_index}
+    cfg = {"set": set_, "group": group, "case": case, "mode": mode, "master": master, "plant_index": plant_index}
     if metrics is None:
         return {"config": cfg, "status": "error", "error": "boom", "metrics": None}
     return {"config": cfg, "status": "ok", "error": "", "metrics": metrics}
 
 
 def good(case, **over):
-    m = {"finite": True, "P_min": 1e6, "P_max": 10e6, "fault_samples": 0, "hold_p2p": 1e-6, "hold_tv_u1": 0.01,
-         "load_final_err": 0.01, "holds": True}
+    m = {
+        "finite": True,
+        "P_min": 1e6,
+        "P_max": 10e6,
+        "fault_samples": 0,
+        "hold_p2p": 1e-6,
+        "hold_tv_u1": 0.01,
+        "load_final_err": 0.01,
+        "holds": True,
+    }
     if case == 1:
         m.update(rms_e=0.1e-3, rms_z1_ctrl=0.1e-3, load_entry=0.5)
     if case == 3:
@@ -123,11 +147,14 @@ def row(rows, key):
 
 
 def test_nominal_rows_judge_c1_per_master():
-    records = [rec("nominal", "ideal", 1, mode, master, good(1, rms_e=0.15e-3))
-               for mode in (1, 2, 4) for master in ("gauss-seidel", "jacobi")]
+    records = [
+        rec("nominal", "ideal", 1, mode, master, good(1, rms_e=0.15e-3))
+        for mode in (1, 2, 4)
+        for master in ("gauss-seidel", "jacobi")
+    ]
     rows = RM.evaluate(records)
-    assert row(rows, "nominal.ideal.case1.rms_e.GS").passed == {"gauss-seidel": False}   # 0.15 > 0.13
-    assert row(rows, "nominal.ideal.case1.rms_e.J").passed == {"jacobi": True}           # 0.15 <= 0.20
+    assert row(rows, "nominal.ideal.case1.rms_e.GS").passed == {"gauss-seidel": False}  # 0.15 > 0.13
+    assert row(rows, "nominal.ideal.case1.rms_e.J").passed == {"jacobi": True}  # 0.15 <= 0.20
     assert row(rows, "nominal.ideal.case1.load_entry").passed == {"gauss-seidel": True, "jacobi": True}
 
 
@@ -139,8 +166,10 @@ def test_a_failed_run_fails_its_targets():
 
 
 def test_margin_gain_rows_need_a_completed_run():
-    records = [rec("margins", "kv2x0.5", 1, 1, "gauss-seidel", good(1, finite=False)),
-               rec("margins", "kv2x0.5", 1, 1, "jacobi", good(1, fault_samples=3))]
+    records = [
+        rec("margins", "kv2x0.5", 1, 1, "gauss-seidel", good(1, finite=False)),
+        rec("margins", "kv2x0.5", 1, 1, "jacobi", good(1, fault_samples=3)),
+    ]
     rows = RM.evaluate(records)
     r = row(rows, "margins.kv2x0.5.case1.rms_e")
     assert r.passed == {"gauss-seidel": False, "jacobi": True} and r.values[1, "gauss-seidel"] == math.inf
@@ -161,8 +190,17 @@ def mc_records(n, rms_c1, rms_m4, settle=None, c1_case1_over=None):
         for mode, rms in ((1, rms_c1[p]), (2, 1e-3), (4, rms_m4[p])):
             over = (c1_case1_over or {}).get(p, {}) if mode == 1 else {}
             out.append(rec("mc", f"plant{p}", 1, mode, "gauss-seidel", good(1, rms_e=rms, **over), p))
-            out.append(rec("mc", f"plant{p}", 3, mode, "gauss-seidel",
-                           good(3, settle=(settle[p] if settle and mode == 1 else 2.3)), p))
+            out.append(
+                rec(
+                    "mc",
+                    f"plant{p}",
+                    3,
+                    mode,
+                    "gauss-seidel",
+                    good(3, settle=(settle[p] if settle and mode == 1 else 2.3)),
+                    p,
+                )
+            )
     return out
 
 
@@ -174,8 +212,8 @@ def test_mc_required_share():
 
 def test_mc_percentile_worst_and_counts():
     n = 20
-    rms = np.linspace(0.1e-3, 2.1e-3, n)            # worst 2.1 mm > 2 mm
-    settle = [2.3] * 18 + [2.6, math.inf]           # 18 of 20 < 19 required
+    rms = np.linspace(0.1e-3, 2.1e-3, n)  # worst 2.1 mm > 2 mm
+    settle = [2.3] * 18 + [2.6, math.inf]  # 18 of 20 < 19 required
     rows = RM.evaluate(mc_records(n, rms, rms * 2, settle))
     assert row(rows, "mc.rms_p95").values[1, "gauss-seidel"] == pytest.approx(np.percentile(rms, 95))
     assert row(rows, "mc.rms_p95").passed == {"gauss-seidel": np.percentile(rms, 95) <= 1e-3}
@@ -203,7 +241,7 @@ def test_mc_faults_and_limit_cycles_in_any_plant_fail():
 
 def test_mc_a_failed_run_fails_the_set():
     records = mc_records(20, np.full(20, 0.3e-3), np.full(20, 0.6e-3))
-    records[0] = dict(records[0], status="error", metrics=None)      # plant 0, Case 1, C1
+    records[0] = dict(records[0], status="error", metrics=None)  # plant 0, Case 1, C1
     rows = RM.evaluate(records)
     for key in ("mc.rms_p95", "mc.rms_worst", "mc.faults", "mc.beats_m4"):
         assert row(rows, key).passed == {"gauss-seidel": False}, key
@@ -218,8 +256,10 @@ def test_format():
 
 
 def test_sets_with_the_same_group_names_stay_apart():
-    records = [rec("sensing", "S1", 1, 1, "gauss-seidel", good(1, rms_e=1.2e-3)),
-               rec("sens_d0", "S1", 1, 1, "gauss-seidel", good(1, rms_e=0.1e-3))]
+    records = [
+        rec("sensing", "S1", 1, 1, "gauss-seidel", good(1, rms_e=1.2e-3)),
+        rec("sens_d0", "S1", 1, 1, "gauss-seidel", good(1, rms_e=0.1e-3)),
+    ]
     rows = RM.evaluate(records)
     judged = row(rows, "sensing.S1.case1.rms_z1")
     assert judged.values[1, "gauss-seidel"] == 1.2e-3 and judged.passed == {"gauss-seidel": False}

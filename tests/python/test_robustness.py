@@ -1,11 +1,10 @@
 """Whatever a master feeds them, the FMUs neither crash nor hand on NaN: random inputs, extreme finite
 values, NaN and infinities, through fmpy (fixed seeds, so a failure reproduces)."""
+
 import math
 import random
 
 import pytest
-from fmpy.fmi1 import FMICallException
-
 from fmu_util import Slave
 
 EXTREMES = [0.0, 1e-300, -1e-300, 1e300, -1e300, 1e10, -1e10, float("nan"), float("inf"), -float("inf")]

@@ -10,6 +10,7 @@ test (`test_target[<key>]`), for C1 under every master the set uses:
 C2 and mode 4 are reported in the table, not asserted. A run that cannot run (a parameter or mode the
 packaged FMUs lack) fails its targets and `test_every_run_runs`.
 """
+
 import os
 import sys
 
@@ -31,8 +32,9 @@ KEYS = _target_keys()
 @pytest.fixture(scope="session")
 def quick(controller_fmu, tmp_path_factory):
     out = tmp_path_factory.mktemp("robustness")
-    return R.execute(quick=True, out=out, workers=os.cpu_count(), progress=False,
-                     log=lambda m: print(m, file=sys.stderr)), out
+    return R.execute(
+        quick=True, out=out, workers=os.cpu_count(), progress=False, log=lambda m: print(m, file=sys.stderr)
+    ), out
 
 
 def test_every_run_runs(quick):
@@ -45,8 +47,9 @@ def test_every_run_runs(quick):
 def test_target(quick, key):
     o, _ = quick
     (r,) = [r for r in o.rows if r.key == key]
-    cells = ", ".join(f"{RM.MASTER_TAG[ma]} {dict(RM.CTRLS)[mo]} {RM.fmt(v, r.unit)}"
-                      for (mo, ma), v in sorted(r.values.items()))
+    cells = ", ".join(
+        f"{RM.MASTER_TAG[ma]} {dict(RM.CTRLS)[mo]} {RM.fmt(v, r.unit)}" for (mo, ma), v in sorted(r.values.items())
+    )
     assert not r.failed, f"{r.metric} ({r.unit}) target {r.target}: {cells}"
 
 
@@ -55,9 +58,18 @@ def test_outputs_written(quick):
     assert (out / "runs.csv").read_text().count("\n") == len(o.records) + 1
     assert (out / "mc_plants.csv").read_text().count("\n") == R.MC_PLANTS_QUICK + 1
     names = {p.name for p in o.figures}
-    assert {"nominal_case1.png", "sensing_S1.png", "sensing_S2.png", "sensing_S3.png", "mc_histograms.png",
-            "mc_worst_case1.png", "mc_worst_case3.png", "valve_tau20ms.png", "margins_soft400.png",
-            "margins_soft600.png"} <= names
+    assert {
+        "nominal_case1.png",
+        "sensing_S1.png",
+        "sensing_S2.png",
+        "sensing_S3.png",
+        "mc_histograms.png",
+        "mc_worst_case1.png",
+        "mc_worst_case3.png",
+        "valve_tau20ms.png",
+        "margins_soft400.png",
+        "margins_soft600.png",
+    } <= names
     for p in o.figures:
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", p
     lines = (out / "table.txt").read_text().splitlines()
@@ -75,9 +87,9 @@ def test_campaign_covers_the_sets():
     assert [c for c in full if c["set"] != "mc"] == [c for c in quick if c["set"] != "mc"]
     qp = [c["plant"] for c in quick if c["set"] == "mc"]
     fp = [c["plant"] for c in full if c["set"] == "mc"]
-    assert qp == fp[:len(qp)]
+    assert qp == fp[: len(qp)]
     modes = {}
-    for c in full:    # every robustness figure for C1, C2 and mode 4 side by side
+    for c in full:  # every robustness figure for C1, C2 and mode 4 side by side
         modes.setdefault((c["set"], c["group"], c["case"], c["master"]), set()).add(c["mode"])
     assert all(m == {1, 2, 4} for m in modes.values())
     assert {c["master"] for c in full if c["set"] != "mc"} == {"gauss-seidel", "jacobi"}
@@ -89,7 +101,7 @@ def test_monte_carlo_draws_around_the_controllers_assumed_plant():
     for name, lo, hi in R.MC_FACTORS:
         f = [p[name] / R.ASSUMED[name] for p in plants]
         assert lo <= min(f) and max(f) <= hi, name
-        assert max(f) - min(f) > 0.8 * (hi - lo), name     # the whole range is used
+        assert max(f) - min(f) > 0.8 * (hi - lo), name  # the whole range is used
     assert all(0.0 <= p["tau_spool"] <= R.MC_TAU_MAX for p in plants)
     assert R.mc_plants(100, seed=1) == plants and R.mc_plants(100, seed=2) != plants
 
@@ -107,8 +119,10 @@ def test_simulate_refuses_what_the_fmus_lack(controller_fmu):
 
 def test_runs_are_reproducible_and_independent_of_the_pool(controller_fmu):
     s2 = R.SENSING["S2"]
-    cfgs = [R.config("sensing", "S2", 1, 1, "jacobi", controller=s2["controller"], sensor=s2["sensor"], seed=s)
-            for s in (5, 5, 6)]
+    cfgs = [
+        R.config("sensing", "S2", 1, 1, "jacobi", controller=s2["controller"], sensor=s2["sensor"], seed=s)
+        for s in (5, 5, 6)
+    ]
     serial = R.run_all(cfgs, workers=1, progress=False)
     pooled = R.run_all(cfgs, workers=2, progress=False)
     for a, b in zip(serial, pooled):
@@ -116,9 +130,9 @@ def test_runs_are_reproducible_and_independent_of_the_pool(controller_fmu):
         assert a["metrics"] == b["metrics"]
         for k in a["signals"]:
             assert R.np.array_equal(a["signals"][k], b["signals"][k], equal_nan=True), k
-    assert serial[0]["metrics"] == serial[1]["metrics"]            # same seed, same run
-    assert serial[0]["metrics"]["rms_e"] != serial[2]["metrics"]["rms_e"]   # another noise realization
+    assert serial[0]["metrics"] == serial[1]["metrics"]  # same seed, same run
+    assert serial[0]["metrics"]["rms_e"] != serial[2]["metrics"]["rms_e"]  # another noise realization
     fed = serial[0]["signals"]["x_dot_meas"]
     true = serial[0]["signals"]["x_dot"]
-    noise = fed[3:-1] - true[1:-3]                                   # two samples late, 2 mm/s rms
+    noise = fed[3:-1] - true[1:-3]  # two samples late, 2 mm/s rms
     assert R.np.std(noise) == pytest.approx(2e-3, rel=0.1)

@@ -4,6 +4,7 @@ add no noise (the two sensor implementations draw different noise streams).
 A sample of the campaign's own configurations: nominal, the noise-free sensing case S3 (quantized,
 differentiated, delayed position), valve dynamics, a stability margin and Monte Carlo plants, under both
 masters where the campaign uses them."""
+
 import math
 
 import numpy as np

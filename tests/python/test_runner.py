@@ -4,6 +4,7 @@ Every column of `ims_cosim.run` for the paper's six runs under both masters, par
 sensor model with noise off (delay, quantization, differentiated velocity) against an independent Python
 reference of it written here. Needs target/release/ims-runner (scripts/test.sh builds it).
 """
+
 import numpy as np
 import pytest
 
@@ -16,18 +17,25 @@ from ims_cosim.cosim import COLUMNS
 @pytest.fixture(scope="module")
 def native(controller_fmu):
     if not backends.native_binary().exists():
-        pytest.fail(f"{backends.native_binary()} is missing: `cargo build --release -p ims-runner` "
-                    "(scripts/test.sh does)")
+        pytest.fail(
+            f"{backends.native_binary()} is missing: `cargo build --release -p ims-runner` (scripts/test.sh does)"
+        )
     fmu_dir = controller_fmu.parent
 
     def go(configs):
         return backends.run_native(configs, fmu_dir)
+
     return go
 
 
 def _cfg(case, mode, master, **kw):
-    return {"case": case, "master": master, "controller": {"mode": mode, **kw.pop("controller", {})},
-            "record": COLUMNS, **kw}
+    return {
+        "case": case,
+        "master": master,
+        "controller": {"mode": mode, **kw.pop("controller", {})},
+        "record": COLUMNS,
+        **kw,
+    }
 
 
 def assert_same(nat, ref, what):
@@ -51,7 +59,7 @@ def test_paper_runs_match_fmpy(native, controller_fmu, master):
 
 def test_overrides_match_fmpy(native, controller_fmu):
     plant, ctrl = {"m": 520.0, "beta_e": 0.6e9, "tolerance": 1e-8}, {"k1": 30.0, "gamma_3": 2e7}
-    res, = native([_cfg(1, 1, "jacobi", plant=plant, controller=ctrl)])
+    (res,) = native([_cfg(1, 1, "jacobi", plant=plant, controller=ctrl)])
     assert res["status"] == "ok", res["error"]
     ref = run(1, mode=1, master="jacobi", plant=plant, controller=ctrl, fmu_dir=controller_fmu.parent)
     assert_same(res["signals"], ref, "overrides")
@@ -77,17 +85,17 @@ def test_sensor_without_noise_matches_a_reference(native, controller_fmu, master
     sensor = {"x_quant": 1e-6, "delay": 2, "velocity": "difference"}
     cfg = _cfg(1, 1, master, sensor=sensor)
     cfg["record"] = COLUMNS + ["x_meas", "x_dot_meas"]
-    res, = native([cfg])
+    (res,) = native([cfg])
     assert res["status"] == "ok", res["error"]
     ref_sensor = ReferenceSensor(1e-6, 2, 0.005)
     ref = run(1, mode=1, master=master, fmu_dir=controller_fmu.parent, sensor=ref_sensor)
     assert_same(res["signals"], ref, f"sensor {master}")
     # What the controller received, sample by sample.
     fed = [ref_sensor.readings[max(0, k - 2)] for k in range(len(ref_sensor.readings))]
-    got = res["signals"]["x_meas"][:len(fed)]
+    got = res["signals"]["x_meas"][: len(fed)]
     assert np.array_equal(got, np.array([f[0] for f in fed]))
     # The delayed, quantized position really differs from the plant's: the sensor is in the loop.
-    assert np.max(np.abs(res["signals"]["x_meas"][:len(fed)] - ref["x"][:len(fed)])) > 1e-4
+    assert np.max(np.abs(res["signals"]["x_meas"][: len(fed)] - ref["x"][: len(fed)])) > 1e-4
 
 
 def test_a_failed_run_does_not_stop_the_batch(native):

@@ -1,6 +1,6 @@
 """ImsScenario against the independent formulas of the paper's three cases and of case 4 (your own move)."""
-import pytest
 
+import pytest
 from cases_reference import CASES
 from fmu_util import Slave
 
@@ -80,4 +80,3 @@ def test_case_4_is_your_own_move_and_load(scenario_fmu):
         s.fmu.doStep(t, 0.005)
     s.close()
     assert worst <= 1e-12
-

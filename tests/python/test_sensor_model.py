@@ -1,10 +1,11 @@
 """The robustness campaign's sensor model (tools/ims_cosim/sensor.py): quantization, delay, differentiation,
 seeded noise, and how the co-simulation master feeds it (one reading per communication point)."""
+
 import numpy as np
 import pytest
 
 from ims_cosim import run
-from ims_cosim.sensor import Sensor, SensorSpec, quantize
+from ims_cosim.sensor import Sensor, quantize
 
 H = 0.005
 
@@ -33,7 +34,7 @@ def test_quantize_rounds_to_the_nearest_multiple_halves_up():
     xs = np.arange(-1000, 1000) * 3.7e-7
     q = np.array([quantize(x, 1e-6) for x in xs])
     assert np.all(np.abs(q - xs) <= 0.5e-6 + 1e-18)
-    assert np.allclose(q / 1e-6, np.round(q / 1e-6), atol=1e-6)   # every value a multiple of 1 um
+    assert np.allclose(q / 1e-6, np.round(q / 1e-6), atol=1e-6)  # every value a multiple of 1 um
 
 
 def test_quantized_position_in_the_reading():
@@ -47,19 +48,19 @@ def test_delay_hands_on_the_reading_of_delay_samples_earlier(delay):
     s = Sensor({"delay": delay}, H)
     got = feed(s, 12)
     for k, g in enumerate(got):
-        assert g == truth(max(k - delay, 0)), k   # the first reading fills the delay line
+        assert g == truth(max(k - delay, 0)), k  # the first reading fills the delay line
     assert s.history == got
 
 
 def test_difference_is_the_backward_difference_of_the_quantized_position():
     s = Sensor({"x_quant": 1e-6, "velocity": "difference"}, H)
     got = feed(s, 20)
-    assert got[0][1] == 0.0                       # no previous sample
+    assert got[0][1] == 0.0  # no previous sample
     for k in range(1, 20):
         xm, xm_prev = quantize(truth(k)[0], 1e-6), quantize(truth(k - 1)[0], 1e-6)
         assert got[k][0] == xm
         assert got[k][1] == (xm - xm_prev) / H
-        assert got[k][1] == pytest.approx(1e-4 / H, abs=1e-6 / H)   # the true 0.02 m/s within one quantum
+        assert got[k][1] == pytest.approx(1e-4 / H, abs=1e-6 / H)  # the true 0.02 m/s within one quantum
     assert all(g[2:] == truth(k)[2:] for k, g in enumerate(got))
 
 
@@ -110,12 +111,21 @@ def test_noise_statistics():
     for col, mean, std in ((0, 0.1, 5e-6), (2, 1e6, 5e4), (3, 2e6, 5e4)):
         assert abs(got[:, col].mean() - mean) < 4 * std / np.sqrt(n)
         assert got[:, col].std() == pytest.approx(std, rel=0.03)
-    assert abs(np.corrcoef(got[:, 2], got[:, 3])[0, 1]) < 0.03   # P1 and P2 noise independent
+    assert abs(np.corrcoef(got[:, 2], got[:, 3])[0, 1]) < 0.03  # P1 and P2 noise independent
 
 
-@pytest.mark.parametrize("bad", [{"x_noise": -1.0}, {"p_noise": float("nan")}, {"velocity": "estimated"},
-                                 {"delay": 1.5}, {"delay": -1}, {"v_noise": 1e-3, "velocity": "unused"},
-                                 {"x_resolution": 1e-6}])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        {"x_noise": -1.0},
+        {"p_noise": float("nan")},
+        {"velocity": "estimated"},
+        {"delay": 1.5},
+        {"delay": -1},
+        {"v_noise": 1e-3, "velocity": "unused"},
+        {"x_resolution": 1e-6},
+    ],
+)
 def test_nonsense_settings_are_refused(bad):
     with pytest.raises((ValueError, KeyError)):
         Sensor(bad, H)
@@ -144,7 +154,7 @@ def test_one_reading_per_communication_point(controller_fmu, master):
     n = len(d["t"]) - 1
     assert len(s.history) == (n + 1 if master == "gauss-seidel" else n)
     fed = np.array(s.history)
-    expect = np.array([quantize(x, 1e-6) for x in d["x"][:len(fed)]])
-    assert np.array_equal(fed[1:, 0], expect[:-1])      # one sample late
+    expect = np.array([quantize(x, 1e-6) for x in d["x"][: len(fed)]])
+    assert np.array_equal(fed[1:, 0], expect[:-1])  # one sample late
     assert fed[0, 0] == expect[0]
-    assert np.array_equal(fed[1:, 2], d["P1"][:len(fed) - 1])
+    assert np.array_equal(fed[1:, 2], d["P1"][: len(fed) - 1])

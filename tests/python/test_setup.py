@@ -1,4 +1,5 @@
 """scripts/tools.tsv and scripts/setup.sh: one table of external commands, checks that run them."""
+
 import os
 import pathlib
 import subprocess
@@ -20,13 +21,23 @@ def _check(path_dirs):
     for var in ("CARGO_HOME", "RUSTUP_HOME"):
         if var in os.environ:
             env[var] = os.environ[var]
-    return subprocess.run(["/bin/bash", str(SETUP), "--all", "--check"], env=env, cwd=ROOT, capture_output=True,
-                          text=True, timeout=300)
+    return subprocess.run(
+        ["/bin/bash", str(SETUP), "--all", "--check"], env=env, cwd=ROOT, capture_output=True, text=True, timeout=300
+    )
 
 
 def test_table_rows_name_where_each_tool_comes_from():
-    assert {"wine", "wineboot", "wineserver", "qemu-aarch64", "qemu-system-arm", "x86_64-w64-mingw32-gcc",
-            "aarch64-linux-gnu-gcc", "cargo-zigbuild", "zig"} <= set(TOOLS)
+    assert {
+        "wine",
+        "wineboot",
+        "wineserver",
+        "qemu-aarch64",
+        "qemu-system-arm",
+        "x86_64-w64-mingw32-gcc",
+        "aarch64-linux-gnu-gcc",
+        "cargo-zigbuild",
+        "zig",
+    } <= set(TOOLS)
     for name, (group, source, package, check) in TOOLS.items():
         assert group in {"run", "test"}, name
         assert source in {"apt", "rustup", "cargo", "pip", "toolchain"}, name

@@ -7,6 +7,7 @@
   (libcosim's fixed-step algorithm is a Jacobi master), and the paper's load-estimate claim.
 - `fmu-build parameter-set` turns a datasheet into parameter sets that give both FMUs the same cylinder.
 """
+
 import math
 import subprocess
 import xml.etree.ElementTree as ET
@@ -14,13 +15,14 @@ import zipfile
 
 import numpy as np
 import pytest
-
 from conftest import FMU_DIR, ROOT
 
 SCHEMA = ROOT / "tests" / "ssp" / "schema"
 SSP = FMU_DIR / "ImsClosedLoop.ssp"
-NS = {"ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
-      "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+NS = {
+    "ssd": "http://ssp-standard.org/SSP1/SystemStructureDescription",
+    "ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues",
+}
 SHARED = ["A1", "A2", "V01", "V02", "x_max", "Ps", "Pt"]
 
 
@@ -49,8 +51,9 @@ def _parameters(ssv_bytes):
 
 def test_package_layout(package):
     assert sorted(package) == sorted(
-        ["SystemStructure.ssd"] + [f"resources/{i}.{e}" for i in ("ImsScenario", "ImsController", "ImsPlant")
-                                   for e in ("fmu", "ssv")])
+        ["SystemStructure.ssd"]
+        + [f"resources/{i}.{e}" for i in ("ImsScenario", "ImsController", "ImsPlant") for e in ("fmu", "ssv")]
+    )
     for ident in ("ImsScenario", "ImsController", "ImsPlant"):
         assert package[f"resources/{ident}.fmu"] == (FMU_DIR / f"{ident}.fmu").read_bytes()
 
@@ -75,12 +78,20 @@ def test_schema_validation_catches_a_broken_ssd(package):
 
 def test_ssd_wires_the_loop_and_steps_at_5_ms(package):
     root = ET.fromstring(package["SystemStructure.ssd"])
-    pairs = {(c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-             for c in root.iterfind(".//ssd:Connection", NS)}
-    assert pairs == {("ImsScenario", "x_d", "ImsController", "x_d"), ("ImsScenario", "F_ext", "ImsPlant", "F_ext"),
-                     ("ImsPlant", "x", "ImsController", "x"), ("ImsPlant", "x_dot", "ImsController", "x_dot"),
-                     ("ImsPlant", "P1", "ImsController", "P1"), ("ImsPlant", "P2", "ImsController", "P2"),
-                     ("ImsController", "u_v1", "ImsPlant", "u_v1"), ("ImsController", "u_v2", "ImsPlant", "u_v2")}
+    pairs = {
+        (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+        for c in root.iterfind(".//ssd:Connection", NS)
+    }
+    assert pairs == {
+        ("ImsScenario", "x_d", "ImsController", "x_d"),
+        ("ImsScenario", "F_ext", "ImsPlant", "F_ext"),
+        ("ImsPlant", "x", "ImsController", "x"),
+        ("ImsPlant", "x_dot", "ImsController", "x_dot"),
+        ("ImsPlant", "P1", "ImsController", "P1"),
+        ("ImsPlant", "P2", "ImsController", "P2"),
+        ("ImsController", "u_v1", "ImsPlant", "u_v1"),
+        ("ImsController", "u_v2", "ImsPlant", "u_v2"),
+    }
     exp = root.find("ssd:DefaultExperiment", NS)
     assert float(exp.get("startTime")) == 0.0 and float(exp.get("stopTime")) == 7.0
     step = [e for e in exp.iter() if e.tag.endswith("FixedStepAlgorithm")]
@@ -110,8 +121,15 @@ def _libcosim_case1(tmp_path):
     vrs = {}
     for name, idx in infos.items():
         vrs[name] = {v.name.decode(): v.reference for v in ex.slave_variables(idx)}
-    want = [("ImsPlant", "x"), ("ImsPlant", "P1"), ("ImsPlant", "P2"), ("ImsController", "u_v1"),
-            ("ImsController", "u_v2"), ("ImsController", "F_hat"), ("ImsScenario", "F_ext")]
+    want = [
+        ("ImsPlant", "x"),
+        ("ImsPlant", "P1"),
+        ("ImsPlant", "P2"),
+        ("ImsController", "u_v1"),
+        ("ImsController", "u_v2"),
+        ("ImsController", "F_hat"),
+        ("ImsScenario", "F_ext"),
+    ]
     n = int(round(7.0 / 0.005))
     rows = []
     for k in range(n):
@@ -132,25 +150,67 @@ def test_libcosim_runs_the_package_and_reproduces_case_1(package, tmp_path):
     # The same loop under fmpy's Jacobi master with the SSV's parameters. libcosim keeps time in integer
     # nanoseconds, so its communication points differ from fmpy's in the last bits: measured up to 2.4e-11
     # relative (u_v1); the tolerance is 1e-9.
-    ref = run(case=1, mode=1, master="jacobi",
-              controller=_parameters(package["resources/ImsController.ssv"]),
-              plant=_parameters(package["resources/ImsPlant.ssv"]))
-    for key, col in [("ImsPlant.x", "x"), ("ImsPlant.P1", "P1"), ("ImsController.u_v1", "u_v1"),
-                     ("ImsController.F_hat", "F_hat")]:
+    ref = run(
+        case=1,
+        mode=1,
+        master="jacobi",
+        controller=_parameters(package["resources/ImsController.ssv"]),
+        plant=_parameters(package["resources/ImsPlant.ssv"]),
+    )
+    for key, col in [
+        ("ImsPlant.x", "x"),
+        ("ImsPlant.P1", "P1"),
+        ("ImsController.u_v1", "u_v1"),
+        ("ImsController.F_hat", "F_hat"),
+    ]:
         a, b = ours[key], ref[col][1:]
         scale = float(np.max(np.abs(b)))
         assert float(np.max(np.abs(a - b))) <= 1e-9 * scale, (key, float(np.max(np.abs(a - b))) / scale)
 
 
 def _fmu_build(*args):
-    return subprocess.run(["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build", "--", *args],
-                          cwd=ROOT, capture_output=True, text=True)
+    return subprocess.run(
+        ["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-build", "--", *args],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
 
 
-DATASHEET = ["--bore-mm", "63", "--rod-mm", "36", "--stroke-mm", "500", "--dead-volume-head-l", "0.4",
-             "--dead-volume-rod-l", "0.3", "--supply-bar-abs", "161", "--tank-bar-abs", "3", "--valve1-flow-lpm", "60",
-             "--valve1-dp-bar", "35", "--valve2-flow-lpm", "40", "--valve2-dp-bar", "35", "--mass-kg", "150",
-             "--mass-min-kg", "100", "--mass-max-kg", "300", "--load-min-n", "-15000", "--load-max-n", "5000"]
+DATASHEET = [
+    "--bore-mm",
+    "63",
+    "--rod-mm",
+    "36",
+    "--stroke-mm",
+    "500",
+    "--dead-volume-head-l",
+    "0.4",
+    "--dead-volume-rod-l",
+    "0.3",
+    "--supply-bar-abs",
+    "161",
+    "--tank-bar-abs",
+    "3",
+    "--valve1-flow-lpm",
+    "60",
+    "--valve1-dp-bar",
+    "35",
+    "--valve2-flow-lpm",
+    "40",
+    "--valve2-dp-bar",
+    "35",
+    "--mass-kg",
+    "150",
+    "--mass-min-kg",
+    "100",
+    "--mass-max-kg",
+    "300",
+    "--load-min-n",
+    "-15000",
+    "--load-max-n",
+    "5000",
+]
 
 
 def test_datasheet_command_writes_one_cylinder_for_both(tmp_path):
@@ -159,8 +219,8 @@ def test_datasheet_command_writes_one_cylinder_for_both(tmp_path):
     ctrl = _parameters((tmp_path / "ImsController.ssv").read_bytes())
     plant = _parameters((tmp_path / "ImsPlant.ssv").read_bytes())
     _schema("SystemStructureParameterValues.xsd").validate(str(tmp_path / "ImsPlant.ssv"))
-    assert ctrl["A1"] == plant["A1"] == pytest.approx(math.pi / 4 * 0.063 ** 2, rel=1e-15)
-    assert ctrl["A2"] == plant["A2"] == pytest.approx(math.pi / 4 * (0.063 ** 2 - 0.036 ** 2), rel=1e-15)
+    assert ctrl["A1"] == plant["A1"] == pytest.approx(math.pi / 4 * 0.063**2, rel=1e-15)
+    assert ctrl["A2"] == plant["A2"] == pytest.approx(math.pi / 4 * (0.063**2 - 0.036**2), rel=1e-15)
     assert ctrl["Ps"] == plant["Ps"] == 161e5 and ctrl["Pt"] == plant["Pt"] == 3e5
     assert ctrl["kv1"] == plant["kv1"] == pytest.approx(60 / 6e4 / math.sqrt(35e5), rel=1e-15)
     assert ctrl["kv2"] == plant["kv2"] == pytest.approx(40 / 6e4 / math.sqrt(35e5), rel=1e-15)
@@ -178,10 +238,38 @@ def test_datasheet_command_refuses_nonsense_with_the_reason(tmp_path):
     assert not (tmp_path / "ImsPlant.ssv").exists()
 
 
-SMALL = ["--bore-mm", "50", "--rod-mm", "28", "--stroke-mm", "400", "--dead-volume-head-l", "0.2",
-         "--dead-volume-rod-l", "0.2", "--supply-bar-abs", "161", "--tank-bar-abs", "1", "--valve1-kv", "3.5e-7",
-         "--valve2-kv", "3.5e-7", "--mass-kg", "100", "--mass-min-kg", "80", "--mass-max-kg", "150",
-         "--load-min-n", "-10000", "--load-max-n", "10000", "--sample-time-ms", "2"]
+SMALL = [
+    "--bore-mm",
+    "50",
+    "--rod-mm",
+    "28",
+    "--stroke-mm",
+    "400",
+    "--dead-volume-head-l",
+    "0.2",
+    "--dead-volume-rod-l",
+    "0.2",
+    "--supply-bar-abs",
+    "161",
+    "--tank-bar-abs",
+    "1",
+    "--valve1-kv",
+    "3.5e-7",
+    "--valve2-kv",
+    "3.5e-7",
+    "--mass-kg",
+    "100",
+    "--mass-min-kg",
+    "80",
+    "--mass-max-kg",
+    "150",
+    "--load-min-n",
+    "-10000",
+    "--load-max-n",
+    "10000",
+    "--sample-time-ms",
+    "2",
+]
 
 
 def test_ssp_refuses_a_paper_case_the_cylinder_cannot_run(tmp_path):
@@ -194,8 +282,20 @@ def test_ssp_refuses_a_paper_case_the_cylinder_cannot_run(tmp_path):
 
 def test_ssp_of_your_own_move_steps_at_t_s_and_runs_case_4(tmp_path):
     ssp = tmp_path / "own.ssp"
-    r = _fmu_build("parameter-set", *SMALL, "--move-from-mm", "50", "--move-to-mm", "350", "--load-n", "-5000",
-                   "--out", str(tmp_path), "--ssp", str(ssp))
+    r = _fmu_build(
+        "parameter-set",
+        *SMALL,
+        "--move-from-mm",
+        "50",
+        "--move-to-mm",
+        "350",
+        "--load-n",
+        "-5000",
+        "--out",
+        str(tmp_path),
+        "--ssp",
+        str(ssp),
+    )
     assert r.returncode == 0, r.stderr
     with zipfile.ZipFile(ssp) as z:
         ssd = ET.fromstring(z.read("SystemStructure.ssd"))

@@ -9,6 +9,7 @@ A config is the dict of `spec.config` (the ims-runner's RunConfig). A result is
   recorded samples as raw f64), each run resets the instances.
 - "fmpy": `ims_cosim.run` (the paper's harness), whose FMUs are also loaded once per process.
 """
+
 import contextlib
 import io
 import json
@@ -44,13 +45,19 @@ def build_native(log=print):
     binary = native_binary()
     if "IMS_RUNNER" in os.environ or paths.checkout_root() is None:
         if not binary.is_file():
-            raise FileNotFoundError(f"the native runner {binary} does not exist"
-                                    + (" (IMS_RUNNER)" if "IMS_RUNNER" in os.environ else
-                                       ": reinstall the ims-fmu-tools wheel, which carries it"))
+            raise FileNotFoundError(
+                f"the native runner {binary} does not exist"
+                + (
+                    " (IMS_RUNNER)"
+                    if "IMS_RUNNER" in os.environ
+                    else ": reinstall the ims-fmu-tools wheel, which carries it"
+                )
+            )
         return binary
     log("[campaign] building the native runner (cargo build --release -p ims-runner)")
-    subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "ims-runner"], cwd=paths.checkout_root(),
-                   check=True)
+    subprocess.run(
+        ["cargo", "build", "--release", "--quiet", "-p", "ims-runner"], cwd=paths.checkout_root(), check=True
+    )
     return binary
 
 
@@ -59,8 +66,13 @@ class NativeProcess:
 
     def __init__(self, binary, fmu_dir):
         self.stderr = tempfile.TemporaryFile()
-        self.proc = subprocess.Popen([str(binary), "--fmu-dir", str(fmu_dir)], stdin=subprocess.PIPE,
-                                     stdout=subprocess.PIPE, stderr=self.stderr, bufsize=1 << 20)
+        self.proc = subprocess.Popen(
+            [str(binary), "--fmu-dir", str(fmu_dir)],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=self.stderr,
+            bufsize=1 << 20,
+        )
 
     def alive(self):
         return self.proc.poll() is None
@@ -95,7 +107,7 @@ class NativeProcess:
         for r in results:
             sig = {}
             for name, n in r.get("signals", []):
-                sig[name] = samples[at:at + n]
+                sig[name] = samples[at : at + n]
                 at += n
             r["signals"] = sig
         return results
@@ -116,15 +128,25 @@ def _native(fmu_dir):
         p = _NATIVE.get(key)
         if p is None or not p.alive():
             if not native_binary().exists():
-                raise FileNotFoundError(f"the native runner {native_binary()} is missing (a checkout builds it with "
-                                        f"`cargo build --release -p ims-runner`; the wheel installs it)")
+                raise FileNotFoundError(
+                    f"the native runner {native_binary()} is missing (a checkout builds it with "
+                    f"`cargo build --release -p ims-runner`; the wheel installs it)"
+                )
             p = _NATIVE[key] = NativeProcess(native_binary(), fmu_dir)
     return p
 
 
 def run_native(configs, fmu_dir):
-    return [{"status": r["status"], "error": r.get("error"), "seconds": r["seconds"], "signals": r["signals"],
-             "messages": r.get("messages", [])} for r in _native(fmu_dir).request(configs)]
+    return [
+        {
+            "status": r["status"],
+            "error": r.get("error"),
+            "seconds": r["seconds"],
+            "signals": r["signals"],
+            "messages": r.get("messages", []),
+        }
+        for r in _native(fmu_dir).request(configs)
+    ]
 
 
 def _fmpy_one(cfg, fmu_dir):
@@ -136,19 +158,28 @@ def _fmpy_one(cfg, fmu_dir):
         raise KeyError(f"record: the fmpy runner has no signal {unknown} (it has {COLUMNS + MEASURED})")
     sensor = None
     if cfg.get("sensor"):
-        from ims_cosim.sensor import Sensor   # the Python twin of physics/ims-sensor
+        from ims_cosim.sensor import Sensor  # the Python twin of physics/ims-sensor
 
         sensor = Sensor(dict(cfg["sensor"]), cfg["step"], cfg["seed"])
     ctrl = dict(cfg.get("controller", {}))
     mode = int(ctrl.pop("mode", 1))
-    d = run(cfg["case"], mode=mode, master=cfg["master"], h=cfg["step"], stop=cfg.get("stop"),
-            controller=ctrl, plant=cfg.get("plant", {}), fmu_dir=fmu_dir, sensor=sensor)
+    d = run(
+        cfg["case"],
+        mode=mode,
+        master=cfg["master"],
+        h=cfg["step"],
+        stop=cfg.get("stop"),
+        controller=ctrl,
+        plant=cfg.get("plant", {}),
+        fmu_dir=fmu_dir,
+        sensor=sensor,
+    )
     signals = {k: d[k] for k in record if k in COLUMNS}
     if any(r in MEASURED for r in record):
         fed = np.full((len(d["t"]), 4), np.nan)
         if sensor is not None:
             hist = np.array(sensor.history)
-            fed[:len(hist)] = hist
+            fed[: len(hist)] = hist
         else:
             fed[:] = np.column_stack([d["x"], d["x_dot"], d["P1"], d["P2"]])
         for i, name in enumerate(MEASURED):
@@ -161,7 +192,7 @@ def run_fmpy(configs, fmu_dir):
     out = []
     for cfg in configs:
         t0 = time.perf_counter()
-        messages = io.StringIO()   # fmpy prints the FMUs' log messages
+        messages = io.StringIO()  # fmpy prints the FMUs' log messages
         try:
             with contextlib.redirect_stdout(messages):
                 signals = _fmpy_one(cfg, fmu_dir)

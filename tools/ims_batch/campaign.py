@@ -5,6 +5,7 @@ scheduler address the same tasks go to any Dask cluster. Each worker loads the F
 keeps them for every batch it gets. All sampling is done before the first task (spec.expand), so the table
 does not depend on the number of workers or on the order in which batches finish.
 """
+
 import json
 import logging
 import math
@@ -43,12 +44,17 @@ def security(tls_ca_file=None, tls_cert=None, tls_key=None):
         return None
     from distributed.security import Security
 
-    missing = [n for n, v in (("--tls-ca-file", tls_ca_file), ("--tls-cert", tls_cert), ("--tls-key", tls_key))
-               if not v]
+    missing = [
+        n for n, v in (("--tls-ca-file", tls_ca_file), ("--tls-cert", tls_cert), ("--tls-key", tls_key)) if not v
+    ]
     if missing:
         raise ValueError(f"TLS needs the CA, the client certificate and its key: {', '.join(missing)} missing")
-    return Security(tls_ca_file=str(tls_ca_file), tls_client_cert=str(tls_cert), tls_client_key=str(tls_key),
-                    require_encryption=True)
+    return Security(
+        tls_ca_file=str(tls_ca_file),
+        tls_client_cert=str(tls_cert),
+        tls_client_key=str(tls_key),
+        require_encryption=True,
+    )
 
 
 def client_for(workers=None, scheduler=None, sec=None):
@@ -57,8 +63,13 @@ def client_for(workers=None, scheduler=None, sec=None):
 
     if scheduler:
         return Client(scheduler, security=sec) if sec is not None else Client(scheduler), None
-    cluster = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                           dashboard_address=None, silence_logs=logging.ERROR)
+    cluster = LocalCluster(
+        n_workers=workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=None,
+        silence_logs=logging.ERROR,
+    )
     return Client(cluster), cluster
 
 
@@ -78,8 +89,10 @@ class _Losses:
         with self._lock:
             self.events.append({"worker": msg.get("worker"), "tasks": held, "expected": bool(msg.get("expected"))})
         how = "closed" if msg.get("expected") else "lost"
-        self.log(f"[campaign] worker {msg.get('worker')} {how} while it held {len(held)} task(s)"
-                 + ("; they are retried on the other workers" if held else ""))
+        self.log(
+            f"[campaign] worker {msg.get('worker')} {how} while it held {len(held)} task(s)"
+            + ("; they are retried on the other workers" if held else "")
+        )
 
     @property
     def lost(self):
@@ -107,8 +120,11 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
     futures, pending = [], {}
     for start in range(0, n, batch):
         idx = list(range(start, min(n, start + batch)))
-        futures.append(client.submit(worker.task, runner, idx, [runs[i][1] for i in idx], bundle, spec.metrics,
-                                     spec.window, pure=False))
+        futures.append(
+            client.submit(
+                worker.task, runner, idx, [runs[i][1] for i in idx], bundle, spec.metrics, spec.window, pure=False
+            )
+        )
         pending[futures[-1].key] = idx
     rows, run_seconds = [None] * n, []
     done = as_completed(futures)
@@ -118,10 +134,12 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
         try:
             part, secs = fut.result()
         except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the batch's runs are failed rows
-            part = [worker.row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
-                    for i in idx]
+            part = [
+                worker.row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
+                for i in idx
+            ]
             secs = []
-        fut.release()   # the result is here: a worker lost from now on costs no recomputation
+        fut.release()  # the result is here: a worker lost from now on costs no recomputation
         for r in part:
             if rows[r["run"]] is not None:
                 raise RuntimeError(f"run {r['run']} came back twice")
@@ -136,8 +154,18 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
     return rows, run_seconds, losses
 
 
-def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_dir=FMU_DIR, batch_size=None,
-            progress=True, log=print, sec=None):
+def execute(
+    spec,
+    out_dir,
+    runner="native",
+    workers=None,
+    scheduler=None,
+    fmu_dir=FMU_DIR,
+    batch_size=None,
+    progress=True,
+    log=print,
+    sec=None,
+):
     """Runs every run of `spec`; writes out_dir/runs.parquet and out_dir/campaign.json; returns the table.
 
     The FMUs of `fmu_dir` travel to the workers as a content-addressed bundle (fmus.py); the workers use
@@ -145,7 +173,7 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
     if runner not in backends.RUNNERS:
         raise ValueError(f"runner must be one of {backends.RUNNERS}, not {runner!r}")
     if runner == "native" and scheduler is None:
-        backends.build_native(log)   # the local cluster's workers are this installation
+        backends.build_native(log)  # the local cluster's workers are this installation
     runs = S.expand(spec)
     n = len(runs)
     client, cluster = client_for(workers, scheduler, sec)
@@ -156,8 +184,10 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
             client.wait_for_workers(1)
         n_workers = len(client.scheduler_info()["workers"])
         batch = batch_size or max(1, min(50, math.ceil(n / (4 * n_workers))))
-        log(f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
-            f"{' at ' + scheduler if scheduler else ''}")
+        log(
+            f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
+            f"{' at ' + scheduler if scheduler else ''}"
+        )
         if progress:
             from tqdm import tqdm
 
@@ -179,18 +209,31 @@ def execute(spec, out_dir, runner="native", workers=None, scheduler=None, fmu_di
     out.mkdir(parents=True, exist_ok=True)
     pq.write_table(table, out / "runs.parquet")
     failed = sum(r["status"] != "ok" for r in rows)
-    info = {"runs": n, "failed": failed, "runner": runner, "workers": n_workers, "scheduler": scheduler,
-            "batch": batch, "wall_s": wall, "runs_per_s": n / wall if wall > 0 else None,
-            "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
-            "workers_lost": losses.lost, "workers_closed": len(losses.events) - losses.lost,
-            "tasks_retried": losses.retried,
-            "load_average_1min": os.getloadavg()[0]}
+    info = {
+        "runs": n,
+        "failed": failed,
+        "runner": runner,
+        "workers": n_workers,
+        "scheduler": scheduler,
+        "batch": batch,
+        "wall_s": wall,
+        "runs_per_s": n / wall if wall > 0 else None,
+        "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
+        "workers_lost": losses.lost,
+        "workers_closed": len(losses.events) - losses.lost,
+        "tasks_retried": losses.retried,
+        "load_average_1min": os.getloadavg()[0],
+    }
     (out / "campaign.json").write_text(json.dumps(info, indent=2) + "\n")
     if losses.events:
-        log(f"[campaign] {losses.lost} worker(s) lost, {len(losses.events) - losses.lost} closed, "
-            f"{losses.retried} task(s) retried; every run is in the table once")
-    log(f"[campaign] {n - failed} ok, {failed} failed in {wall:.1f} s ({info['runs_per_s']:.1f} runs/s); "
-        f"-> {out / 'runs.parquet'}")
+        log(
+            f"[campaign] {losses.lost} worker(s) lost, {len(losses.events) - losses.lost} closed, "
+            f"{losses.retried} task(s) retried; every run is in the table once"
+        )
+    log(
+        f"[campaign] {n - failed} ok, {failed} failed in {wall:.1f} s ({info['runs_per_s']:.1f} runs/s); "
+        f"-> {out / 'runs.parquet'}"
+    )
     return table
 
 

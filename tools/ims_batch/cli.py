@@ -11,6 +11,7 @@ LocalCluster of N worker processes (default: one per core) or, with --scheduler,
 or tls:// with the --tls-* certificates); the FMUs travel with the tasks, the workers need only the wheel.
 A failed run is a row with status "error" and its message; the campaign goes on. Exit 2 on a bad spec.
 """
+
 import argparse
 import os
 import sys
@@ -24,17 +25,35 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("spec", help="campaign spec (TOML)")
     ap.add_argument("--out", required=True, help="output directory (runs.parquet, campaign.json)")
-    ap.add_argument("--workers", type=int, default=None,
-                    help=f"worker processes of the local Dask cluster (default: {os.cpu_count()}, the cores)")
-    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                    help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
-                         "(default: a local cluster)")
-    ap.add_argument("--tls-ca-file", default=None, metavar="FILE",
-                    help="with a tls:// scheduler: the CA certificate that signed the cluster's certificates")
-    ap.add_argument("--tls-cert", default=None, metavar="FILE", help="with a tls:// scheduler: this client's certificate")
+    ap.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help=f"worker processes of the local Dask cluster (default: {os.cpu_count()}, the cores)",
+    )
+    ap.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="address of a running Dask scheduler, e.g. tcp://10.0.0.5:8786 or tls://10.0.0.5:8786 "
+        "(default: a local cluster)",
+    )
+    ap.add_argument(
+        "--tls-ca-file",
+        default=None,
+        metavar="FILE",
+        help="with a tls:// scheduler: the CA certificate that signed the cluster's certificates",
+    )
+    ap.add_argument(
+        "--tls-cert", default=None, metavar="FILE", help="with a tls:// scheduler: this client's certificate"
+    )
     ap.add_argument("--tls-key", default=None, metavar="FILE", help="with a tls:// scheduler: its private key")
-    ap.add_argument("--runner", default="native", choices=RUNNERS,
-                    help="native: the ims-runner binary (default); fmpy: the ims_cosim harness")
+    ap.add_argument(
+        "--runner",
+        default="native",
+        choices=RUNNERS,
+        help="native: the ims-runner binary (default); fmpy: the ims_cosim harness",
+    )
     ap.add_argument("--fmu-dir", default=str(C.FMU_DIR), help="directory of the packaged FMUs (default: target/fmu)")
     ap.add_argument("--batch", type=int, default=None, help="runs per Dask task (default: automatic, <= 50)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -55,8 +74,17 @@ def main(argv=None):
     except (S.SpecError, OSError) as e:
         print(f"campaign: bad spec {args.spec}: {e}", file=sys.stderr)
         return 2
-    table = C.execute(spec, args.out, runner=args.runner, workers=args.workers, scheduler=args.scheduler,
-                      fmu_dir=args.fmu_dir, batch_size=args.batch, progress=not args.no_progress, sec=sec)
+    table = C.execute(
+        spec,
+        args.out,
+        runner=args.runner,
+        workers=args.workers,
+        scheduler=args.scheduler,
+        fmu_dir=args.fmu_dir,
+        batch_size=args.batch,
+        progress=not args.no_progress,
+        sec=sec,
+    )
     for line in C.summary(table, spec.metrics):
         print(line)
     return 0

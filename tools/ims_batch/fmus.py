@@ -10,6 +10,7 @@ file against its SHA-256 and returns the directory; the worker's runner loads th
 $IMS_FMU_CACHE, else $XDG_CACHE_HOME/ims-fmu/fmu, else ~/.cache/ims-fmu/fmu: a second campaign with the same
 FMUs writes nothing, one with rebuilt FMUs gets a new directory.
 """
+
 import hashlib
 import os
 import pathlib

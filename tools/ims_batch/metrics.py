@@ -3,11 +3,12 @@
 Each metric names the signals it needs; windowed metrics use the samples with t0 <= t <= t1 of the spec's
 `experiment.window` (default: the whole run). Units are in the names.
 """
+
 from dataclasses import dataclass
 
 import numpy as np
 
-EPS_T = 1e-9   # slack on window edges: sample times come from an accumulated t += h
+EPS_T = 1e-9  # slack on window edges: sample times come from an accumulated t += h
 
 
 @dataclass(frozen=True)
@@ -39,21 +40,43 @@ def _tv_rate(d):
 METRICS = {
     "rms_e_mm": Metric(("x", "x_d"), "RMS of the tracking error x - x_d (mm)", lambda d: 1e3 * _rms(_e(d))),
     "max_abs_e_mm": Metric(("x", "x_d"), "max |x - x_d| (mm)", lambda d: 1e3 * _max_abs(_e(d))),
-    "final_abs_e_mm": Metric(("x", "x_d"), "|x - x_d| at the end of the run (mm)",
-                             lambda d: 1e3 * abs(float(_e(d)[-1])), windowed=False),
+    "final_abs_e_mm": Metric(
+        ("x", "x_d"), "|x - x_d| at the end of the run (mm)", lambda d: 1e3 * abs(float(_e(d)[-1])), windowed=False
+    ),
     "rms_z1_mm": Metric(("z1",), "RMS of the controller's z1 = x - x_r (mm)", lambda d: 1e3 * _rms(d["z1"])),
-    "P_max_MPa": Metric(("P1", "P2"), "highest chamber pressure (MPa)",
-                        lambda d: 1e-6 * float(max(d["P1"].max(), d["P2"].max())) if d["P1"].size else float("nan")),
-    "P_min_MPa": Metric(("P1", "P2"), "lowest chamber pressure (MPa)",
-                        lambda d: 1e-6 * float(min(d["P1"].min(), d["P2"].min())) if d["P1"].size else float("nan")),
-    "fault_samples": Metric(("fault",), "samples with the controller's fault output set",
-                            lambda d: int(np.count_nonzero(d["fault"])), integer=True),
-    "F_hat_final_N": Metric(("F_hat",), "the controller's load estimate at the end of the run (N)",
-                            lambda d: float(d["F_hat"][-1]), windowed=False),
-    "F_hat_error_final_N": Metric(("F_hat", "F_ext"), "F_hat - F_ext at the end of the run (N)",
-                                  lambda d: float(d["F_hat"][-1] - d["F_ext"][-1]), windowed=False),
-    "x_pp_um": Metric(("x",), "peak-to-peak of the plant's x (um)",
-                      lambda d: 1e6 * float(np.ptp(d["x"])) if d["x"].size else float("nan")),
+    "P_max_MPa": Metric(
+        ("P1", "P2"),
+        "highest chamber pressure (MPa)",
+        lambda d: 1e-6 * float(max(d["P1"].max(), d["P2"].max())) if d["P1"].size else float("nan"),
+    ),
+    "P_min_MPa": Metric(
+        ("P1", "P2"),
+        "lowest chamber pressure (MPa)",
+        lambda d: 1e-6 * float(min(d["P1"].min(), d["P2"].min())) if d["P1"].size else float("nan"),
+    ),
+    "fault_samples": Metric(
+        ("fault",),
+        "samples with the controller's fault output set",
+        lambda d: int(np.count_nonzero(d["fault"])),
+        integer=True,
+    ),
+    "F_hat_final_N": Metric(
+        ("F_hat",),
+        "the controller's load estimate at the end of the run (N)",
+        lambda d: float(d["F_hat"][-1]),
+        windowed=False,
+    ),
+    "F_hat_error_final_N": Metric(
+        ("F_hat", "F_ext"),
+        "F_hat - F_ext at the end of the run (N)",
+        lambda d: float(d["F_hat"][-1] - d["F_ext"][-1]),
+        windowed=False,
+    ),
+    "x_pp_um": Metric(
+        ("x",),
+        "peak-to-peak of the plant's x (um)",
+        lambda d: 1e6 * float(np.ptp(d["x"])) if d["x"].size else float("nan"),
+    ),
     "tv_u_v1_per_s": Metric(("u_v1", "t"), "total variation of u_v1 per second (1/s)", _tv_rate),
 }
 

@@ -6,6 +6,7 @@ installed wheel (`pip install ims_fmu_tools-*.whl`, no checkout) the FMUs defaul
 current directory (`--fmu-dir` names others) and the runner is the binary the wheel installed beside the
 interpreter's scripts.
 """
+
 import os
 import pathlib
 import shutil

@@ -20,6 +20,7 @@ targets: tools/ims_cosim/robust_metrics.py; the sets and the sensor model: docs/
   <out>/fmu_messages.log    what the FMUs logged (e.g. the controller's fault warnings), per run,
 and with --docs compact copies of the figures in docs/figures/robustness/ and the table in docs/robustness.md.
 """
+
 import argparse
 import contextlib
 import csv
@@ -45,14 +46,23 @@ MODES = (1, 2, 4)
 
 # The controller's assumed plant (its defaults): the Monte Carlo plants are drawn around these values.
 ASSUMED = {"m": 400.0, "b": 2000.0, "beta_e": 0.8e9, "V01": 0.5e-3, "V02": 0.5e-3, "kv1": 1.78e-6, "kv2": 1.78e-6}
-MC_FACTORS = (("m", 0.5, 1.5), ("b", 0.5, 1.5), ("beta_e", 0.5, 1.5), ("V01", 0.5, 1.5), ("V02", 0.5, 1.5),
-              ("kv1", 0.7, 1.3), ("kv2", 0.7, 1.3))
+MC_FACTORS = (
+    ("m", 0.5, 1.5),
+    ("b", 0.5, 1.5),
+    ("beta_e", 0.5, 1.5),
+    ("V01", 0.5, 1.5),
+    ("V02", 0.5, 1.5),
+    ("kv1", 0.7, 1.3),
+    ("kv2", 0.7, 1.3),
+)
 MC_TAU_MAX = 0.020
 MC_PLANTS, MC_PLANTS_QUICK = 100, 20
 
 SENSING = {
-    "S1": {"sensor": {"x_quant": 1e-6, "x_noise": 5e-6, "p_noise": 0.05e6, "velocity": "unused", "delay": 1},
-           "controller": {"velocity_source": 2}},
+    "S1": {
+        "sensor": {"x_quant": 1e-6, "x_noise": 5e-6, "p_noise": 0.05e6, "velocity": "unused", "delay": 1},
+        "controller": {"velocity_source": 2},
+    },
     "S2": {"sensor": {"velocity": "measured", "v_noise": 2e-3, "delay": 2}, "controller": {}},
     "S3": {"sensor": {"velocity": "difference", "x_quant": 1e-6, "delay": 1}, "controller": {}},
 }
@@ -67,11 +77,24 @@ MARGINS = {
 }
 
 
-def config(set_, group, case, mode, master, plant=None, controller=None, sensor=None, seed=0, keep=True,
-           plant_index=None):
-    return {"set": set_, "group": group, "case": case, "mode": mode, "master": master, "step": H,
-            "stop": STOP[case], "plant": dict(plant or {}), "controller": dict(controller or {}),
-            "sensor": dict(sensor or {}), "seed": seed, "keep": keep, "plant_index": plant_index}
+def config(
+    set_, group, case, mode, master, plant=None, controller=None, sensor=None, seed=0, keep=True, plant_index=None
+):
+    return {
+        "set": set_,
+        "group": group,
+        "case": case,
+        "mode": mode,
+        "master": master,
+        "step": H,
+        "stop": STOP[case],
+        "plant": dict(plant or {}),
+        "controller": dict(controller or {}),
+        "sensor": dict(sensor or {}),
+        "seed": seed,
+        "keep": keep,
+        "plant_index": plant_index,
+    }
 
 
 def mc_plants(n, seed):
@@ -98,26 +121,45 @@ def campaign(quick=False, seed=1, n_plants=None):
     for i, (name, s) in enumerate(SENSING.items(), start=1):
         for master in MASTERS:
             for mode in MODES:
-                out.append(config("sensing", name, 1, mode, master,
-                                  controller={**s["controller"], "meas_delay": s["sensor"]["delay"]},
-                                  sensor=s["sensor"], seed=seed * 100 + i))
+                out.append(
+                    config(
+                        "sensing",
+                        name,
+                        1,
+                        mode,
+                        master,
+                        controller={**s["controller"], "meas_delay": s["sensor"]["delay"]},
+                        sensor=s["sensor"],
+                        seed=seed * 100 + i,
+                    )
+                )
     # Reported only: the same sensing cases with the delay not told to the controller (meas_delay = 0).
     for i, (name, s) in enumerate(SENSING.items(), start=1):
         for master in MASTERS:
             for mode in MODES:
-                out.append(config("sens_d0", name, 1, mode, master, controller=s["controller"],
-                                  sensor=s["sensor"], seed=seed * 100 + i))
+                out.append(
+                    config(
+                        "sens_d0",
+                        name,
+                        1,
+                        mode,
+                        master,
+                        controller=s["controller"],
+                        sensor=s["sensor"],
+                        seed=seed * 100 + i,
+                    )
+                )
     for tau in VALVE_TAUS:
         for case in (1, 2, 3):
             for master in MASTERS:
                 for mode in MODES:
-                    out.append(config("valve", f"tau{tau * 1e3:g}ms", case, mode, master,
-                                      plant={"tau_spool": tau}))
+                    out.append(config("valve", f"tau{tau * 1e3:g}ms", case, mode, master, plant={"tau_spool": tau}))
     for k, plant in enumerate(mc_plants(n_plants, seed)):
         for case in (1, 3):
             for mode in MODES:
-                out.append(config("mc", f"plant{k}", case, mode, "gauss-seidel", plant=plant, keep=False,
-                                  plant_index=k))
+                out.append(
+                    config("mc", f"plant{k}", case, mode, "gauss-seidel", plant=plant, keep=False, plant_index=k)
+                )
     for group, (plant, cases) in MARGINS.items():
         for case in cases:
             for master in MASTERS:
@@ -171,11 +213,18 @@ def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
     `x_dot_meas`, `P1_meas`, `P2_meas`; NaN where no reading was fed)."""
     spec = check(cfg, fmu_dir)
     if runner == "native":
-        rc = {"case": cfg["case"], "master": cfg["master"], "step": cfg["step"], "stop": cfg["stop"],
-              "plant": cfg["plant"], "controller": {"mode": cfg["mode"], **cfg["controller"]},
-              "sensor": None if spec.ideal else spec.to_dict(), "seed": cfg["seed"],
-              "record": list(RM.RECORDED) + list(MEASURED)}
-        res, = backends.run_native([rc], fmu_dir)
+        rc = {
+            "case": cfg["case"],
+            "master": cfg["master"],
+            "step": cfg["step"],
+            "stop": cfg["stop"],
+            "plant": cfg["plant"],
+            "controller": {"mode": cfg["mode"], **cfg["controller"]},
+            "sensor": None if spec.ideal else spec.to_dict(),
+            "seed": cfg["seed"],
+            "record": list(RM.RECORDED) + list(MEASURED),
+        }
+        (res,) = backends.run_native([rc], fmu_dir)
         messages = "".join(m + "\n" for m in res["messages"])
         if res["status"] != "ok":
             raise RuntimeError(res["error"])
@@ -184,14 +233,23 @@ def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
     if runner != "fmpy":
         raise ValueError(f"runner must be one of {RUNNERS}, not {runner!r}")
     sensor = Sensor(spec, cfg["step"], cfg["seed"])
-    out = io.StringIO()     # the FMUs' log messages (fmpy prints them)
+    out = io.StringIO()  # the FMUs' log messages (fmpy prints them)
     with contextlib.redirect_stdout(out):
-        d = run(cfg["case"], mode=cfg["mode"], master=cfg["master"], h=cfg["step"], stop=cfg["stop"],
-                controller=cfg["controller"], plant=cfg["plant"], fmu_dir=fmu_dir, sensor=sensor)
+        d = run(
+            cfg["case"],
+            mode=cfg["mode"],
+            master=cfg["master"],
+            h=cfg["step"],
+            stop=cfg["stop"],
+            controller=cfg["controller"],
+            plant=cfg["plant"],
+            fmu_dir=fmu_dir,
+            sensor=sensor,
+        )
     signals = {k: d[k] for k in RM.RECORDED}
     fed = np.full((len(d["t"]), 4), np.nan)
     hist = np.array(sensor.history)
-    fed[:len(hist)] = hist
+    fed[: len(hist)] = hist
     for i, name in enumerate(MEASURED):
         signals[name] = fed[:, i]
     return RM.run_metrics(signals, cfg["case"]), signals, out.getvalue()
@@ -207,11 +265,15 @@ def job(item):
     messages = ""
     try:
         metrics, signals, messages = simulate(cfg, fmu_dir, runner=runner)
-        rec = {"config": cfg, "status": "ok", "error": "", "metrics": metrics,
-               "signals": signals if cfg["keep"] else None}
+        rec = {
+            "config": cfg,
+            "status": "ok",
+            "error": "",
+            "metrics": metrics,
+            "signals": signals if cfg["keep"] else None,
+        }
     except Exception as e:  # noqa: BLE001 - a failed run is reported, the campaign goes on
-        rec = {"config": cfg, "status": "error", "error": f"{type(e).__name__}: {e}", "metrics": None,
-               "signals": None}
+        rec = {"config": cfg, "status": "error", "error": f"{type(e).__name__}: {e}", "metrics": None, "signals": None}
     rec["seconds"] = time.perf_counter() - t0
     rec["messages"] = messages
     return i, rec
@@ -238,7 +300,7 @@ def run_all(configs, workers, progress=True, runner="native", fmu_dir=FMU_DIR):
     else:
         with ProcessPoolExecutor(max_workers=workers) as ex:
             futures = [ex.submit(job, (i, c, runner, fmu_dir)) for i, c in enumerate(configs)]
-            b = bar()     # after the workers are forked: tqdm's monitor thread stays in this process
+            b = bar()  # after the workers are forked: tqdm's monitor thread stays in this process
             for fut in as_completed(futures):
                 i, rec = fut.result()
                 out[i] = rec
@@ -257,8 +319,17 @@ def label(cfg):
 
 def flat(rec):
     c = rec["config"]
-    row = {"set": c["set"], "group": c["group"], "case": c["case"], "mode": c["mode"], "master": c["master"],
-           "step": c["step"], "stop": c["stop"], "seed": c["seed"], "plant_index": c["plant_index"]}
+    row = {
+        "set": c["set"],
+        "group": c["group"],
+        "case": c["case"],
+        "mode": c["mode"],
+        "master": c["master"],
+        "step": c["step"],
+        "stop": c["stop"],
+        "seed": c["seed"],
+        "plant_index": c["plant_index"],
+    }
     row.update({f"plant.{k}": v for k, v in c["plant"].items()})
     row.update({f"controller.{k}": v for k, v in c["controller"].items()})
     row.update({f"sensor.{k}": v for k, v in c["sensor"].items()})
@@ -322,8 +393,17 @@ def mc_rows(records):
             row[pre + "status"] = r["error"]
             continue
         row[pre + "status"] = "ok"
-        for k in ("rms_e", "P_max", "P_min", "settle", "fault_samples", "holds", "hold_p2p", "hold_tv_u1",
-                  "load_final_err"):
+        for k in (
+            "rms_e",
+            "P_max",
+            "P_min",
+            "settle",
+            "fault_samples",
+            "holds",
+            "hold_p2p",
+            "hold_tv_u1",
+            "load_final_err",
+        ):
             if k in m:
                 row[pre + k] = m[k]
     return [by_plant[k] for k in sorted(by_plant)]
@@ -347,16 +427,20 @@ W_SET, W_RUN, W_MET, W_TGT, W_VAL = 8, 14, 25, 10, 7
 
 def text_table(rows):
     """The table as plain text, at most 120 columns; the last column is C1's verdict per master."""
-    head = (f"{'set':{W_SET}s} {'runs':{W_RUN}s} {'metric':{W_MET}s} {'target':{W_TGT}s}"
-            + "".join(f" {name + ' ' + RM.MASTER_TAG[ma]:>{W_VAL}s}" for (mo, ma) in COLS
-                      for name in [dict(RM.CTRLS)[mo]]) + "  C1")
+    head = (
+        f"{'set':{W_SET}s} {'runs':{W_RUN}s} {'metric':{W_MET}s} {'target':{W_TGT}s}"
+        + "".join(f" {name + ' ' + RM.MASTER_TAG[ma]:>{W_VAL}s}" for (mo, ma) in COLS for name in [dict(RM.CTRLS)[mo]])
+        + "  C1"
+    )
     lines = [head, "-" * len(head)]
     for r in rows:
         cells = "".join(f" {RM.fmt(r.values[k], r.unit) if k in r.values else '-':>{W_VAL}s}" for k in COLS)
         verdict = " ".join(("ok" if r.passed[m] else "FAIL") for m in MASTERS if m in r.passed) or "info"
         metric = r.metric + (f" ({r.unit})" if r.unit and r.unit != "plants" else "")
-        lines.append(f"{r.set:{W_SET}.{W_SET}s} {r.run:{W_RUN}.{W_RUN}s} {metric:{W_MET}.{W_MET}s} "
-                     f"{r.target:{W_TGT}.{W_TGT}s}{cells}  {verdict}")
+        lines.append(
+            f"{r.set:{W_SET}.{W_SET}s} {r.run:{W_RUN}.{W_RUN}s} {metric:{W_MET}.{W_MET}s} "
+            f"{r.target:{W_TGT}.{W_TGT}s}{cells}  {verdict}"
+        )
     return "\n".join(lines)
 
 
@@ -390,8 +474,18 @@ class Outcome:
         return [r for r in self.rows if r.failed]
 
 
-def execute(quick=False, out=ROOT / "results" / "robustness", workers=None, seed=1, n_plants=None,
-            progress=True, docs=False, log=print, runner="native", fmu_dir=FMU_DIR):
+def execute(
+    quick=False,
+    out=ROOT / "results" / "robustness",
+    workers=None,
+    seed=1,
+    n_plants=None,
+    progress=True,
+    docs=False,
+    log=print,
+    runner="native",
+    fmu_dir=FMU_DIR,
+):
     """Runs the campaign and writes its CSVs, figures and table under `out`."""
     out = pathlib.Path(out)
     workers = workers or os.cpu_count() or 1
@@ -405,8 +499,10 @@ def execute(quick=False, out=ROOT / "results" / "robustness", workers=None, seed
     records = run_all(configs, workers, progress=progress, runner=runner, fmu_dir=fmu_dir)
     wall = time.perf_counter() - t0
     errors = [r for r in records if r["status"] != "ok"]
-    log(f"{len(records)} runs in {wall:.1f} s ({sum(r['seconds'] for r in records):.1f} s of run time), "
-        f"{len(errors)} failed to run")
+    log(
+        f"{len(records)} runs in {wall:.1f} s ({sum(r['seconds'] for r in records):.1f} s of run time), "
+        f"{len(errors)} failed to run"
+    )
 
     flat_rows = [flat(r) for r in records]
     write_csv(out / "runs.csv", flat_rows)
@@ -458,25 +554,43 @@ def main(argv=None):
     ap.add_argument("--quick", action="store_true", help="CI-sized subset: every set, 20 Monte Carlo plants")
     ap.add_argument("--plants", type=int, default=None, help="number of Monte Carlo plants (default 100, quick 20)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1, help="parallel processes (default: cores)")
-    ap.add_argument("--runner", default="native", choices=RUNNERS,
-                    help="native: the ims-runner binary (default); fmpy: the ims_cosim harness")
+    ap.add_argument(
+        "--runner",
+        default="native",
+        choices=RUNNERS,
+        help="native: the ims-runner binary (default); fmpy: the ims_cosim harness",
+    )
     ap.add_argument("--seed", type=int, default=1, help="seed of the plant draws and sensor noise (default 1)")
     ap.add_argument("--out", default=str(ROOT / "results" / "robustness"), help="output directory")
-    ap.add_argument("--docs", action="store_true",
-                    help="also write compact figures to docs/figures/robustness/ and the table into docs/robustness.md")
+    ap.add_argument(
+        "--docs",
+        action="store_true",
+        help="also write compact figures to docs/figures/robustness/ and the table into docs/robustness.md",
+    )
     ap.add_argument("--fmu-dir", default=str(FMU_DIR), help="directory of the packaged FMUs (default target/fmu)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = ap.parse_args(argv)
     if args.docs and paths.checkout_root() is None:
         ap.error("--docs writes into the repository's docs/: run it from a checkout (tools/robustness.py)")
     out = pathlib.Path(args.out)
-    o = execute(args.quick, out, args.workers, args.seed, args.plants, not args.no_progress, args.docs,
-                runner=args.runner, fmu_dir=pathlib.Path(args.fmu_dir))
+    o = execute(
+        args.quick,
+        out,
+        args.workers,
+        args.seed,
+        args.plants,
+        not args.no_progress,
+        args.docs,
+        runner=args.runner,
+        fmu_dir=pathlib.Path(args.fmu_dir),
+    )
     print()
     print(o.table)
     print(f"\nCSVs: {out / 'runs.csv'}, {out / 'mc_plants.csv'}, {out / 'signals'}/")
-    print(f"figures: {out / 'figures'}/ ({len(o.figures)})"
-          + (", compact copies in docs/figures/robustness/" if args.docs else ""))
+    print(
+        f"figures: {out / 'figures'}/ ({len(o.figures)})"
+        + (", compact copies in docs/figures/robustness/" if args.docs else "")
+    )
     print(f"table: {out / 'table.md'}")
     for r in o.errors[:10]:
         print(f"  run failed: {label(r['config'])}: {r['error']}")

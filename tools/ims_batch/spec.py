@@ -9,6 +9,7 @@ has runs x (grid size) runs. Run i is grid point i // runs, draw i % runs.
 Everything random is drawn here, before any run starts, from generators seeded by (seed, run index): the
 same spec and seed give the same runs whatever the number of workers or the order in which they finish.
 """
+
 import itertools
 import math
 import pathlib
@@ -22,8 +23,14 @@ from . import metrics as MET
 MASTERS = ("gauss-seidel", "jacobi")
 EXPERIMENT_KEYS = {"case", "master", "step", "stop", "runs", "seed", "window", "metrics"}
 TABLES = ("plant", "controller", "sensor")
-SENSOR_KEYS = {"x_quant": "Real", "x_noise": "Real", "p_noise": "Real", "v_noise": "Real", "delay": "Integer",
-               "velocity": "String"}
+SENSOR_KEYS = {
+    "x_quant": "Real",
+    "x_noise": "Real",
+    "p_noise": "Real",
+    "v_noise": "Real",
+    "delay": "Integer",
+    "velocity": "String",
+}
 VELOCITY = ("measured", "difference", "unused")
 DEFAULT_METRICS = ["rms_e_mm", "max_abs_e_mm", "P_max_MPa", "P_min_MPa", "fault_samples", "F_hat_final_N"]
 MAX_RUNS = 10_000_000
@@ -40,11 +47,12 @@ class SpecError(ValueError):
 @dataclass
 class Entry:
     """One [plant]/[controller]/[sensor] entry."""
+
     table: str
     name: str
-    kind: str            # "fixed", "uniform", "normal", "values"
-    arg: object          # the value, [low, high], [mean, std] or the list of values
-    vtype: str           # "Real", "Integer", "Boolean", "String"
+    kind: str  # "fixed", "uniform", "normal", "values"
+    arg: object  # the value, [low, high], [mean, std] or the list of values
+    vtype: str  # "Real", "Integer", "Boolean", "String"
 
     @property
     def column(self):
@@ -57,7 +65,7 @@ class Spec:
     master: str
     step: float
     stop: float
-    runs: int            # random draws per grid point
+    runs: int  # random draws per grid point
     seed: int
     window: tuple
     metrics: list
@@ -106,9 +114,12 @@ def _entry(table, name, raw, vtype):
     key = f"{table}.{name}"
     if isinstance(raw, dict):
         if len(raw) != 1:
-            _err(key, f"a distribution is one of {{ uniform = [low, high] }}, {{ normal = [mean, std] }}, "
-                      f"{{ values = [...] }}, not {raw!r}")
-        (kind, arg), = raw.items()
+            _err(
+                key,
+                f"a distribution is one of {{ uniform = [low, high] }}, {{ normal = [mean, std] }}, "
+                f"{{ values = [...] }}, not {raw!r}",
+            )
+        ((kind, arg),) = raw.items()
         if kind in ("uniform", "normal"):
             if vtype != "Real":
                 _err(key, f"{kind} needs a Real variable; this one is {vtype}: use a fixed value or values = [...]")
@@ -208,8 +219,11 @@ def parse(text, fmu_dir, source="spec"):
         known = SENSOR_KEYS if table == "sensor" else params[table]
         for name, raw in t.items():
             if name not in known:
-                what = ("sensor settings: " + ", ".join(SENSOR_KEYS)) if table == "sensor" else \
-                    f"{'ImsPlant' if table == 'plant' else 'ImsController'}.fmu has no parameter '{name}'"
+                what = (
+                    ("sensor settings: " + ", ".join(SENSOR_KEYS))
+                    if table == "sensor"
+                    else f"{'ImsPlant' if table == 'plant' else 'ImsController'}.fmu has no parameter '{name}'"
+                )
                 _err(f"{table}.{name}", f"unknown ({what})")
             if table == "controller" and name == "mode" and isinstance(raw, (int, float)) and raw != int(raw):
                 _err("controller.mode", f"must be a whole number, not {raw!r}")
@@ -242,8 +256,10 @@ def _check_velocity(spec, params):
     if vel is None or "unused" not in (vel.arg if vel.kind == "values" else [vel.arg]):
         return
     if "velocity_source" not in params["controller"]:
-        _err("sensor.velocity", "'unused' needs the controller parameter velocity_source, which this "
-                                "ImsController.fmu does not have")
+        _err(
+            "sensor.velocity",
+            "'unused' needs the controller parameter velocity_source, which this ImsController.fmu does not have",
+        )
     vs = next((e for e in spec.entries if e.column == "controller.velocity_source"), None)
     if vs is not None and not (vs.kind == "fixed" and vs.arg == 2):
         _err("controller.velocity_source", "must be 2 (estimated) when sensor.velocity = 'unused'")
@@ -274,7 +290,7 @@ def expand(spec):
         point = points[i // spec.runs]
         rng, sensor_seed = run_seeds(spec.seed, i)
         values = {}
-        for e in spec.entries:   # in spec order: one spec, one sequence of draws
+        for e in spec.entries:  # in spec order: one spec, one sequence of draws
             if e.kind == "fixed":
                 v = e.arg
             elif e.kind == "values":
@@ -298,6 +314,14 @@ def config(spec, values, sensor_seed, record):
     sensor = tables["sensor"] or None
     if sensor is not None and sensor.get("velocity") == "unused":
         controller.setdefault("velocity_source", 2)
-    return {"case": spec.case, "master": spec.master, "step": spec.step, "stop": spec.stop,
-            "plant": tables["plant"], "controller": controller, "sensor": sensor, "seed": sensor_seed,
-            "record": record}
+    return {
+        "case": spec.case,
+        "master": spec.master,
+        "step": spec.step,
+        "stop": spec.stop,
+        "plant": tables["plant"],
+        "controller": controller,
+        "sensor": sensor,
+        "seed": sensor_seed,
+        "record": record,
+    }

@@ -4,16 +4,20 @@ Imported on the workers by reference (`ims_batch.worker.task`), so a worker need
 (the wheel) and nothing of the submitting machine: the FMUs come as the campaign's bundle (fmus.py), the runner
 is the worker's own (backends.native_binary).
 """
+
 import math
 
-from . import backends
-from . import fmus
+from . import backends, fmus
 from . import metrics as MET
 
 
 def row(index, result, metric_names, window):
-    row = {"run": index, "status": result["status"], "error": result["error"] or "",
-           "messages": "\n".join(result.get("messages", []))}
+    row = {
+        "run": index,
+        "status": result["status"],
+        "error": result["error"] or "",
+        "messages": "\n".join(result.get("messages", [])),
+    }
     vals = {m: None for m in metric_names}
     if result["status"] == "ok":
         try:

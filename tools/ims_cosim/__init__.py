@@ -1,2 +1,3 @@
 """Co-simulation of the three packaged FMUs (ImsScenario -> ImsController <-> ImsPlant) over fmpy."""
-from .cosim import run, MASTERS  # noqa: F401
+
+from .cosim import MASTERS, run  # noqa: F401

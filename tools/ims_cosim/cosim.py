@@ -14,6 +14,7 @@ Speed without changing a single result:
   once, one fmi2SetReal and one fmi2GetReal per FMU and step, and the FMUs read and write the run's
   result arrays in place (no per-step Python lists).
 """
+
 import atexit
 import csv
 import ctypes
@@ -38,14 +39,28 @@ FMU_DIR = paths.default_fmu_dir()
 
 SCEN_OUT = ["x_d", "x_d_dot", "F_ext"]
 PLANT_OUT = ["x", "x_dot", "P1", "P2"]
-CTRL_OUT = ["u_v1", "u_v2", "x_r", "x_r_dot", "x_r_ddot", "F_hat", "z1", "z2", "z3", "F_Ld", "P2_d", "e_p2",
-            "theta_hat_1", "theta_hat_3"]
+CTRL_OUT = [
+    "u_v1",
+    "u_v2",
+    "x_r",
+    "x_r_dot",
+    "x_r_ddot",
+    "F_hat",
+    "z1",
+    "z2",
+    "z3",
+    "F_Ld",
+    "P2_d",
+    "e_p2",
+    "theta_hat_1",
+    "theta_hat_3",
+]
 COLUMNS = ["t"] + SCEN_OUT + PLANT_OUT + CTRL_OUT + ["fault"]
 STOP = {1: 7.0, 2: 7.5, 3: 4.0}
 
 # Raw FMI 2.0 entry points, every pointer as an address (int): the loop passes addresses into numpy arrays.
-_RW = CFUNCTYPE(c_int, c_void_p, c_void_p, c_size_t, c_void_p)   # fmi2Get/SetReal, fmi2GetInteger
-_STEP = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)     # fmi2DoStep
+_RW = CFUNCTYPE(c_int, c_void_p, c_void_p, c_size_t, c_void_p)  # fmi2Get/SetReal, fmi2GetInteger
+_STEP = CFUNCTYPE(c_int, c_void_p, c_double, c_double, c_int)  # fmi2DoStep
 _VR = ctypes.c_uint32
 
 
@@ -60,8 +75,12 @@ class _Fmu:
         self.md = read_model_description(str(path))
         self.dir = extract(str(path))
         self.vars = {v.name: v for v in self.md.modelVariables}
-        self.fmu = FMU2Slave(guid=self.md.guid, unzipDirectory=self.dir,
-                             modelIdentifier=self.md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu = FMU2Slave(
+            guid=self.md.guid,
+            unzipDirectory=self.dir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
         self.fmu.instantiate()
         dll = self.fmu.dll
         self.get_real = _raw(dll, "fmi2GetReal", _RW)
@@ -180,7 +199,7 @@ def _close_all():
 
 
 def _check(status, what):
-    if status > 1:   # fmi2Discard, fmi2Error, fmi2Fatal
+    if status > 1:  # fmi2Discard, fmi2Error, fmi2Fatal
         raise FMICallException(what, status)
 
 
@@ -241,8 +260,22 @@ def _reference(loop, case, scenario, x_d, F_ext, h, n):
     return table
 
 
-def run(case=None, mode=1, master="gauss-seidel", h=0.005, controller=None, plant=None, stop=None,
-        csv_path=None, fmu_dir=FMU_DIR, progress=None, sensor=None, x_d=None, F_ext=None, scenario=None):
+def run(
+    case=None,
+    mode=1,
+    master="gauss-seidel",
+    h=0.005,
+    controller=None,
+    plant=None,
+    stop=None,
+    csv_path=None,
+    fmu_dir=FMU_DIR,
+    progress=None,
+    sensor=None,
+    x_d=None,
+    F_ext=None,
+    scenario=None,
+):
     """Runs one closed loop; returns a dict of numpy arrays (one sample per communication point).
     case: the paper's 1, 2 or 3 (or 4 with `scenario` giving the move); mode: controller mode (1 = C1,
     2 = C2, 3 = C3) unless `controller` sets `mode`; master: "gauss-seidel" or "jacobi";
@@ -268,10 +301,11 @@ def run(case=None, mode=1, master="gauss-seidel", h=0.005, controller=None, plan
     key = (os.getpid(), threading.get_ident(), str(pathlib.Path(fmu_dir).resolve()))
     try:
         table = _reference(loop, case, scenario, x_d, F_ext, h, n)
-        data = _run(loop, table, mode, master, h, n, ssv.parameters(controller), ssv.parameters(plant),
-                    progress, sensor)
+        data = _run(
+            loop, table, mode, master, h, n, ssv.parameters(controller), ssv.parameters(plant), progress, sensor
+        )
     except BaseException:
-        _drop(key)   # an FMU may be left in an error state: the next run loads fresh instances
+        _drop(key)  # an FMU may be left in an error state: the next run loads fresh instances
         raise
     if csv_path is not None:
         _write_csv(csv_path, data)
@@ -305,9 +339,8 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     p_in, p_out = loop.p_in[1], loop.p_out[1]
     c_in, c_out, c_fault = loop.c_in[1], loop.c_out[1], loop.c_fault[1]
     n_out = len(CTRL_OUT)
-    m = None
     if sensor is not None:
-        M = np.zeros((n + 1, 5))   # what the controller receives: measured x, x_dot, P1, P2, and x_d
+        M = np.zeros((n + 1, 5))  # what the controller receives: measured x, x_dot, P1, P2, and x_d
         M[:, 4] = scen_table[:, 0]
         m0 = M.ctypes.data
 
@@ -318,14 +351,16 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     _check(p_get(p_c, p_out, 4, y0), "fmi2GetReal")
     if sensor is not None:
         M[0, :4] = sensor(Y[0, :4].tolist())
-        c_src, c_stride = m0, ys
+        c_src = m0
     else:
-        c_src, c_stride = y0, ys
+        c_src = y0
     _check(c_set(c_c, c_in, 5, c_src), "fmi2SetReal")
     for f in loop.fmus()[1:]:
         f.fmu.exitInitializationMode()
-    _check(c_get(c_c, c_out, n_out, u0 + 8) | p_get(p_c, p_out, 4, y0) | c_geti(c_c, c_fault, 1, f0),
-           "fmi2GetReal/fmi2GetInteger")
+    _check(
+        c_get(c_c, c_out, n_out, u0 + 8) | p_get(p_c, p_out, 4, y0) | c_geti(c_c, c_fault, 1, f0),
+        "fmi2GetReal/fmi2GetInteger",
+    )
 
     t = 0.0
     times = [0.0] * (n + 1)
@@ -334,16 +369,21 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
         yk, uk = y0 + k * ys, u0 + k * us
         if jacobi:
             if sensor is not None:
-                if k > 0:   # t_0's reading was taken at initialization
+                if k > 0:  # t_0's reading was taken at initialization
                     M[k, :4] = sensor(Y[k, :4].tolist())
                 ck = m0 + k * ys
             else:
                 ck = yk
-            st = (p_set(p_c, p_in, 3, uk) | c_set(c_c, c_in, 5, ck)
-                  | p_step(p_c, t, h, 1) | c_step(c_c, t, h, 1)
-                  # exchange at t_{k+1}
-                  | p_get(p_c, p_out, 4, yk + ys) | c_get(c_c, c_out, n_out, uk + us + 8)
-                  | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1)))
+            st = (
+                p_set(p_c, p_in, 3, uk)
+                | c_set(c_c, c_in, 5, ck)
+                | p_step(p_c, t, h, 1)
+                | c_step(c_c, t, h, 1)
+                # exchange at t_{k+1}
+                | p_get(p_c, p_out, 4, yk + ys)
+                | c_get(c_c, c_out, n_out, uk + us + 8)
+                | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1))
+            )
         else:
             st = p_set(p_c, p_in, 3, uk) | p_step(p_c, t, h, 1) | p_get(p_c, p_out, 4, yk + ys)
             if sensor is not None:
@@ -351,8 +391,12 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
                 ck = m0 + (k + 1) * ys
             else:
                 ck = yk + ys
-            st |= (c_set(c_c, c_in, 5, ck) | c_step(c_c, t, h, 1) | c_get(c_c, c_out, n_out, uk + us + 8)
-                   | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1)))
+            st |= (
+                c_set(c_c, c_in, 5, ck)
+                | c_step(c_c, t, h, 1)
+                | c_get(c_c, c_out, n_out, uk + us + 8)
+                | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1))
+            )
         if st > 1:
             raise FMICallException(f"an FMI call of step {k} (t = {t!r})", st)
         t += h
@@ -366,7 +410,7 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     rows[:, 0] = times
     rows[:, 1:4] = scen_table
     rows[:, 4:8] = Y[:, :4]
-    rows[:, 8:8 + n_out] = U[:, 1:]
+    rows[:, 8 : 8 + n_out] = U[:, 1:]
     rows[:, -1] = fault
     return {name: rows[:, i] for i, name in enumerate(COLUMNS)}
 

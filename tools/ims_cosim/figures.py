@@ -3,6 +3,7 @@
 `make_figures(runs, out_dir, title_suffix="")` takes {(case, mode): run dict} of one master and returns the
 paths written.
 """
+
 import pathlib
 
 import matplotlib
@@ -48,10 +49,20 @@ def fig04(r, path, sfx):
     a.plot(c2["t"], c2["x"], color=COL[2], lw=1.0, ls="-.", label="$x$, C2")
     a.set_ylabel("position (m)")
     _vlines(a, [M.T_LOAD], "load step -32 kN")
-    b.plot(c1["t"], c1["z1"] * 1e3, color=COL[1], lw=1.0, label=f"$z_1$, C1 (RMS [2,7] s "
-           f"{M.rms(c1, 'z1', *M.RMS_WINDOW) * 1e3:.2f} mm)")
-    b.plot(c2["t"], c2["z1"] * 1e3, color=COL[2], lw=1.0, label=f"$z_1$, C2 (RMS [2,7] s "
-           f"{M.rms(c2, 'z1', *M.RMS_WINDOW) * 1e3:.2f} mm)")
+    b.plot(
+        c1["t"],
+        c1["z1"] * 1e3,
+        color=COL[1],
+        lw=1.0,
+        label=f"$z_1$, C1 (RMS [2,7] s {M.rms(c1, 'z1', *M.RMS_WINDOW) * 1e3:.2f} mm)",
+    )
+    b.plot(
+        c2["t"],
+        c2["z1"] * 1e3,
+        color=COL[2],
+        lw=1.0,
+        label=f"$z_1$, C2 (RMS [2,7] s {M.rms(c2, 'z1', *M.RMS_WINDOW) * 1e3:.2f} mm)",
+    )
     b.axvspan(*M.NEG_LOAD_WINDOW, color="tab:purple", alpha=0.08, label="assisting (negative) load")
     _vlines(b, [M.T_LOAD])
     b.set_ylabel("tracking error $z_1 = x - x_r$ (mm)")
@@ -63,15 +74,24 @@ def fig05(r, path, sfx):
     fig, (a,) = _fig(1, 4.4)
     t = c1["t"]
     band = M.LOAD_BAND * M.F_LOAD / 1e3
-    a.fill_between(t, c1["F_ext"] / 1e3 - band, c1["F_ext"] / 1e3 + band, where=t >= M.T_LOAD - M.EPS_T,
-                   color="0.5", alpha=0.2, lw=0, label="true load $\\pm$5 % of 32 kN")
+    a.fill_between(
+        t,
+        c1["F_ext"] / 1e3 - band,
+        c1["F_ext"] / 1e3 + band,
+        where=t >= M.T_LOAD - M.EPS_T,
+        color="0.5",
+        alpha=0.2,
+        lw=0,
+        label="true load $\\pm$5 % of 32 kN",
+    )
     a.plot(t, c1["F_ext"] / 1e3, color=COL["ref"], ls="--", lw=1.4, label="$F_{ext}$ (true load)")
     a.plot(t, c1["F_hat"] / 1e3, color=COL[1], lw=1.3, label="$\\hat F$, C1 (adaptive)")
     a.plot(c2["t"], c2["F_hat"] / 1e3, color=COL[2], lw=1.0, ls="-.", label="$\\hat F$, C2 (no adaptation)")
     te = M.load_entry_time(c1)
     if np.isfinite(te):
-        a.axvline(M.T_LOAD + te, color=COL[1], lw=0.8, ls=":",
-                  label=f"C1 enters the 5 % band {te:.2f} s after the step")
+        a.axvline(
+            M.T_LOAD + te, color=COL[1], lw=0.8, ls=":", label=f"C1 enters the 5 % band {te:.2f} s after the step"
+        )
     a.set_ylabel("force (kN)")
     a.set_ylim(-45, 10)
     return _finish(fig, [a], f"Fig. 5 - Case 1: real-time estimate of the load{sfx}", path)
@@ -107,8 +127,13 @@ def fig07(r, path, sfx):
     c1, c3 = r[2, 1], r[2, 3]
     fig, (a,) = _fig(1, 4.8)
     t = c1["t"]
-    a.plot(t[1:], np.diff(c1["x_d"]) / np.diff(t), color="0.75", lw=0.7,
-           label="$\\Delta x_d/\\Delta t$ (reference incl. dither; spikes clipped)")
+    a.plot(
+        t[1:],
+        np.diff(c1["x_d"]) / np.diff(t),
+        color="0.75",
+        lw=0.7,
+        label="$\\Delta x_d/\\Delta t$ (reference incl. dither; spikes clipped)",
+    )
     a.plot(t, c1["x_d_dot"], color=COL["ref"], ls="--", lw=1.0, label="$\\dot x_d$ (reference)")
     a.plot(t, c1["x_r_dot"], color=COL["plan"], lw=3.2, alpha=0.45, label="$\\dot x_r$, C1 (constrained plan)")
     a.plot(t, c1["x_dot"], color=COL[1], lw=1.0, label="$\\dot x$, C1")
@@ -138,8 +163,9 @@ def fig09(r, path, sfx):
     fig, axes = _fig(2, 6.4, sharex=False)
     for ax in axes:
         _positions(ax, c1, c3, 1.2, "$x_d$ (reference, 0.6 m/s cruise)")
-    axes[1].axhspan(M.X_TARGET - M.SETTLE_TOL, M.X_TARGET + M.SETTLE_TOL, color="0.5", alpha=0.2,
-                    label="target $\\pm$0.5 mm")
+    axes[1].axhspan(
+        M.X_TARGET - M.SETTLE_TOL, M.X_TARGET + M.SETTLE_TOL, color="0.5", alpha=0.2, label="target $\\pm$0.5 mm"
+    )
     ts = M.settle_time(c1)
     if np.isfinite(ts):
         axes[1].axvline(ts, color=COL[1], lw=0.8, ls=":", label=f"C1 within 0.5 mm from {ts:.3f} s")
@@ -156,8 +182,14 @@ def fig10(r, path, sfx):
     a.plot(c1["t"], c1["x_d_dot"], color=COL["ref"], ls="--", lw=1.2, label="$\\dot x_d$ (reference)")
     a.plot(c1["t"], c1["x_r_dot"], color=COL["plan"], lw=3.2, alpha=0.45, label="$\\dot x_r$, C1 (constrained plan)")
     a.plot(c1["t"], c1["x_dot"], color=COL[1], lw=1.0, label=f"$\\dot x$, C1 (max {M.max_abs(c1, 'x_dot'):.3f} m/s)")
-    a.plot(c3["t"], c3["x_dot"], color=COL[3], lw=1.0, ls="-.",
-           label=f"$\\dot x$, C3 (max {M.max_abs(c3, 'x_dot'):.3f} m/s)")
+    a.plot(
+        c3["t"],
+        c3["x_dot"],
+        color=COL[3],
+        lw=1.0,
+        ls="-.",
+        label=f"$\\dot x$, C3 (max {M.max_abs(c3, 'x_dot'):.3f} m/s)",
+    )
     a.axhline(M.V_MAX, color="tab:purple", lw=1.0, ls="--", label=f"velocity limit {M.V_MAX} m/s")
     a.set_ylabel("velocity (m/s)")
     a.set_ylim(-0.05, 0.7)

@@ -5,35 +5,36 @@ its target; the targets live in the constants below so that the script and the t
 
 Sample times come from an accumulated `t += h`, so window edges are compared with a small slack (`EPS_T`).
 """
+
 from dataclasses import dataclass
 
 import numpy as np
 
-EPS_T = 1e-9          # slack on window edges (s)
-ROUND = 1e-9          # rounding allowance on the planner constraints
+EPS_T = 1e-9  # slack on window edges (s)
+ROUND = 1e-9  # rounding allowance on the planner constraints
 
 # Case 1: load step of -32 kN at t = 2 s.
 T_LOAD = 2.0
-F_LOAD = 32e3         # magnitude used as the reference of relative errors (N)
-LOAD_BAND = 0.05      # the estimate must enter |F_hat - F_ext| <= 5 % of 32 kN ...
+F_LOAD = 32e3  # magnitude used as the reference of relative errors (N)
+LOAD_BAND = 0.05  # the estimate must enter |F_hat - F_ext| <= 5 % of 32 kN ...
 LOAD_ENTRY_MAX = 1.5  # ... no later than 1.5 s after the step ...
 LOAD_STAY_MAX = 0.10  # ... and stay within 10 % of 32 kN from then to the end of the run.
 RMS_WINDOW = (2.0, 7.0)
-RMS_RATIO_MIN = 2.0   # RMS(z1) of C2 over that of C1
-NEG_LOAD_WINDOW = (3.6, 5.2)   # the return stroke, load assisting the motion (reported only)
+RMS_RATIO_MIN = 2.0  # RMS(z1) of C2 over that of C1
+NEG_LOAD_WINDOW = (3.6, 5.2)  # the return stroke, load assisting the motion (reported only)
 
 # Case 2: velocity jumps of the reference.
-V_MAX, A_MAX = 0.5, 1.0        # constraints (37)
+V_MAX, A_MAX = 0.5, 1.0  # constraints (37)
 JUMPS = (1.8, 3.2, 4.6, 6.0)
 JUMP_WINDOW = 0.7
-TV_RATIO_MIN = 3.0             # total variation of each pressure after each jump, C3 over C1
-PS, P_MIN = 20e6, 2e4          # supply pressure and cavitation floor of the plant (Pa)
-P_MARGIN = 1e5                 # C1's pressures must stay in [P_MIN + P_MARGIN, PS - P_MARGIN]
+TV_RATIO_MIN = 3.0  # total variation of each pressure after each jump, C3 over C1
+PS, P_MIN = 20e6, 2e4  # supply pressure and cavitation floor of the plant (Pa)
+P_MARGIN = 1e5  # C1's pressures must stay in [P_MIN + P_MARGIN, PS - P_MARGIN]
 
 # Case 3: point-to-point move to 0.5 m with a 0.6 m/s cruise (over the limit).
 X_TARGET = 0.5
 SETTLE_TOL = 0.5e-3
-SETTLE_MAX = 2.35              # motion starts at 1.0 s; the minimum time under (37) is 1.3 s
+SETTLE_MAX = 2.35  # motion starts at 1.0 s; the minimum time under (37) is 1.3 s
 VMAX_C1 = 0.51
 VMAX_C3_MIN = 0.58
 FINAL_ERR_MAX = 1e-4
@@ -119,10 +120,10 @@ def final_error(d):
 class Claim:
     case: int
     name: str
-    runs: str        # which run(s) the value comes from, e.g. "C1", "C3/C1"
+    runs: str  # which run(s) the value comes from, e.g. "C1", "C3/C1"
     value: float
-    target: str      # human-readable target, e.g. "<= 1.5 s"
-    passed: bool     # None for reported-only values
+    target: str  # human-readable target, e.g. "<= 1.5 s"
+    passed: bool  # None for reported-only values
     unit: str = ""
     detail: str = ""  # run-specific detail shown next to the value, e.g. the two totals of a ratio
 
@@ -162,14 +163,27 @@ def claims_case1(c1, c2):
     r1, r2 = rms(c1, "z1", *RMS_WINDOW), rms(c2, "z1", *RMS_WINDOW)
     zneg = max_abs(c1, "z1", *NEG_LOAD_WINDOW)
     return [
-        Claim(1, "F_hat enters the 5 % band (time after step)", "C1", te, f"<= {LOAD_ENTRY_MAX} s",
-              _le(te, LOAD_ENTRY_MAX), "s"),
-        Claim(1, "max |F_hat - F_ext| / 32 kN after entry", "C1", stay, f"<= {LOAD_STAY_MAX:.0%}",
-              _le(stay, LOAD_STAY_MAX), "%"),
+        Claim(
+            1,
+            "F_hat enters the 5 % band (time after step)",
+            "C1",
+            te,
+            f"<= {LOAD_ENTRY_MAX} s",
+            _le(te, LOAD_ENTRY_MAX),
+            "s",
+        ),
+        Claim(
+            1,
+            "max |F_hat - F_ext| / 32 kN after entry",
+            "C1",
+            stay,
+            f"<= {LOAD_STAY_MAX:.0%}",
+            _le(stay, LOAD_STAY_MAX),
+            "%",
+        ),
         Claim(1, "RMS z1 over [2, 7] s", "C1", r1, "reported", None, "mm"),
         Claim(1, "RMS z1 over [2, 7] s", "C2", r2, "reported", None, "mm"),
-        Claim(1, "RMS z1 ratio over [2, 7] s", "C2/C1", r2 / r1, f">= {RMS_RATIO_MIN}",
-              _ge(r2 / r1, RMS_RATIO_MIN)),
+        Claim(1, "RMS z1 ratio over [2, 7] s", "C2/C1", r2 / r1, f">= {RMS_RATIO_MIN}", _ge(r2 / r1, RMS_RATIO_MIN)),
         Claim(1, "max |z1| over [3.6, 5.2] s (assisting load)", "C1", zneg, "reported", None, "mm"),
     ]
 
@@ -184,14 +198,40 @@ def claims_case2(c1, c3):
     for key in tv1:
         tj, p = key
         ratio = tv3[key] / tv1[key]
-        out.append(Claim(2, f"TV({p}) over [{tj}, {tj + JUMP_WINDOW:.1f}] s", "C3/C1", ratio, f">= {TV_RATIO_MIN}",
-                         _ge(ratio, TV_RATIO_MIN),
-                         detail=f"C1 {tv1[key] / 1e6:.2f} MPa, C3 {tv3[key] / 1e6:.2f} MPa"))
+        out.append(
+            Claim(
+                2,
+                f"TV({p}) over [{tj}, {tj + JUMP_WINDOW:.1f}] s",
+                "C3/C1",
+                ratio,
+                f">= {TV_RATIO_MIN}",
+                _ge(ratio, TV_RATIO_MIN),
+                detail=f"C1 {tv1[key] / 1e6:.2f} MPa, C3 {tv3[key] / 1e6:.2f} MPa",
+            )
+        )
     lo, hi = pressure_range(c1)
-    out.append(Claim(2, "min(P1, P2)", "C1", lo, f">= p_min + 0.1 MPa = {(P_MIN + P_MARGIN) / 1e6:.2f} MPa",
-                     _ge(lo, P_MIN + P_MARGIN), "MPa"))
-    out.append(Claim(2, "max(P1, P2)", "C1", hi, f"<= Ps - 0.1 MPa = {(PS - P_MARGIN) / 1e6:.2f} MPa",
-                     _le(hi, PS - P_MARGIN), "MPa"))
+    out.append(
+        Claim(
+            2,
+            "min(P1, P2)",
+            "C1",
+            lo,
+            f">= p_min + 0.1 MPa = {(P_MIN + P_MARGIN) / 1e6:.2f} MPa",
+            _ge(lo, P_MIN + P_MARGIN),
+            "MPa",
+        )
+    )
+    out.append(
+        Claim(
+            2,
+            "max(P1, P2)",
+            "C1",
+            hi,
+            f"<= Ps - 0.1 MPa = {(PS - P_MARGIN) / 1e6:.2f} MPa",
+            _le(hi, PS - P_MARGIN),
+            "MPa",
+        )
+    )
     lo3, hi3 = pressure_range(c3)
     out.append(Claim(2, "min(P1, P2)", "C3", lo3, "reported", None, "MPa"))
     out.append(Claim(2, "max(P1, P2)", "C3", hi3, "reported", None, "MPa"))
@@ -205,18 +245,20 @@ def claims_case3(c1, c3):
     return [
         Claim(3, "max |x_dot|", "C1", v1, f"<= {VMAX_C1} m/s", _le(v1, VMAX_C1), "m/s"),
         Claim(3, "max |x_dot|", "C3", v3, f">= {VMAX_C3_MIN} m/s", _ge(v3, VMAX_C3_MIN), "m/s"),
-        Claim(3, "time after which |x - 0.5 m| <= 0.5 mm", "C1", ts, f"<= {SETTLE_MAX} s",
-              _le(ts, SETTLE_MAX), "s"),
+        Claim(3, "time after which |x - 0.5 m| <= 0.5 mm", "C1", ts, f"<= {SETTLE_MAX} s", _le(ts, SETTLE_MAX), "s"),
         Claim(3, "time after which |x - 0.5 m| <= 0.5 mm", "C3", settle_time(c3), "reported", None, "s"),
         Claim(3, "final |x - x_d|", "C1", e1, f"< {FINAL_ERR_MAX * 1e3} mm", bool(e1 < FINAL_ERR_MAX), "mm"),
         Claim(3, "final |x - x_d|", "C3", e3, f"< {FINAL_ERR_MAX * 1e3} mm", bool(e3 < FINAL_ERR_MAX), "mm"),
     ]
 
 
-RUNS = {1: (1, 2), 2: (1, 3), 3: (1, 3)}   # case -> the two controller modes compared
+RUNS = {1: (1, 2), 2: (1, 3), 3: (1, 3)}  # case -> the two controller modes compared
 
 
 def claims(runs):
     """All claims from {(case, mode): run dict} of one master."""
-    return (claims_case1(runs[1, 1], runs[1, 2]) + claims_case2(runs[2, 1], runs[2, 3])
-            + claims_case3(runs[3, 1], runs[3, 3]))
+    return (
+        claims_case1(runs[1, 1], runs[1, 2])
+        + claims_case2(runs[2, 1], runs[2, 3])
+        + claims_case3(runs[3, 1], runs[3, 3])
+    )

@@ -1,5 +1,6 @@
 """Figures of the robustness campaign (tools/robustness.py): Monte Carlo histograms, time plots of the nominal
 runs, of each sensing case and of the worst Monte Carlo plants; C1, C2 and mode 4 side by side."""
+
 import pathlib
 import re
 
@@ -56,14 +57,28 @@ def fig_nominal(records, path):
             if d is None:
                 continue
             rms = RM.rms_error(d, *RM.RMS_WINDOW) * 1e3
-            a.plot(d["t"], _err_mm(d), STYLE[mode], color=COL[mode], lw=1.0,
-                   label=f"{NAME[mode]}, RMS [2,7] s {rms:.3f} mm")
+            a.plot(
+                d["t"],
+                _err_mm(d),
+                STYLE[mode],
+                color=COL[mode],
+                lw=1.0,
+                label=f"{NAME[mode]}, RMS [2,7] s {rms:.3f} mm",
+            )
             b.plot(d["t"], d["F_hat"] / 1e3, STYLE[mode], color=COL[mode], lw=1.0, label=f"$\\hat F$, {NAME[mode]}")
         d = next((runs[k] for k in runs if k[1] == master), None)
         if d is not None:
             band = RM.LOAD_BAND * 32.0
-            b.fill_between(d["t"], d["F_ext"] / 1e3 - band, d["F_ext"] / 1e3 + band, where=d["t"] >= 2.0 - 1e-9,
-                           color="0.5", alpha=0.2, lw=0, label="true load $\\pm$5 % of 32 kN")
+            b.fill_between(
+                d["t"],
+                d["F_ext"] / 1e3 - band,
+                d["F_ext"] / 1e3 + band,
+                where=d["t"] >= 2.0 - 1e-9,
+                color="0.5",
+                alpha=0.2,
+                lw=0,
+                label="true load $\\pm$5 % of 32 kN",
+            )
             b.plot(d["t"], d["F_ext"] / 1e3, "k:", lw=1.2, label="true load $F_{ext}$")
         a.set_title(master, fontsize=9)
         a.set_ylabel("$x - x_d$ (mm)")
@@ -88,12 +103,30 @@ def fig_sensing(records, group, path):
             w = RM.window(d, h0 - 0.5, h1)
             p2p = RM.peak_to_peak(d, "x", h0, h1) * 1e6
             tv = RM.tv_rate(d, "u_v1", h0, h1)
-            a.plot(d["t"], _err_mm(d), STYLE[mode], color=COL[mode], lw=0.9,
-                   label=f"{NAME[mode]}, RMS(x - x_d) [2,7] s {RM.rms_error(d, *RM.RMS_WINDOW) * 1e3:.3f} mm")
-            b.plot(d["t"][w], (d["x"][w] - d["x_d"][w]) * 1e6, STYLE[mode], color=COL[mode], lw=0.9,
-                   label=f"{NAME[mode]}, p2p {p2p:.1f} um")
-            c.plot(d["t"][w], d["u_v1"][w], STYLE[mode], color=COL[mode], lw=0.9,
-                   label=f"{NAME[mode]}, TV/len {tv:.3g} 1/s")
+            a.plot(
+                d["t"],
+                _err_mm(d),
+                STYLE[mode],
+                color=COL[mode],
+                lw=0.9,
+                label=f"{NAME[mode]}, RMS(x - x_d) [2,7] s {RM.rms_error(d, *RM.RMS_WINDOW) * 1e3:.3f} mm",
+            )
+            b.plot(
+                d["t"][w],
+                (d["x"][w] - d["x_d"][w]) * 1e6,
+                STYLE[mode],
+                color=COL[mode],
+                lw=0.9,
+                label=f"{NAME[mode]}, p2p {p2p:.1f} um",
+            )
+            c.plot(
+                d["t"][w],
+                d["u_v1"][w],
+                STYLE[mode],
+                color=COL[mode],
+                lw=0.9,
+                label=f"{NAME[mode]}, TV/len {tv:.3g} 1/s",
+            )
         for ax in (b, c):
             ax.axvspan(h0, h1, color="0.5", alpha=0.12, lw=0)
         a.set_title(master, fontsize=9)
@@ -103,8 +136,10 @@ def fig_sensing(records, group, path):
         c.set_xlabel("time t (s)")
         for ax in (a, b, c):
             _legend(ax)
-    spec = next((r["config"]["sensor"] for r in records
-                 if r["config"]["set"] == "sensing" and r["config"]["group"] == group), {})
+    spec = next(
+        (r["config"]["sensor"] for r in records if r["config"]["set"] == "sensing" and r["config"]["group"] == group),
+        {},
+    )
     return _save(fig, path, f"Sensing {group} ({_spec_text(spec)}), Case 1; shaded: the hold window")
 
 
@@ -117,17 +152,23 @@ def _spec_text(spec):
     if spec.get("p_noise"):
         parts.append(f"P noise {spec['p_noise'] / 1e6:g} MPa")
     v = spec.get("velocity", "measured")
-    parts.append({"measured": "x_dot measured", "difference": "x_dot = difference of x",
-                  "unused": "no x_dot (velocity_source 2)"}[v] + (
-        f" + {spec['v_noise'] * 1e3:g} mm/s noise" if spec.get("v_noise") else ""))
+    parts.append(
+        {
+            "measured": "x_dot measured",
+            "difference": "x_dot = difference of x",
+            "unused": "no x_dot (velocity_source 2)",
+        }[v]
+        + (f" + {spec['v_noise'] * 1e3:g} mm/s noise" if spec.get("v_noise") else "")
+    )
     parts.append(f"delay {spec.get('delay', 0)}")
     return ", ".join(parts)
 
 
 def fig_group(records, set_, group, path, title, curves, ylabel, hlines=()):
     """Rows: the cases of one group; columns: the masters; one curve per controller (curves(d) -> y)."""
-    cases = sorted({r["config"]["case"] for r in records
-                    if r["config"]["set"] == set_ and r["config"]["group"] == group})
+    cases = sorted(
+        {r["config"]["case"] for r in records if r["config"]["set"] == set_ and r["config"]["group"] == group}
+    )
     fig, axes = plt.subplots(len(cases), 2, figsize=(11, 2.6 * len(cases) + 0.8), squeeze=False)
     for i, case in enumerate(cases):
         runs = _kept(records, set_, group, case)
@@ -154,8 +195,11 @@ def fig_worst(case, plant_index, runs, plant, path, assumed):
         d = runs.get(mode)
         if d is None:
             continue
-        extra = (f"RMS [2,7] s {RM.rms_error(d, *RM.RMS_WINDOW) * 1e3:.2f} mm" if case == 1 else
-                 f"final |x - 0.5 m| {abs(d['x'][-1] - 0.5) * 1e3:.3f} mm")
+        extra = (
+            f"RMS [2,7] s {RM.rms_error(d, *RM.RMS_WINDOW) * 1e3:.2f} mm"
+            if case == 1
+            else f"final |x - 0.5 m| {abs(d['x'][-1] - 0.5) * 1e3:.3f} mm"
+        )
         a.plot(d["t"], _err_mm(d), STYLE[mode], color=COL[mode], lw=0.9, label=f"{NAME[mode]}, {extra}")
         b.plot(d["t"], d["P1"] / 1e6, STYLE[mode], color=COL[mode], lw=0.9, label=f"P1, {NAME[mode]}")
         b.plot(d["t"], d["P2"] / 1e6, STYLE[mode], color=COL[mode], lw=0.9, alpha=0.5, label=f"P2, {NAME[mode]}")
@@ -167,10 +211,18 @@ def fig_worst(case, plant_index, runs, plant, path, assumed):
     c.set_xlabel("time t (s)")
     for ax in (a, b, c):
         _legend(ax)
-    desc = ", ".join(f"{k} x{v / assumed[k]:.2f}" if k in assumed else
-                     (f"{k} {v * 1e3:.1f} ms" if k == "tau_spool" else f"{k} {v:.3g}") for k, v in plant.items())
-    return _save(fig, path, f"Worst Monte Carlo plant of Case {case} (plant {plant_index}) under C1; "
-                 f"factors on the controller's assumed values:\n{desc}")
+    desc = ", ".join(
+        f"{k} x{v / assumed[k]:.2f}"
+        if k in assumed
+        else (f"{k} {v * 1e3:.1f} ms" if k == "tau_spool" else f"{k} {v:.3g}")
+        for k, v in plant.items()
+    )
+    return _save(
+        fig,
+        path,
+        f"Worst Monte Carlo plant of Case {case} (plant {plant_index}) under C1; "
+        f"factors on the controller's assumed values:\n{desc}",
+    )
 
 
 def fig_histograms(records, path):
@@ -186,14 +238,30 @@ def fig_histograms(records, path):
         return np.array([max(mc[p, 1, mode]["P_max"], mc[p, 3, mode]["P_max"]) for p in both], dtype=float)
 
     panels = [
-        (axes[0, 0], "Case 1 RMS(x - x_d) over [2, 7] s (mm)", lambda mode: vals(1, mode, lambda m: m["rms_e"]) * 1e3,
-         [(RM.MC_RMS_P95 * 1e3, "p95 target"), (RM.MC_RMS_WORST * 1e3, "worst target")]),
-        (axes[0, 1], "peak chamber pressure, Cases 1 and 3 (MPa)", lambda mode: peak(mode) / 1e6,
-         [(RM.P_HIGH / 1e6, "0.9 Ps")]),
-        (axes[1, 0], "Case 3: time from which within 0.5 mm of 0.5 m (s; > 4 = never)",
-         lambda mode: np.minimum(vals(3, mode, lambda m: m["settle"]), 4.2), [(RM.MC_SETTLE_BY, "target 2.5 s")]),
-        (axes[1, 1], "Case 1 final |F_hat - F_ext| / 32 kN (%)",
-         lambda mode: vals(1, mode, lambda m: m["load_final_err"]) * 100, [(RM.MARGIN_LOAD_FINAL * 100, "10 %")]),
+        (
+            axes[0, 0],
+            "Case 1 RMS(x - x_d) over [2, 7] s (mm)",
+            lambda mode: vals(1, mode, lambda m: m["rms_e"]) * 1e3,
+            [(RM.MC_RMS_P95 * 1e3, "p95 target"), (RM.MC_RMS_WORST * 1e3, "worst target")],
+        ),
+        (
+            axes[0, 1],
+            "peak chamber pressure, Cases 1 and 3 (MPa)",
+            lambda mode: peak(mode) / 1e6,
+            [(RM.P_HIGH / 1e6, "0.9 Ps")],
+        ),
+        (
+            axes[1, 0],
+            "Case 3: time from which within 0.5 mm of 0.5 m (s; > 4 = never)",
+            lambda mode: np.minimum(vals(3, mode, lambda m: m["settle"]), 4.2),
+            [(RM.MC_SETTLE_BY, "target 2.5 s")],
+        ),
+        (
+            axes[1, 1],
+            "Case 1 final |F_hat - F_ext| / 32 kN (%)",
+            lambda mode: vals(1, mode, lambda m: m["load_final_err"]) * 100,
+            [(RM.MARGIN_LOAD_FINAL * 100, "10 %")],
+        ),
     ]
     for ax, title, get, lines in panels:
         data = {mode: get(mode) for mode in (1, 2, 4)}
@@ -202,8 +270,15 @@ def fig_histograms(records, path):
             bins = np.linspace(np.min(allv), np.max(allv) + 1e-12, 26)
             for mode, v in data.items():
                 if len(v):
-                    ax.hist(v, bins=bins, histtype="step", lw=1.4, color=COL[mode], ls=STYLE[mode],
-                            label=f"{NAME[mode]} (n = {len(v)})")
+                    ax.hist(
+                        v,
+                        bins=bins,
+                        histtype="step",
+                        lw=1.4,
+                        color=COL[mode],
+                        ls=STYLE[mode],
+                        label=f"{NAME[mode]} (n = {len(v)})",
+                    )
         for (x, lab), color in zip(lines, ("0.2", "tab:purple")):
             ax.axvline(x, color=color, ls=":", lw=1.2, label=lab)
         ax.set_title(title, fontsize=9)
@@ -228,19 +303,39 @@ def make_figures(records, worst, out_dir, assumed=None):
     for g in groups:
         paths.append(fig_sensing(records, g, out_dir / f"sensing_{g}.png"))
     for set_, group, title, curves, ylabel, hl in (
-            ("valve", "tau20ms", "Valve dynamics, spool lag 20 ms: the lower chamber pressure",
-             lambda d: np.minimum(d["P1"], d["P2"]) / 1e6, "min(P1, P2) (MPa)", [(RM.P_LOW / 1e6, "0.5 MPa")]),
-            ("margins", "soft400", "Stability margin: beta_e 0.25 GPa at 400 kg (0.5x hydraulic frequency)",
-             _err_mm, "$x - x_d$ (mm)", []),
-            ("margins", "soft600", "Stability margin: beta_e 0.4 GPa at 600 kg (0.52x hydraulic frequency)",
-             _err_mm, "$x - x_d$ (mm)", [])):
+        (
+            "valve",
+            "tau20ms",
+            "Valve dynamics, spool lag 20 ms: the lower chamber pressure",
+            lambda d: np.minimum(d["P1"], d["P2"]) / 1e6,
+            "min(P1, P2) (MPa)",
+            [(RM.P_LOW / 1e6, "0.5 MPa")],
+        ),
+        (
+            "margins",
+            "soft400",
+            "Stability margin: beta_e 0.25 GPa at 400 kg (0.5x hydraulic frequency)",
+            _err_mm,
+            "$x - x_d$ (mm)",
+            [],
+        ),
+        (
+            "margins",
+            "soft600",
+            "Stability margin: beta_e 0.4 GPa at 600 kg (0.52x hydraulic frequency)",
+            _err_mm,
+            "$x - x_d$ (mm)",
+            [],
+        ),
+    ):
         if any(r["config"]["set"] == set_ and r["config"]["group"] == group for r in records):
             paths.append(fig_group(records, set_, group, out_dir / f"{set_}_{group}.png", title, curves, ylabel, hl))
     if RM.mc_table(records):
         paths.append(fig_histograms(records, out_dir / "mc_histograms.png"))
     for case, (p, runs) in sorted(worst.items()):
-        plant = next(r["config"]["plant"] for r in records
-                     if r["config"]["set"] == "mc" and r["config"]["plant_index"] == p)
+        plant = next(
+            r["config"]["plant"] for r in records if r["config"]["set"] == "mc" and r["config"]["plant_index"] == p
+        )
         paths.append(fig_worst(case, p, runs, plant, out_dir / f"mc_worst_case{case}.png", assumed or {}))
     return paths
 

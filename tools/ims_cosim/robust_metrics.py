@@ -7,6 +7,7 @@ records of a campaign into the table rows with the targets (docs/robustness.md d
 
 Units in the metric dicts are SI (m, Pa, s) except where the key says otherwise.
 """
+
 import math
 from dataclasses import dataclass, field
 
@@ -16,23 +17,23 @@ from . import metrics as M
 
 RECORDED = ("t", "x", "x_dot", "P1", "P2", "x_d", "x_r", "z1", "u_v1", "u_v2", "F_hat", "F_ext", "fault")
 
-PS = M.PS                        # plant supply pressure (Pa)
-RMS_WINDOW = (2.0, 7.0)          # Case 1, from the load step on
-HOLD = {1: (6.5, 7.0), 2: (7.0, 7.5), 3: (3.5, 4.0)}   # final hold of each case (last 0.5 s, at rest)
-HOLD_P2P_MAX = 20e-6             # peak-to-peak of the plant's true x in the hold (m), strictly below
-HOLD_TV_MAX = 0.2                # TV(u_v1) / window length in the hold (1/s), strictly below
-LOAD_BAND = 0.05                 # |F_hat - F_ext| <= 5 % of the 32 kN load ...
-NOMINAL_LOAD_ENTRY = 0.75        # ... entered no later than this after the step (s), nominal
-SENSING_LOAD_ENTRY = 1.5         # ... with realistic sensing (s)
+PS = M.PS  # plant supply pressure (Pa)
+RMS_WINDOW = (2.0, 7.0)  # Case 1, from the load step on
+HOLD = {1: (6.5, 7.0), 2: (7.0, 7.5), 3: (3.5, 4.0)}  # final hold of each case (last 0.5 s, at rest)
+HOLD_P2P_MAX = 20e-6  # peak-to-peak of the plant's true x in the hold (m), strictly below
+HOLD_TV_MAX = 0.2  # TV(u_v1) / window length in the hold (1/s), strictly below
+LOAD_BAND = 0.05  # |F_hat - F_ext| <= 5 % of the 32 kN load ...
+NOMINAL_LOAD_ENTRY = 0.75  # ... entered no later than this after the step (s), nominal
+SENSING_LOAD_ENTRY = 1.5  # ... with realistic sensing (s)
 NOMINAL_RMS = {"gauss-seidel": 0.13e-3, "jacobi": 0.20e-3}
 SENSING_RMS_Z1 = 0.5e-3
-P_LOW = 0.5e6                    # valve dynamics: both pressures within [P_LOW, P_HIGH]
+P_LOW = 0.5e6  # valve dynamics: both pressures within [P_LOW, P_HIGH]
 P_HIGH = 0.9 * PS
 MC_RMS_P95 = 1.0e-3
 MC_RMS_WORST = 2.0e-3
-MC_SETTLE_TOL = M.SETTLE_TOL     # Case 3 within 0.5 mm of the target ...
-MC_SETTLE_BY = 2.5               # ... from 2.5 s on
-MC_SHARE = 0.95                  # "in at least 95 of 100 plants"
+MC_SETTLE_TOL = M.SETTLE_TOL  # Case 3 within 0.5 mm of the target ...
+MC_SETTLE_BY = 2.5  # ... from 2.5 s on
+MC_SHARE = 0.95  # "in at least 95 of 100 plants"
 MARGIN_RMS = 2.0e-3
 MARGIN_P_MAX = PS
 MARGIN_LOAD_FINAL = 0.10
@@ -119,7 +120,7 @@ def run_metrics(d, case):
 
 
 # ------------------------------------------------------------------ targets and the table
-CTRLS = ((1, "C1"), (2, "C2"), (4, "M4"))        # controller modes reported side by side
+CTRLS = ((1, "C1"), (2, "C2"), (4, "M4"))  # controller modes reported side by side
 MASTER_TAG = {"gauss-seidel": "GS", "jacobi": "J"}
 
 
@@ -129,6 +130,7 @@ class Row:
 
     values: {(mode, master): float, or None when the run failed}; passed: {master: bool} for C1 (the target
     applies to C1), empty when reported only."""
+
     set: str
     run: str
     metric: str
@@ -136,7 +138,7 @@ class Row:
     target: str
     values: dict
     passed: dict = field(default_factory=dict)
-    key: str = ""         # stable identifier of the target, e.g. "sensing.S1.hold_p2p"
+    key: str = ""  # stable identifier of the target, e.g. "sensing.S1.hold_p2p"
 
     @property
     def failed(self):
@@ -168,16 +170,37 @@ def _per_run_row(idx, set_, group, case, masters, key, metric, unit, target, val
             values[mode, master] = None if m is None else value(m)
         if test is not None and (set_, group, case, 1, master) in idx:
             passed[master] = _ok(values.get((1, master)), test)
-    return Row(set_, f"{group} case {case}", metric, unit, target, values, passed,
-               f"{set_}.{group}.case{case}.{key}")
+    return Row(set_, f"{group} case {case}", metric, unit, target, values, passed, f"{set_}.{group}.case{case}.{key}")
 
 
 def _hold_rows(idx, set_, group, case, masters):
     return [
-        _per_run_row(idx, set_, group, case, masters, "hold_p2p", f"hold [{HOLD[case][0]:g},{HOLD[case][1]:g}] p2p x", "um",
-                     f"< {HOLD_P2P_MAX * 1e6:g} um", lambda m: m["hold_p2p"], lambda v: v < HOLD_P2P_MAX),
-        _per_run_row(idx, set_, group, case, masters, "hold_tv_u1", "hold TV(u_v1)/len", "1/s",
-                     f"< {HOLD_TV_MAX:g} 1/s", lambda m: m["hold_tv_u1"], lambda v: v < HOLD_TV_MAX),
+        _per_run_row(
+            idx,
+            set_,
+            group,
+            case,
+            masters,
+            "hold_p2p",
+            f"hold [{HOLD[case][0]:g},{HOLD[case][1]:g}] p2p x",
+            "um",
+            f"< {HOLD_P2P_MAX * 1e6:g} um",
+            lambda m: m["hold_p2p"],
+            lambda v: v < HOLD_P2P_MAX,
+        ),
+        _per_run_row(
+            idx,
+            set_,
+            group,
+            case,
+            masters,
+            "hold_tv_u1",
+            "hold TV(u_v1)/len",
+            "1/s",
+            f"< {HOLD_TV_MAX:g} 1/s",
+            lambda m: m["hold_tv_u1"],
+            lambda v: v < HOLD_TV_MAX,
+        ),
     ]
 
 
@@ -214,20 +237,58 @@ def rows_nominal(records, idx):
         ms = _masters(records, "nominal", group)
         for master in ms:
             lim = NOMINAL_RMS[master]
-            rows.append(_per_run_row(idx, "nominal", group, case, [master], f"rms_e.{MASTER_TAG[master]}",
-                                     "RMS(x-x_d) [2,7] s", "mm", f"<= {lim * 1e3:g} mm",
-                                     lambda m: m["rms_e"], lambda v, lim=lim: v <= lim))
-        rows.append(_per_run_row(idx, "nominal", group, case, ms, "load_entry", "F_hat enters 5 %", "s",
-                                 f"<= {NOMINAL_LOAD_ENTRY:g} s", lambda m: m["load_entry"],
-                                 lambda v: v <= NOMINAL_LOAD_ENTRY))
-        rows.append(_per_run_row(idx, "nominal", group, case, ms, "faults", "fault samples", "",
-                                 "reported", lambda m: m["fault_samples"], None))
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "nominal",
+                    group,
+                    case,
+                    [master],
+                    f"rms_e.{MASTER_TAG[master]}",
+                    "RMS(x-x_d) [2,7] s",
+                    "mm",
+                    f"<= {lim * 1e3:g} mm",
+                    lambda m: m["rms_e"],
+                    lambda v, lim=lim: v <= lim,
+                )
+            )
+        rows.append(
+            _per_run_row(
+                idx,
+                "nominal",
+                group,
+                case,
+                ms,
+                "load_entry",
+                "F_hat enters 5 %",
+                "s",
+                f"<= {NOMINAL_LOAD_ENTRY:g} s",
+                lambda m: m["load_entry"],
+                lambda v: v <= NOMINAL_LOAD_ENTRY,
+            )
+        )
+        rows.append(
+            _per_run_row(
+                idx,
+                "nominal",
+                group,
+                case,
+                ms,
+                "faults",
+                "fault samples",
+                "",
+                "reported",
+                lambda m: m["fault_samples"],
+                None,
+            )
+        )
     return rows
 
 
 def rows_sensing(records, idx, set_="sensing", judged=True):
     """The sensing set's rows; with judged=False (the variant whose delay is not told to the controller,
     set "sens_d0") the same rows, reported only."""
+
     def t(test):
         return test if judged else None
 
@@ -239,14 +300,51 @@ def rows_sensing(records, idx, set_="sensing", judged=True):
         ms = _masters(records, set_, group)
         hold = _hold_rows(idx, set_, group, case, ms)
         rows += hold if judged else [reported_only(r) for r in hold]
-        rows.append(_per_run_row(idx, set_, group, case, ms, "rms_z1", "RMS z1=x-x_d [2,7] s", "mm",
-                                 tgt(f"<= {SENSING_RMS_Z1 * 1e3:g} mm"), lambda m: m["rms_e"],
-                                 t(lambda v: v <= SENSING_RMS_Z1)))
-        rows.append(_per_run_row(idx, set_, group, case, ms, "rms_z1_ctrl", "RMS ctrl's z1 output", "mm",
-                                 "reported", lambda m: m["rms_z1_ctrl"], None))
-        rows.append(_per_run_row(idx, set_, group, case, ms, "load_entry", "F_hat enters 5 %", "s",
-                                 tgt(f"<= {SENSING_LOAD_ENTRY:g} s"), lambda m: m["load_entry"],
-                                 t(lambda v: v <= SENSING_LOAD_ENTRY)))
+        rows.append(
+            _per_run_row(
+                idx,
+                set_,
+                group,
+                case,
+                ms,
+                "rms_z1",
+                "RMS z1=x-x_d [2,7] s",
+                "mm",
+                tgt(f"<= {SENSING_RMS_Z1 * 1e3:g} mm"),
+                lambda m: m["rms_e"],
+                t(lambda v: v <= SENSING_RMS_Z1),
+            )
+        )
+        rows.append(
+            _per_run_row(
+                idx,
+                set_,
+                group,
+                case,
+                ms,
+                "rms_z1_ctrl",
+                "RMS ctrl's z1 output",
+                "mm",
+                "reported",
+                lambda m: m["rms_z1_ctrl"],
+                None,
+            )
+        )
+        rows.append(
+            _per_run_row(
+                idx,
+                set_,
+                group,
+                case,
+                ms,
+                "load_entry",
+                "F_hat enters 5 %",
+                "s",
+                tgt(f"<= {SENSING_LOAD_ENTRY:g} s"),
+                lambda m: m["load_entry"],
+                t(lambda v: v <= SENSING_LOAD_ENTRY),
+            )
+        )
     return rows
 
 
@@ -259,10 +357,36 @@ def rows_valve(records, idx):
     rows = []
     for group, case in _groups(records, "valve"):
         ms = _masters(records, "valve", group)
-        rows.append(_per_run_row(idx, "valve", group, case, ms, "P_min", "min(P1, P2)", "MPa",
-                                 f">= {P_LOW / 1e6:g} MPa", lambda m: m["P_min"], lambda v: v >= P_LOW))
-        rows.append(_per_run_row(idx, "valve", group, case, ms, "P_max", "max(P1, P2)", "MPa",
-                                 f"<= {P_HIGH / 1e6:g} MPa", lambda m: m["P_max"], lambda v: v <= P_HIGH))
+        rows.append(
+            _per_run_row(
+                idx,
+                "valve",
+                group,
+                case,
+                ms,
+                "P_min",
+                "min(P1, P2)",
+                "MPa",
+                f">= {P_LOW / 1e6:g} MPa",
+                lambda m: m["P_min"],
+                lambda v: v >= P_LOW,
+            )
+        )
+        rows.append(
+            _per_run_row(
+                idx,
+                "valve",
+                group,
+                case,
+                ms,
+                "P_max",
+                "max(P1, P2)",
+                "MPa",
+                f"<= {P_HIGH / 1e6:g} MPa",
+                lambda m: m["P_max"],
+                lambda v: v <= P_HIGH,
+            )
+        )
         rows += _hold_rows(idx, "valve", group, case, ms)
     return rows
 
@@ -273,21 +397,82 @@ def rows_margins(records, idx):
         ms = _masters(records, "margins", group)
         if group.startswith("soft"):
             rows += _hold_rows(idx, "margins", group, case, ms)
-            rows.append(_per_run_row(idx, "margins", group, case, ms, "faults", "fault samples", "", "0",
-                                     lambda m: m["fault_samples"], lambda v: v == 0))
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "margins",
+                    group,
+                    case,
+                    ms,
+                    "faults",
+                    "fault samples",
+                    "",
+                    "0",
+                    lambda m: m["fault_samples"],
+                    lambda v: v == 0,
+                )
+            )
         else:
-            rows.append(_per_run_row(idx, "margins", group, case, ms, "rms_e", "RMS(x-x_d), to end", "mm",
-                                     f"<= {MARGIN_RMS * 1e3:g} mm",
-                                     lambda m: m["rms_e"] if _completed(m) else math.inf,
-                                     lambda v: v <= MARGIN_RMS))
-            rows.append(_per_run_row(idx, "margins", group, case, ms, "P_max", "max(P1, P2)", "MPa",
-                                     f"<= {MARGIN_P_MAX / 1e6:g} MPa", lambda m: m["P_max"],
-                                     lambda v: v <= MARGIN_P_MAX))
-            rows.append(_per_run_row(idx, "margins", group, case, ms, "load_final", "final |F_hat-F|/32 kN", "%",
-                                     f"<= {MARGIN_LOAD_FINAL:.0%}", lambda m: m["load_final_err"],
-                                     lambda v: v <= MARGIN_LOAD_FINAL))
-            rows.append(_per_run_row(idx, "margins", group, case, ms, "faults", "fault samples", "", "reported",
-                                     lambda m: m["fault_samples"], None))
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "margins",
+                    group,
+                    case,
+                    ms,
+                    "rms_e",
+                    "RMS(x-x_d), to end",
+                    "mm",
+                    f"<= {MARGIN_RMS * 1e3:g} mm",
+                    lambda m: m["rms_e"] if _completed(m) else math.inf,
+                    lambda v: v <= MARGIN_RMS,
+                )
+            )
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "margins",
+                    group,
+                    case,
+                    ms,
+                    "P_max",
+                    "max(P1, P2)",
+                    "MPa",
+                    f"<= {MARGIN_P_MAX / 1e6:g} MPa",
+                    lambda m: m["P_max"],
+                    lambda v: v <= MARGIN_P_MAX,
+                )
+            )
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "margins",
+                    group,
+                    case,
+                    ms,
+                    "load_final",
+                    "final |F_hat-F|/32 kN",
+                    "%",
+                    f"<= {MARGIN_LOAD_FINAL:.0%}",
+                    lambda m: m["load_final_err"],
+                    lambda v: v <= MARGIN_LOAD_FINAL,
+                )
+            )
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "margins",
+                    group,
+                    case,
+                    ms,
+                    "faults",
+                    "fault samples",
+                    "",
+                    "reported",
+                    lambda m: m["fault_samples"],
+                    None,
+                )
+            )
     return rows
 
 
@@ -301,7 +486,7 @@ def mc_table(records):
     return out
 
 
-NA = object()     # a value that does not apply to a controller (shown as "-")
+NA = object()  # a value that does not apply to a controller (shown as "-")
 
 
 def mc_required(n_plants):
@@ -334,8 +519,7 @@ def rows_mc(records):
 
     def failing(mode, ok):
         """Plants where Case 1 or Case 3 does not satisfy ok(metrics); None when a run failed."""
-        both = [None if a is None or b is None else not (a and b)
-                for a, b in zip(col(1, mode, ok), col(3, mode, ok))]
+        both = [None if a is None or b is None else not (a and b) for a, b in zip(col(1, mode, ok), col(3, mode, ok))]
         return count(both)
 
     rows = []
@@ -348,32 +532,86 @@ def rows_mc(records):
     def rms(mode):
         return col(1, mode, lambda m: m["rms_e"])
 
-    add("rms_median", "case 1", "RMS(x-x_d) median", "mm", "reported",
-        lambda mode: stat(rms(mode), np.median), None)
-    add("rms_p95", "case 1", "RMS(x-x_d) p95", "mm", f"<= {MC_RMS_P95 * 1e3:g} mm",
-        lambda mode: stat(rms(mode), lambda a: np.percentile(a, 95)), lambda v: v <= MC_RMS_P95)
-    add("rms_worst", "case 1", "RMS(x-x_d) worst", "mm", f"<= {MC_RMS_WORST * 1e3:g} mm",
-        lambda mode: stat(rms(mode), np.max), lambda v: v <= MC_RMS_WORST)
+    add("rms_median", "case 1", "RMS(x-x_d) median", "mm", "reported", lambda mode: stat(rms(mode), np.median), None)
+    add(
+        "rms_p95",
+        "case 1",
+        "RMS(x-x_d) p95",
+        "mm",
+        f"<= {MC_RMS_P95 * 1e3:g} mm",
+        lambda mode: stat(rms(mode), lambda a: np.percentile(a, 95)),
+        lambda v: v <= MC_RMS_P95,
+    )
+    add(
+        "rms_worst",
+        "case 1",
+        "RMS(x-x_d) worst",
+        "mm",
+        f"<= {MC_RMS_WORST * 1e3:g} mm",
+        lambda mode: stat(rms(mode), np.max),
+        lambda v: v <= MC_RMS_WORST,
+    )
     for case in (1, 3):
-        add(f"P_max.case{case}", f"case {case}", "max(P1, P2), worst", "MPa", f"<= {P_HIGH / 1e6:g} MPa",
-            lambda mode, case=case: stat(col(case, mode, lambda m: m["P_max"]), np.max), lambda v: v <= P_HIGH)
-    add("settle", "case 3", "in 0.5 mm from <= 2.5 s", "plants", f">= {need}/{n}",
-        lambda mode: count(col(3, mode, lambda m: m["settle"] <= MC_SETTLE_BY)), lambda v: v >= need)
-    add("faults", "cases 1,3", "plants with a fault", "plants", "0",
+        add(
+            f"P_max.case{case}",
+            f"case {case}",
+            "max(P1, P2), worst",
+            "MPa",
+            f"<= {P_HIGH / 1e6:g} MPa",
+            lambda mode, case=case: stat(col(case, mode, lambda m: m["P_max"]), np.max),
+            lambda v: v <= P_HIGH,
+        )
+    add(
+        "settle",
+        "case 3",
+        "in 0.5 mm from <= 2.5 s",
+        "plants",
+        f">= {need}/{n}",
+        lambda mode: count(col(3, mode, lambda m: m["settle"] <= MC_SETTLE_BY)),
+        lambda v: v >= need,
+    )
+    add(
+        "faults",
+        "cases 1,3",
+        "plants with a fault",
+        "plants",
+        "0",
         lambda mode: failing(mode, _faultless),
-        lambda v: v == 0)
-    add("limit_cycles", "cases 1,3", "plants not holding (LC)", "plants", "0",
+        lambda v: v == 0,
+    )
+    add(
+        "limit_cycles",
+        "cases 1,3",
+        "plants not holding (LC)",
+        "plants",
+        "0",
         lambda mode: failing(mode, lambda m: m["holds"]),
-        lambda v: v == 0)
-    add("oscillating", "cases 1,3", "of which TV(u_v1) >= 0.2", "plants", "reported",
-        lambda mode: failing(mode, lambda m: m["hold_tv_u1"] < HOLD_TV_MAX), None)
-    add("load_final", "case 1", "final F_hat within 10 %", "plants", "reported",
-        lambda mode: count(col(1, mode, lambda m: m["load_final_err"] <= MARGIN_LOAD_FINAL)), None)
+        lambda v: v == 0,
+    )
+    add(
+        "oscillating",
+        "cases 1,3",
+        "of which TV(u_v1) >= 0.2",
+        "plants",
+        "reported",
+        lambda mode: failing(mode, lambda m: m["hold_tv_u1"] < HOLD_TV_MAX),
+        None,
+    )
+    add(
+        "load_final",
+        "case 1",
+        "final F_hat within 10 %",
+        "plants",
+        "reported",
+        lambda mode: count(col(1, mode, lambda m: m["load_final_err"] <= MARGIN_LOAD_FINAL)),
+        None,
+    )
 
     def beats(mode):
         if mode != 1:
             return NA
         return count([None if x is None or y is None else x < y for x, y in zip(rms(1), rms(4))])
+
     add("beats_m4", "case 1", "C1 RMS(x-x_d) < M4's", "plants", f">= {need}/{n}", beats, lambda v: v >= need)
     return rows
 
@@ -381,9 +619,14 @@ def rows_mc(records):
 def evaluate(records):
     """All table rows of a campaign's records ({"config", "status", "error", "metrics"} dicts)."""
     idx = _index(records)
-    return (rows_nominal(records, idx) + rows_sensing(records, idx)
-            + rows_sensing(records, idx, "sens_d0", judged=False) + rows_valve(records, idx)
-            + rows_mc(records) + rows_margins(records, idx))
+    return (
+        rows_nominal(records, idx)
+        + rows_sensing(records, idx)
+        + rows_sensing(records, idx, "sens_d0", judged=False)
+        + rows_valve(records, idx)
+        + rows_mc(records)
+        + rows_margins(records, idx)
+    )
 
 
 # ------------------------------------------------------------------ formatting

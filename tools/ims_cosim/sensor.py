@@ -17,6 +17,7 @@ first `delay` samples all see reading 0). n_x, n_P1, n_P2, n_v are standard norm
 numpy.random.Generator(PCG64(seed)), four per sample in that order whichever noise levels are zero, so one
 seed gives one noise realization for every setting (the same chain as the Rust crate physics/ims-sensor).
 """
+
 from collections import deque
 from dataclasses import asdict, dataclass
 
@@ -28,12 +29,13 @@ VELOCITY = ("measured", "difference", "unused")
 @dataclass(frozen=True)
 class SensorSpec:
     """What the sensors do; the default is ideal sensing (identity)."""
-    x_quant: float = 0.0     # position resolution (m), 0 = not quantized
-    x_noise: float = 0.0     # position noise, rms (m)
-    p_noise: float = 0.0     # pressure noise on P1 and P2, rms (Pa)
+
+    x_quant: float = 0.0  # position resolution (m), 0 = not quantized
+    x_noise: float = 0.0  # position noise, rms (m)
+    p_noise: float = 0.0  # pressure noise on P1 and P2, rms (Pa)
     velocity: str = "measured"
-    v_noise: float = 0.0     # velocity noise, rms (m/s), only with velocity = "measured"
-    delay: int = 0           # extra measurement delay, in samples
+    v_noise: float = 0.0  # velocity noise, rms (m/s), only with velocity = "measured"
+    delay: int = 0  # extra measurement delay, in samples
 
     def __post_init__(self):
         if self.velocity not in VELOCITY:

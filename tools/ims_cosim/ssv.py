@@ -1,5 +1,6 @@
 """SSP parameter sets (.ssv, SSP 1.0 SystemStructureParameterValues) as {name: value} dicts, e.g. the
 ImsScenario.ssv, ImsController.ssv and ImsPlant.ssv that `fmu-build parameter-set` writes."""
+
 import pathlib
 import xml.etree.ElementTree as ET
 
@@ -16,7 +17,7 @@ def read_ssv(path):
         typed = [e for e in p if e.tag.startswith(NS)]
         if len(typed) != 1:
             raise ValueError(f"{path}: parameter {p.get('name')!r} has no single typed value")
-        kind, value = typed[0].tag[len(NS):], typed[0].get("value")
+        kind, value = typed[0].tag[len(NS) :], typed[0].get("value")
         if kind == "Real":
             out[p.get("name")] = float(value)
         elif kind == "Integer":

@@ -35,7 +35,13 @@ fn timer_ticks() -> u32 {
 fn measurement(k: u32) -> Measurements {
     let t = k as f64 * 0.005;
     let x = 0.1 + 0.05 * t;
-    Measurements { x, x_dot: 0.05, p1: 4e6 + 1e5 * t, p2: 2e6, x_d: x + 1e-3 }
+    Measurements {
+        x,
+        x_dot: 0.05,
+        p1: 4e6 + 1e5 * t,
+        p2: 2e6,
+        x_d: x + 1e-3,
+    }
 }
 
 /// Instructions the timer reports for a loop of exactly 10 instructions x 100 000 (8 nop, subs, bne):
@@ -80,7 +86,11 @@ fn main() -> ! {
         core::mem::size_of::<ControllerState>(),
         core::mem::size_of::<ControllerParams>()
     );
-    debug::exit(if u.is_finite() { debug::EXIT_SUCCESS } else { debug::EXIT_FAILURE });
+    debug::exit(if u.is_finite() {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
     loop {}
 }
 

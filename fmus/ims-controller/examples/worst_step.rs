@@ -7,7 +7,11 @@ use ims_controller_fmu::ControllerModel;
 use ims_fmu::testing::Fmu;
 
 fn main() {
-    for (what, h) in [("h = 1e300 (refused)", 1e300), ("h = 1e5 s (refused)", 1e5), ("h = 500 s (100000 updates, the limit)", 500.0)] {
+    for (what, h) in [
+        ("h = 1e300 (refused)", 1e300),
+        ("h = 1e5 s (refused)", 1e5),
+        ("h = 500 s (100000 updates, the limit)", 500.0),
+    ] {
         let mut worst: f64 = 0.0;
         let mut status = 0;
         for _ in 0..5 {
@@ -17,6 +21,9 @@ fn main() {
             status = c.step(0.0, h);
             worst = worst.max(t0.elapsed().as_secs_f64());
         }
-        println!("ImsController fmi2DoStep(0, {what}): status {status}, worst of 5: {:.3} ms", worst * 1e3);
+        println!(
+            "ImsController fmi2DoStep(0, {what}): status {status}, worst of 5: {:.3} ms",
+            worst * 1e3
+        );
     }
 }

@@ -22,7 +22,8 @@ use crate::variables::{read_inputs, read_parameters, write_outputs, Report, VARI
 
 static INFO: ModelInfo = ModelInfo {
     identifier: "ImsController",
-    description: "Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)",
+    description:
+        "Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)",
     version: env!("CARGO_PKG_VERSION"),
     variables: &VARIABLES,
     // A standalone check at the sample time T_s: at most 1000 steps, so that importers that cap the number
@@ -55,7 +56,7 @@ pub struct ControllerModel {
     state: Option<ControllerState>,
     /// What the plausibility checks remember.
     monitor: Monitor,
-    /// Start time t0 [s].
+    /// Start time t0 \[s\].
     t0: f64,
     /// Index of the next sample to commit (instant t0 + next*T_s).
     next: u64,
@@ -77,7 +78,9 @@ fn parameters(v: &Values) -> Result<(ControllerParams, Plausibility), ModelError
     let p = read_parameters(v).map_err(|e| ModelError::error(format!("fmi2ExitInitializationMode: {e}")))?;
     let control = if p.bounds_from_mass_and_load {
         let b = p.mass_and_load.theta_bounds().map_err(|(name, value, rule)| {
-            ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {value}: {rule}"))
+            ModelError::error(format!(
+                "fmi2ExitInitializationMode: parameter '{name}' = {value}: {rule}"
+            ))
         })?;
         b.applied_to(&p.control)
     } else {
@@ -85,7 +88,13 @@ fn parameters(v: &Values) -> Result<(ControllerParams, Plausibility), ModelError
     };
     // With the velocity estimated inside the controller the x_dot input is ignored, so it is not checked.
     let check_x_dot = control.velocity_source != VelocitySource::Estimated;
-    Ok((control, Plausibility { check_x_dot, ..p.plausibility }))
+    Ok((
+        control,
+        Plausibility {
+            check_x_dot,
+            ..p.plausibility
+        },
+    ))
 }
 
 fn measurements(v: &Values) -> Measurements {
@@ -94,7 +103,14 @@ fn measurements(v: &Values) -> Measurements {
 }
 
 fn report(v: &mut Values, o: &Outputs, samples: u64) {
-    write_outputs(v, &Report { control: *o, fault: o.fault.map_or(0, |f| f.code()), samples });
+    write_outputs(
+        v,
+        &Report {
+            control: *o,
+            fault: o.fault.map_or(0, |f| f.code()),
+            samples,
+        },
+    );
 }
 
 impl ControllerModel {
@@ -123,7 +139,9 @@ impl ControllerModel {
     /// communication points, at least 1e-6*T_s, at most T_s/4 (so instants stay distinct).
     fn eps(&self, t: f64) -> f64 {
         let t_s = self.params.T_s;
-        (SAMPLE_TOLERANCE * t_s).max(TIME_TOLERANCE * t.abs().max(1.0)).min(0.25 * t_s)
+        (SAMPLE_TOLERANCE * t_s)
+            .max(TIME_TOLERANCE * t.abs().max(1.0))
+            .min(0.25 * t_s)
     }
 
     fn is_sample_instant(&self, t: f64) -> bool {
@@ -186,14 +204,16 @@ impl ControllerModel {
         match out.fault {
             Some(f) => {
                 if self.fault != Some(f.code()) {
-                    ctx.log.log(Status::Warning, LOG_WARNING, &f.display_with(G).to_string());
+                    ctx.log
+                        .log(Status::Warning, LOG_WARNING, &f.display_with(G).to_string());
                 }
                 self.fault = Some(f.code());
                 Status::Warning
             }
             None => {
                 if self.fault.take().is_some() {
-                    ctx.log.log(Status::Ok, LOG_EVENTS, "inputs valid again: control resumed");
+                    ctx.log
+                        .log(Status::Ok, LOG_EVENTS, "inputs valid again: control resumed");
                 }
                 status
             }
@@ -238,9 +258,16 @@ impl Model for ControllerModel {
                 Some(i) => format!("{}_{}", e.name, i + 1),
                 None => e.name.to_string(),
             };
-            ModelError::error(format!("fmi2ExitInitializationMode: parameter '{name}' = {}: {}", G(e.value), e.rule))
+            ModelError::error(format!(
+                "fmi2ExitInitializationMode: parameter '{name}' = {}: {}",
+                G(e.value),
+                e.rule
+            ))
         })?;
-        *self = ControllerModel { initialized: true, ..ControllerModel::from_params(params, plausibility, ctx.time) };
+        *self = ControllerModel {
+            initialized: true,
+            ..ControllerModel::from_params(params, plausibility, ctx.time)
+        };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
         let (_, _, out) = self.compute(&measurements(v));
         report(v, &out, 0);
@@ -262,15 +289,22 @@ impl Model for ControllerModel {
         if *p != expected || self.plausibility != plausibility {
             return Err("the controller's parameters differ from the parameter values".into());
         }
-        p.validate().map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
+        p.validate()
+            .map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
         if !(self.t0.is_finite() && self.t0 <= time) {
-            return Err(format!("the start time t0 = {} s is not a finite time before {} s", G(self.t0), G(time)));
+            return Err(format!(
+                "the start time t0 = {} s is not a finite time before {} s",
+                G(self.t0),
+                G(time)
+            ));
         }
         // The next sample is the first one not before `time`, and every earlier one was committed.
         let at = self.instant(self.next);
         let eps = self.eps(time);
         let prev_ok = self.next == 0 || self.instant(self.next - 1) < time - eps;
-        if !(at >= time - eps) || !prev_ok {
+        // Written so that a NaN instant fails the check.
+        let at_ok = at >= time - eps;
+        if !at_ok || !prev_ok {
             return Err(format!(
                 "the sample index {} (instant {} s) does not follow the time {} s with T_s = {} s",
                 self.next,
@@ -280,7 +314,10 @@ impl Model for ControllerModel {
             ));
         }
         if self.committed != self.next {
-            return Err(format!("{} samples committed but the next sample is number {}", self.committed, self.next));
+            return Err(format!(
+                "{} samples committed but the next sample is number {}",
+                self.committed, self.next
+            ));
         }
         match &self.state {
             None if self.next != 0 => Err("no control-law state after the first sample".into()),
@@ -366,13 +403,21 @@ mod tests {
             t += 0.005;
         }
         let s = fmu.get_state();
-        assert_eq!(fmu.deserialize(&fmu.serialize(s)).0, FMI2_OK, "the unspoiled state is accepted");
+        assert_eq!(
+            fmu.deserialize(&fmu.serialize(s)).0,
+            FMI2_OK,
+            "the unspoiled state is accepted"
+        );
         // SAFETY: `s` is a live state of this instance, a boxed Core.
         spoil(unsafe { &mut *(s as *mut ims_fmu::Core<ControllerModel>) });
         let (st, _) = fmu.deserialize(&fmu.serialize(s));
         assert_eq!(st, FMI2_ERROR, "{why}");
         assert!(fmu.last_error().contains(why), "{why}: {}", fmu.last_error());
-        assert_eq!(unsafe { ims_fmu::ffi::set_fmu_state::<ControllerModel>(fmu.c, s) }, FMI2_ERROR, "{why}");
+        assert_eq!(
+            unsafe { ims_fmu::ffi::set_fmu_state::<ControllerModel>(fmu.c, s) },
+            FMI2_ERROR,
+            "{why}"
+        );
     }
 
     #[test]

@@ -11,7 +11,12 @@ use ims_fmu::Model;
 type C = Fmu<ControllerModel>;
 
 fn vr(name: &str) -> u32 {
-    ControllerModel::info().variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).vr
+    ControllerModel::info()
+        .variables
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .vr
 }
 
 fn int(c: &C, name: &str) -> i32 {
@@ -25,7 +30,13 @@ fn real(c: &C, name: &str) -> f64 {
 /// Inputs of a slowly moving, plausible cylinder at sample k.
 fn inputs(k: u64) -> [f64; 5] {
     let s = k as f64 * 1e-3;
-    [0.3 + 0.05 * s.sin(), 0.05 * s.cos(), 5e6 + 1e5 * s.sin(), 3e6, 0.3 + 0.1 * (1.0 - (2.0 * s).cos())]
+    [
+        0.3 + 0.05 * s.sin(),
+        0.05 * s.cos(),
+        5e6 + 1e5 * s.sin(),
+        3e6,
+        0.3 + 0.1 * (1.0 - (2.0 * s).cos()),
+    ]
 }
 
 fn set_inputs(c: &C, m: [f64; 5]) {
@@ -44,7 +55,10 @@ fn started() -> C {
 
 fn last_time(c: &C) -> f64 {
     let mut t = f64::NAN;
-    assert_eq!(unsafe { ffi::get_real_status::<ControllerModel>(c.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, FMI2_OK);
+    assert_eq!(
+        unsafe { ffi::get_real_status::<ControllerModel>(c.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+        FMI2_OK
+    );
     t
 }
 
@@ -55,7 +69,10 @@ fn a_step_beyond_the_update_limit_is_refused_at_once_and_changes_nothing() {
         let before: Vec<f64> = ["u_v1", "u_v2", "x_r", "F_hat"].iter().map(|n| real(&c, n)).collect();
         assert_eq!(c.step(0.0, h), FMI2_DISCARD, "h = {h}");
         let e = c.last_error();
-        assert!(e.contains("100000") && e.contains("T_s = 0.005") && e.len() < 400, "{e}");
+        assert!(
+            e.contains("100000") && e.contains("T_s = 0.005") && e.len() < 400,
+            "{e}"
+        );
         assert_eq!(last_time(&c), 0.0, "fmi2LastSuccessfulTime is the step's start");
         let after: Vec<f64> = ["u_v1", "u_v2", "x_r", "F_hat"].iter().map(|n| real(&c, n)).collect();
         assert_eq!(before, after);
@@ -67,7 +84,10 @@ fn a_step_beyond_the_update_limit_is_refused_at_once_and_changes_nothing() {
     assert_eq!(int(&c, "samples"), 100_000);
     // A step whose end is not a finite time is an argument error.
     let c = C::new(false);
-    assert_eq!(unsafe { ffi::setup_experiment::<ControllerModel>(c.c, 0, 0.0, 1e308, 0, 0.0) }, FMI2_OK);
+    assert_eq!(
+        unsafe { ffi::setup_experiment::<ControllerModel>(c.c, 0, 0.0, 1e308, 0, 0.0) },
+        FMI2_OK
+    );
     c.enter();
     assert_eq!(c.exit(), FMI2_OK);
     assert_eq!(c.step(1e308, 1e308), FMI2_ERROR);
@@ -95,7 +115,10 @@ fn tiny_steps_commit_nothing_and_spoil_nothing() {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "ten million steps: scripts/test.sh runs it in release")]
 fn ten_million_accumulated_steps_stay_on_the_sample_grid() {
-    let steps: u64 = std::env::var("IMS_GRID_STEPS").ok().and_then(|s| s.parse().ok()).unwrap_or(10_000_000);
+    let steps: u64 = std::env::var("IMS_GRID_STEPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(10_000_000);
     let h = 0.005;
     let (acc, exact) = (started(), started());
     let u = [vr("u_v1"), vr("u_v2")];
@@ -110,20 +133,33 @@ fn ten_million_accumulated_steps_stay_on_the_sample_grid() {
         // Same-instant feedthrough: the outputs read after setting the inputs are this sample's.
         acc.get_reals(&u, &mut pa);
         exact.get_reals(&u, &mut pe);
-        assert_eq!(acc.step(t, h), FMI2_OK, "accumulating master at k = {k}, t = {t}: {}", acc.last_error());
+        assert_eq!(
+            acc.step(t, h),
+            FMI2_OK,
+            "accumulating master at k = {k}, t = {t}: {}",
+            acc.last_error()
+        );
         assert_eq!(exact.step(k as f64 * h, h), FMI2_OK, "exact master at k = {k}");
         acc.get_reals(&u, &mut post);
         assert_eq!(pa, post, "the preview at t = {t} is what the step committed");
         assert_eq!(pa, pe, "accumulating and exact masters agree at k = {k}");
         if k % 1000 == 999 {
-            assert_eq!(acc.get_int(samples).1 as u64, k + 1, "one update per step up to k = {k}");
+            assert_eq!(
+                acc.get_int(samples).1 as u64,
+                k + 1,
+                "one update per step up to k = {k}"
+            );
         }
         t += h;
         worst_drift = worst_drift.max((t - (k + 1) as f64 * h).abs());
     }
     assert_eq!(acc.get_int(samples).1 as u64, steps);
     assert_eq!(exact.get_int(samples).1 as u64, steps);
-    assert!(acc.log().iter().all(|e| e.status == FMI2_OK), "no warning: {:?}", acc.last_error());
+    assert!(
+        acc.log().iter().all(|e| e.status == FMI2_OK),
+        "no warning: {:?}",
+        acc.last_error()
+    );
     eprintln!("{steps} steps: accumulated time drifted up to {worst_drift:e} s from k*h");
 }
 
@@ -137,15 +173,30 @@ fn step_warnings_say_h_t_s_and_the_updates_once() {
             assert!(c.step(t, h) <= FMI2_WARNING);
             t += h;
         }
-        c.log().into_iter().filter(|e| e.status == FMI2_WARNING).map(|e| e.message).collect::<Vec<_>>()
+        c.log()
+            .into_iter()
+            .filter(|e| e.status == FMI2_WARNING)
+            .map(|e| e.message)
+            .collect::<Vec<_>>()
     };
     let w = run(0.01, 50);
     assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("h = 0.01 s") && w[0].contains("T_s = 0.005 s") && w[0].contains("ran 2 control updates"), "{}", w[0]);
+    assert!(
+        w[0].contains("h = 0.01 s") && w[0].contains("T_s = 0.005 s") && w[0].contains("ran 2 control updates"),
+        "{}",
+        w[0]
+    );
     let w = run(0.003, 100);
     assert_eq!(w.len(), 1, "{w:?}");
-    assert!(w[0].contains("not a multiple of T_s = 0.005 s") && w[0].contains("h = 0.003 s"), "{}", w[0]);
-    assert!(run(0.001, 100).is_empty(), "steps that divide T_s keep every sample on a communication point");
+    assert!(
+        w[0].contains("not a multiple of T_s = 0.005 s") && w[0].contains("h = 0.003 s"),
+        "{}",
+        w[0]
+    );
+    assert!(
+        run(0.001, 100).is_empty(),
+        "steps that divide T_s keep every sample on a communication point"
+    );
     assert!(run(0.005, 100).is_empty());
 }
 
@@ -158,7 +209,12 @@ fn drive(c: &C, k0: u64, n: u64, m: impl Fn(u64) -> [f64; 5]) -> (Vec<(i32, f64,
         let _ = c.step(k as f64 * 0.005, 0.005);
         out.push((int(c, "fault"), real(c, "u_v1"), real(c, "u_v2")));
     }
-    let w = c.log().into_iter().filter(|e| e.status == FMI2_WARNING).map(|e| e.message).collect();
+    let w = c
+        .log()
+        .into_iter()
+        .filter(|e| e.status == FMI2_WARNING)
+        .map(|e| e.message)
+        .collect();
     (out, w)
 }
 
@@ -176,34 +232,68 @@ fn pressures_in_another_unit_are_caught_within_a_tenth_of_a_second() {
         };
         let (run, warnings) = drive(&c, 200, 40, scaled);
         let first = run.iter().position(|s| s.0 == 6).expect("fault 6");
-        assert!((first + 1) as f64 * 0.005 <= 0.1, "{unit}: detected after {} samples", first + 1);
-        assert!(run[first..].iter().all(|s| s.0 == 6 && s.1 == 0.0 && s.2 == 0.0), "{unit}: valves closed while it lasts");
-        assert!(warnings.iter().any(|w| w.contains("'P1'") && w.contains(unit)), "{unit}: {warnings:?}");
+        assert!(
+            (first + 1) as f64 * 0.005 <= 0.1,
+            "{unit}: detected after {} samples",
+            first + 1
+        );
+        assert!(
+            run[first..].iter().all(|s| s.0 == 6 && s.1 == 0.0 && s.2 == 0.0),
+            "{unit}: valves closed while it lasts"
+        );
+        assert!(
+            warnings.iter().any(|w| w.contains("'P1'") && w.contains(unit)),
+            "{unit}: {warnings:?}"
+        );
         // Pa again: control resumes at the next sample.
         let (back, _) = drive(&c, 240, 5, inputs);
         assert_eq!(back[0].0, 0, "{unit}: recovery");
     }
 }
 
+/// A case of wrong measurements: its name, how it spoils the inputs [x, x_dot, P1, P2, x_d], the fault
+/// code and a word the message must contain.
+type Spoiled = (&'static str, fn([f64; 5]) -> [f64; 5], i32, &'static str);
+
 #[test]
 fn implausible_positions_and_velocities_are_faults_naming_the_input() {
-    let cases: [(&str, fn([f64; 5]) -> [f64; 5], i32, &str); 4] = [
-        ("mm", |mut m| {
-            m[0] *= 1000.0;
-            m
-        }, 7, "mm"),
-        ("x = -5 m", |mut m| {
-            m[0] = -5.0;
-            m
-        }, 4, "'x' = -5"),
-        ("x_dot = 1e6", |mut m| {
-            m[1] = 1e6;
-            m
-        }, 5, "'x_dot' = 1e+06"),
-        ("x 30 mm off between samples", |mut m| {
-            m[0] += 0.03;
-            m
-        }, 7, "moved at"),
+    let cases: [Spoiled; 4] = [
+        (
+            "mm",
+            |mut m| {
+                m[0] *= 1000.0;
+                m
+            },
+            7,
+            "mm",
+        ),
+        (
+            "x = -5 m",
+            |mut m| {
+                m[0] = -5.0;
+                m
+            },
+            4,
+            "'x' = -5",
+        ),
+        (
+            "x_dot = 1e6",
+            |mut m| {
+                m[1] = 1e6;
+                m
+            },
+            5,
+            "'x_dot' = 1e+06",
+        ),
+        (
+            "x 30 mm off between samples",
+            |mut m| {
+                m[0] += 0.03;
+                m
+            },
+            7,
+            "moved at",
+        ),
     ];
     for (what, f, code, text) in cases {
         let c = started();
@@ -235,7 +325,10 @@ fn an_overload_is_told_apart_from_a_sensor_fault() {
             m[2] = p1;
             m
         });
-        assert!(run.iter().all(|s| s.0 == code && s.1 == 0.0 && s.2 == 0.0), "{what}: {run:?}");
+        assert!(
+            run.iter().all(|s| s.0 == code && s.1 == 0.0 && s.2 == 0.0),
+            "{what}: {run:?}"
+        );
         assert_eq!(warnings.len(), 1, "{what}: logged once when it begins: {warnings:?}");
         assert!(warnings[0].contains(text), "{what}: {}", warnings[0]);
         if code == 8 {
@@ -258,7 +351,11 @@ fn a_reference_outside_the_usable_stroke_is_clamped_with_one_warning() {
     });
     assert!(run.iter().all(|s| s.0 == 0), "no fault");
     assert_eq!(warnings.len(), 1, "one warning per excursion: {warnings:?}");
-    assert!(warnings[0].contains("'x_d' = 0.7 m") && warnings[0].contains("0.595"), "{}", warnings[0]);
+    assert!(
+        warnings[0].contains("'x_d' = 0.7 m") && warnings[0].contains("0.595"),
+        "{}",
+        warnings[0]
+    );
     assert!(real(&c, "x_r") <= 0.595);
     drive(&c, 410, 10, inputs);
     let (_, again) = drive(&c, 420, 10, |k| {

@@ -13,7 +13,17 @@ struct Plausible;
 
 /// Parameters the plausible stimulus keeps at their defaults: the thresholds the measurements are
 /// judged against.
-const KEEP: &[&str] = &["T_s", "x_max", "Ps", "Pt", "P_margin", "x_margin", "x_dot_max", "stroke_margin_lo", "stroke_margin_hi"];
+const KEEP: &[&str] = &[
+    "T_s",
+    "x_max",
+    "Ps",
+    "Pt",
+    "P_margin",
+    "x_margin",
+    "x_dot_max",
+    "stroke_margin_lo",
+    "stroke_margin_hi",
+];
 
 impl Stimulus for Plausible {
     fn value(&mut self, rng: &mut Rng, var: &Variable) -> f64 {
@@ -67,17 +77,26 @@ impl Stimulus for Wild {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "slow in debug builds: scripts/test.sh runs it in release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "slow in debug builds: scripts/test.sh runs it in release"
+)]
 fn state_table_holds_and_plausible_measurements_raise_no_fault() {
     let calls = calls_from_env(100_000);
     let rep = run::<ControllerModel>(0x1357, calls, &mut Plausible);
     eprintln!("ImsController, plausible inputs: {rep:?}");
     assert_eq!(rep.calls, calls);
-    assert!(rep.steps_ok > calls / 50 && rep.illegal > calls / 20 && rep.restores > 100, "{rep:?}");
+    assert!(
+        rep.steps_ok > calls / 50 && rep.illegal > calls / 20 && rep.restores > 100,
+        "{rep:?}"
+    );
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "slow in debug builds: scripts/test.sh runs it in release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "slow in debug builds: scripts/test.sh runs it in release"
+)]
 fn state_table_holds_whatever_the_master_sends() {
     let calls = calls_from_env(100_000);
     let rep = run::<ControllerModel>(0x2468, calls, &mut Wild);

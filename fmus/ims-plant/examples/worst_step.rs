@@ -8,7 +8,14 @@ use ims_fmu::Model;
 use ims_plant_fmu::PlantModel;
 
 fn main() {
-    let vr = |name: &str| PlantModel::info().variables.iter().find(|v| v.name == name).map(|v| v.vr).unwrap_or(0);
+    let vr = |name: &str| {
+        PlantModel::info()
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.vr)
+            .unwrap_or(0)
+    };
     let inputs = [vr("u_v1"), vr("u_v2"), vr("F_ext")];
     for (what, h, u) in [
         ("h = 1e300, valves open", 1e300, 0.5),
@@ -26,6 +33,9 @@ fn main() {
             status = p.step(0.0, h);
             worst = worst.max(t0.elapsed().as_secs_f64());
         }
-        println!("ImsPlant fmi2DoStep(0, {what}): status {status}, worst of 3: {:.3} ms", worst * 1e3);
+        println!(
+            "ImsPlant fmi2DoStep(0, {what}): status {status}, worst of 3: {:.3} ms",
+            worst * 1e3
+        );
     }
 }

@@ -73,7 +73,10 @@ fn parameters(v: &Values) -> Result<Parameters, ModelError> {
 
 /// Solver limits per communication step; the limit on internal steps bounds a step's wall time
 /// (about 0.1 s on a current PC) whatever its length.
-const LIMITS: Limits = Limits { max_steps: 200_000, min_step_ratio: 1e-12 };
+const LIMITS: Limits = Limits {
+    max_steps: 200_000,
+    min_step_ratio: 1e-12,
+};
 
 /// The message of a failed integration over [t, t + h].
 fn solver_error(e: &SolverError, h: f64) -> ModelError {
@@ -122,7 +125,11 @@ impl PlantModel {
 
     /// Parameters, tolerance and initial plant from the values, or an error naming the parameter.
     fn prepare(v: &Values) -> Result<(PlantParams, Tolerance, Plant), ModelError> {
-        let Parameters { plant: params, tolerance, .. } = parameters(v)?;
+        let Parameters {
+            plant: params,
+            tolerance,
+            ..
+        } = parameters(v)?;
         let f0 = v.r(vr::F_EXT);
         if let Some(why) = refuse_input(v, "F_ext", f0) {
             return Err(ModelError::error(format!("fmi2ExitInitializationMode: {why}")));
@@ -154,7 +161,8 @@ impl Model for PlantModel {
 
     fn new() -> Self {
         let params = PlantParams::default();
-        let state = PlantState::initial(&params, 0.0).unwrap_or_else(|_| PlantState::at_rest(&params, params.x0, params.P2_0));
+        let state =
+            PlantState::initial(&params, 0.0).unwrap_or_else(|_| PlantState::at_rest(&params, params.x0, params.P2_0));
         PlantModel {
             tol: Tolerance::scaled(ims_hydraulics::DEFAULT_TOLERANCE, &params),
             params,
@@ -168,7 +176,12 @@ impl Model for PlantModel {
             // Show the initial state the current parameters would give; invalid ones are reported
             // when initialization ends.
             if let Ok((params, tol, plant)) = Self::prepare(v) {
-                *self = PlantModel { params, tol, plant, initialized: false };
+                *self = PlantModel {
+                    params,
+                    tol,
+                    plant,
+                    initialized: false,
+                };
             }
         }
         match inputs_from(v) {
@@ -204,7 +217,9 @@ impl Model for PlantModel {
         if self.params != p.plant {
             return Err("the plant's parameters differ from the parameter values".into());
         }
-        self.params.validate().map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
+        self.params
+            .validate()
+            .map_err(|e| format!("parameter '{}' = {}: {}", e.name, G(e.value), e.rule))?;
         if self.tol != Tolerance::scaled(p.tolerance, &self.params) {
             return Err("the integrator tolerance differs from the parameter 'tolerance'".into());
         }
@@ -213,7 +228,10 @@ impl Model for PlantModel {
             return Err("the plant state is not finite".into());
         }
         if !(self.plant.h_next.is_finite() && self.plant.h_next >= 0.0) {
-            return Err(format!("the carried integrator step size {} s is not a number >= 0", G(self.plant.h_next)));
+            return Err(format!(
+                "the carried integrator step size {} s is not a number >= 0",
+                G(self.plant.h_next)
+            ));
         }
         refuse_inputs(v, &read_inputs(v).map_err(|e| e.to_string())?)
     }
@@ -221,14 +239,21 @@ impl Model for PlantModel {
     fn exit_initialization(&mut self, v: &mut Values, _ctx: &mut Context) -> Result<Status, ModelError> {
         let (params, tol, plant) = Self::prepare(v)?;
         let inputs = inputs_from(v).map_err(|e| ModelError::error(e.message))?;
-        *self = PlantModel { params, tol, plant, initialized: true };
+        *self = PlantModel {
+            params,
+            tol,
+            plant,
+            initialized: true,
+        };
         self.write_outputs(v, &inputs);
         Ok(Status::Ok)
     }
 
     fn do_step(&mut self, v: &mut Values, _ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
         let inputs = inputs_from(v)?;
-        self.plant.advance_with_limits(&self.params, &inputs, h, &self.tol, &LIMITS).map_err(|e| solver_error(&e, h))?;
+        self.plant
+            .advance_with_limits(&self.params, &inputs, h, &self.tol, &LIMITS)
+            .map_err(|e| solver_error(&e, h))?;
         self.write_outputs(v, &inputs);
         Ok(Status::Ok)
     }
@@ -285,12 +310,18 @@ mod tests {
     fn a_step_beyond_the_internal_step_limit_is_refused_with_the_state_kept() {
         let fmu = Fmu::<PlantModel>::new(false);
         fmu.init();
-        assert_eq!(fmu.set_reals(&[vr::U_V1, vr::U_V2, vr::F_EXT], &[0.5, -0.5, -1e4]), FMI2_OK);
+        assert_eq!(
+            fmu.set_reals(&[vr::U_V1, vr::U_V2, vr::F_EXT], &[0.5, -0.5, -1e4]),
+            FMI2_OK
+        );
         let before = fmu.get_real(vr::X).1;
         let st = fmu.step(0.0, 1e300);
         assert_eq!(st, ims_fmu::ffi::types::FMI2_DISCARD, "{}", fmu.last_error());
         let e = fmu.last_error();
-        assert!(e.contains("200000 internal integrator steps") || e.contains("below the limit of 1e-12 x h"), "{e}");
+        assert!(
+            e.contains("200000 internal integrator steps") || e.contains("below the limit of 1e-12 x h"),
+            "{e}"
+        );
         assert_eq!(fmu.get_real(vr::X).1, before, "state unchanged");
     }
 

@@ -3,7 +3,7 @@
 
 use ims_hydraulics::PlantParams;
 
-/// Default plausibility bound of |F_ext| [N]: about 8 times the largest hydraulic force Ps*A1 of the
+/// Default plausibility bound of |F_ext| \[N\]: about 8 times the largest hydraulic force Ps*A1 of the
 /// default cylinder (127 kN); the end stops hold it within 1 mm.
 pub const F_EXT_MAX_DEFAULT: f64 = 1e6;
 
@@ -14,7 +14,7 @@ pub struct Parameters {
     pub plant: PlantParams,
     /// Relative tolerance of the integrator inside a step [-].
     pub tolerance: f64,
-    /// Plausibility bound of |F_ext| [N].
+    /// Plausibility bound of |F_ext| \[N\].
     pub F_ext_max: f64,
 }
 

@@ -45,11 +45,17 @@ impl Stimulus for Master {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "slow in debug builds: scripts/test.sh runs it in release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "slow in debug builds: scripts/test.sh runs it in release"
+)]
 fn state_table_holds_whatever_the_master_sends() {
     let calls = calls_from_env(100_000);
     let rep = run::<PlantModel>(0x9753, calls, &mut Master);
     eprintln!("ImsPlant: {rep:?}");
     assert_eq!(rep.calls, calls);
-    assert!(rep.steps_ok > calls / 50 && rep.steps_refused > 0 && rep.restores > 100, "{rep:?}");
+    assert!(
+        rep.steps_ok > calls / 50 && rep.steps_refused > 0 && rep.restores > 100,
+        "{rep:?}"
+    );
 }

@@ -21,7 +21,10 @@ fn do_step_allocates_nothing() {
         let s = k as f64 * 0.005;
         let u = 0.3 * (2.0 * s).sin();
         let before = allocations();
-        assert_eq!(fmu.set_reals(&inputs, &[u, -u, if s < 2.0 { 0.0 } else { -32e3 }]), FMI2_OK);
+        assert_eq!(
+            fmu.set_reals(&inputs, &[u, -u, if s < 2.0 { 0.0 } else { -32e3 }]),
+            FMI2_OK
+        );
         assert_eq!(fmu.get_reals(&outputs, &mut out), FMI2_OK);
         let mid = allocations();
         assert_eq!(fmu.step(t, 0.005), FMI2_OK, "{}", fmu.last_error());

@@ -28,16 +28,41 @@ All functions are right-continuous; a time within 1e-9 s of a breakpoint counts 
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
 pub enum Run {
     Paper(i32),
-    Own { x_start: f64, x_end: f64, t_start: f64, v: f64, a: f64, f_load: f64, t_load: f64 },
+    Own {
+        x_start: f64,
+        x_end: f64,
+        t_start: f64,
+        v: f64,
+        a: f64,
+        f_load: f64,
+        t_load: f64,
+    },
 }
 
 impl Run {
     fn reference(self, t: f64) -> Option<ims_cases::Reference> {
         match self {
             Run::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t)),
-            Run::Own { x_start, x_end, t_start, v, a, f_load, t_load } => {
-                Some(Move { x_start, x_end, t_start, v, a, f_load, t_load }.reference(t))
-            }
+            Run::Own {
+                x_start,
+                x_end,
+                t_start,
+                v,
+                a,
+                f_load,
+                t_load,
+            } => Some(
+                Move {
+                    x_start,
+                    x_end,
+                    t_start,
+                    v,
+                    a,
+                    f_load,
+                    t_load,
+                }
+                .reference(t),
+            ),
         }
     }
 }
@@ -59,13 +84,34 @@ impl Scenario {
     fn run_of(v: &Values) -> Result<Run, String> {
         let p = read_parameters(v).map_err(|e| e.to_string())?;
         if p.case == 4 {
-            let m = Move { x_start: p.x_start, x_end: p.x_end, t_start: p.t_start, v: p.v_move, a: p.a_move, f_load: p.f_load, t_load: p.t_load };
+            let m = Move {
+                x_start: p.x_start,
+                x_end: p.x_end,
+                t_start: p.t_start,
+                v: p.v_move,
+                a: p.a_move,
+                f_load: p.f_load,
+                t_load: p.t_load,
+            };
             m.check().map_err(|e| format!("case 4: {e}"))?;
-            return Ok(Run::Own { x_start: m.x_start, x_end: m.x_end, t_start: m.t_start, v: m.v, a: m.a, f_load: m.f_load, t_load: m.t_load });
+            return Ok(Run::Own {
+                x_start: m.x_start,
+                x_end: m.x_end,
+                t_start: m.t_start,
+                v: m.v,
+                a: m.a,
+                f_load: m.f_load,
+                t_load: m.t_load,
+            });
         }
         Case::from_number(p.case.into())
             .map(|c| Run::Paper(c.number()))
-            .ok_or_else(|| format!("parameter 'case' = {}: the scenario knows the paper's cases 1, 2 and 3 and your own, 4", p.case))
+            .ok_or_else(|| {
+                format!(
+                    "parameter 'case' = {}: the scenario knows the paper's cases 1, 2 and 3 and your own, 4",
+                    p.case
+                )
+            })
     }
 }
 
@@ -94,7 +140,9 @@ impl Model for Scenario {
     }
 
     fn do_step(&mut self, v: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
-        let run = self.run.ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
+        let run = self
+            .run
+            .ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
         Self::write_outputs(run, ctx.time + h, v);
         Ok(Status::Ok)
     }

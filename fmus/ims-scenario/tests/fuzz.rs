@@ -17,7 +17,10 @@ impl Stimulus for Master {
 }
 
 #[test]
-#[cfg_attr(debug_assertions, ignore = "slow in debug builds: scripts/test.sh runs it in release")]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "slow in debug builds: scripts/test.sh runs it in release"
+)]
 fn state_table_holds_whatever_the_master_sends() {
     let calls = calls_from_env(100_000);
     let rep = run::<Scenario>(0x4242, calls, &mut Master);

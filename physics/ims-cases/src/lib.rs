@@ -8,7 +8,7 @@
 
 #![forbid(unsafe_code)]
 
-/// Times closer than this to a breakpoint are taken as the breakpoint [s].
+/// Times closer than this to a breakpoint are taken as the breakpoint \[s\].
 pub const SNAP: f64 = 1e-9;
 
 /// One of the paper's three cases.
@@ -25,13 +25,13 @@ pub enum Case {
 /// Reference and load at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Reference {
-    /// Desired position x_d [m].
+    /// Desired position x_d \[m\].
     pub x_d: f64,
     /// Its time derivative [m/s] (zero across the dither's jumps, which are discontinuities).
     pub x_d_dot: f64,
     /// Its second time derivative [m/s^2].
     pub x_d_ddot: f64,
-    /// External force F_ext on the piston [N], positive in +x.
+    /// External force F_ext on the piston \[N\], positive in +x.
     pub f_ext: f64,
 }
 
@@ -55,7 +55,7 @@ impl Case {
         }
     }
 
-    /// Length of the case [s].
+    /// Length of the case \[s\].
     pub fn stop_time(self) -> f64 {
         match self {
             Case::One => 7.0,
@@ -64,7 +64,7 @@ impl Case {
         }
     }
 
-    /// Reference and load at time `t` [s].
+    /// Reference and load at time `t` \[s\].
     pub fn reference(self, t: f64) -> Reference {
         match self {
             Case::One => case1(t),
@@ -101,7 +101,12 @@ fn case1(t: f64) -> Reference {
         (0.1, 0.0, 0.0)
     };
     let f_ext = if after(t, 2.0) { -32.0e3 } else { 0.0 };
-    Reference { x_d, x_d_dot, x_d_ddot, f_ext }
+    Reference {
+        x_d,
+        x_d_dot,
+        x_d_ddot,
+        f_ext,
+    }
 }
 
 /// Case 2's square-wave dither: +5 mm / -5 mm at 10 Hz for 0.2 s from `t0`.
@@ -131,38 +136,62 @@ fn case2(t: f64) -> Reference {
     } else {
         (0.1, 0.0)
     };
-    Reference { x_d: base + dither(t, 1.8) + dither(t, 4.6), x_d_dot, x_d_ddot: 0.0, f_ext: -10.0e3 }
+    Reference {
+        x_d: base + dither(t, 1.8) + dither(t, 4.6),
+        x_d_dot,
+        x_d_ddot: 0.0,
+        f_ext: -10.0e3,
+    }
 }
 
 /// A user's own case: a trapezoidal (or, when too short to cruise, triangular) point-to-point move and a
 /// constant load that starts at a given time. Case 3 is one of these.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Move {
-    /// Start and end position [m].
+    /// Start and end position \[m\].
     pub x_start: f64,
     pub x_end: f64,
-    /// Time the move starts [s].
+    /// Time the move starts \[s\].
     pub t_start: f64,
     /// Cruise speed [m/s] (> 0) and acceleration = deceleration [m/s^2] (> 0).
     pub v: f64,
     pub a: f64,
-    /// External load F_ext [N], positive in +x, applied from `t_load` on (0 before).
+    /// External load F_ext \[N\], positive in +x, applied from `t_load` on (0 before).
     pub f_load: f64,
     pub t_load: f64,
 }
 
 impl Move {
     /// Case 3: 0.1 m to 0.5 m from 1.0 s, 1 m/s^2 up and down, cruise at 0.6 m/s, -10 kN throughout.
-    pub const CASE3: Move = Move { x_start: 0.1, x_end: 0.5, t_start: 1.0, v: 0.6, a: 1.0, f_load: -10.0e3, t_load: 0.0 };
+    pub const CASE3: Move = Move {
+        x_start: 0.1,
+        x_end: 0.5,
+        t_start: 1.0,
+        v: 0.6,
+        a: 1.0,
+        f_load: -10.0e3,
+        t_load: 0.0,
+    };
 
     /// Why the move cannot be run, if it cannot: every number finite, speed and acceleration > 0.
     pub fn check(&self) -> Result<(), String> {
-        let all = [self.x_start, self.x_end, self.t_start, self.v, self.a, self.f_load, self.t_load];
+        let all = [
+            self.x_start,
+            self.x_end,
+            self.t_start,
+            self.v,
+            self.a,
+            self.f_load,
+            self.t_load,
+        ];
         if !all.iter().all(|x| x.is_finite()) {
             return Err(format!("the move {self:?} has a non-finite value"));
         }
         if !(self.v > 0.0 && self.a > 0.0) {
-            return Err(format!("the move's speed {} m/s and acceleration {} m/s2 must be > 0", self.v, self.a));
+            return Err(format!(
+                "the move's speed {} m/s and acceleration {} m/s2 must be > 0",
+                self.v, self.a
+            ));
         }
         Ok(())
     }
@@ -172,7 +201,7 @@ impl Move {
         self.v.min((self.a * (self.x_end - self.x_start).abs()).sqrt())
     }
 
-    /// Duration of the move from `t_start` [s].
+    /// Duration of the move from `t_start` \[s\].
     pub fn duration(&self) -> f64 {
         let d = (self.x_end - self.x_start).abs();
         let v = self.peak_speed();
@@ -182,7 +211,7 @@ impl Move {
         v / self.a + d / v
     }
 
-    /// Time at which the move has ended and the load has been applied [s].
+    /// Time at which the move has ended and the load has been applied \[s\].
     pub fn end_time(&self) -> f64 {
         (self.t_start + self.duration()).max(self.t_load)
     }
@@ -210,7 +239,12 @@ impl Move {
             ((self.x_end - self.x_start).abs(), 0.0, 0.0)
         };
         let f_ext = if after(t, self.t_load) { self.f_load } else { 0.0 };
-        Reference { x_d: self.x_start + dir * s, x_d_dot: dir * s_dot, x_d_ddot: dir * s_ddot, f_ext }
+        Reference {
+            x_d: self.x_start + dir * s,
+            x_d_dot: dir * s_dot,
+            x_d_ddot: dir * s_ddot,
+            f_ext,
+        }
     }
 }
 
@@ -229,7 +263,15 @@ mod tests {
 
     #[test]
     fn a_move_reaches_its_end_with_the_given_speed_and_acceleration() {
-        let m = Move { x_start: 0.05, x_end: 0.3, t_start: 0.5, v: 0.2, a: 2.0, f_load: 5e3, t_load: 0.4 };
+        let m = Move {
+            x_start: 0.05,
+            x_end: 0.3,
+            t_start: 0.5,
+            v: 0.2,
+            a: 2.0,
+            f_load: 5e3,
+            t_load: 0.4,
+        };
         // 0.1 s up, 1.15 s cruise, 0.1 s down.
         assert!(close(m.duration(), 1.35, 1e-12), "{}", m.duration());
         assert!(close(m.reference(0.5 + 1.35).x_d, 0.3, 1e-12));
@@ -237,7 +279,12 @@ mod tests {
         assert_eq!(m.reference(0.39).f_ext, 0.0);
         assert_eq!(m.reference(0.4).f_ext, 5e3);
         // Backwards and too short to cruise: a triangle peaking at sqrt(a*d).
-        let back = Move { x_start: 0.3, x_end: 0.28, v: 1.0, ..m };
+        let back = Move {
+            x_start: 0.3,
+            x_end: 0.28,
+            v: 1.0,
+            ..m
+        };
         assert!(close(back.peak_speed(), 0.2, 1e-12));
         assert!(close(back.reference(back.t_start + 0.1).x_d_dot, -0.2, 1e-12));
         assert!(close(back.reference(10.0).x_d, 0.28, 1e-12));
@@ -273,7 +320,12 @@ mod tests {
                 if (b.x_d - a.x_d).abs() > 1e-3 {
                     continue;
                 }
-                assert!(close(fd, r.x_d_dot, 1e-5), "case {:?} t {t}: {fd} vs {}", case, r.x_d_dot);
+                assert!(
+                    close(fd, r.x_d_dot, 1e-5),
+                    "case {:?} t {t}: {fd} vs {}",
+                    case,
+                    r.x_d_dot
+                );
             }
         }
     }

@@ -5,7 +5,7 @@
 
 use crate::ControllerParams;
 
-/// A moving-mass range [kg] and an external-load range [N] (load in +x; a load resisting extension is
+/// A moving-mass range \[kg\] and an external-load range \[N\] (load in +x; a load resisting extension is
 /// negative).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct MassAndLoad {
@@ -28,7 +28,12 @@ impl MassAndLoad {
     /// theta1 in [1/m_max, 1/m_min]; theta3 = F/m over the whole rectangle of masses and loads (its
     /// extremes lie at the corners). Refuses what has no physical meaning, naming the FMU variable.
     pub fn theta_bounds(&self) -> Result<ThetaBounds, (&'static str, f64, &'static str)> {
-        let MassAndLoad { m_min, m_max, f_min, f_max } = *self;
+        let MassAndLoad {
+            m_min,
+            m_max,
+            f_min,
+            f_max,
+        } = *self;
         if !(m_min.is_finite() && m_min > 0.0) {
             return Err(("m_min", m_min, "must be a finite mass > 0 kg"));
         }
@@ -64,12 +69,20 @@ impl ThetaBounds {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
     #[test]
     fn the_default_ranges_give_the_default_theta_bounds() {
-        let b = MassAndLoad { m_min: 250.0, m_max: 600.0, f_min: -62.5e3, f_max: 62.5e3 }.theta_bounds().unwrap();
+        let b = MassAndLoad {
+            m_min: 250.0,
+            m_max: 600.0,
+            f_min: -62.5e3,
+            f_max: 62.5e3,
+        }
+        .theta_bounds()
+        .unwrap();
         let d = ControllerParams::default();
         assert_eq!(b.theta_min_1, d.theta_min[0]);
         assert_eq!(b.theta_max_1, d.theta_max[0]);
@@ -79,18 +92,46 @@ mod tests {
 
     #[test]
     fn one_sided_loads_keep_their_sign() {
-        let b = MassAndLoad { m_min: 100.0, m_max: 400.0, f_min: -40e3, f_max: -10e3 }.theta_bounds().unwrap();
+        let b = MassAndLoad {
+            m_min: 100.0,
+            m_max: 400.0,
+            f_min: -40e3,
+            f_max: -10e3,
+        }
+        .theta_bounds()
+        .unwrap();
         assert_eq!((b.theta_min_3, b.theta_max_3), (-400.0, -25.0));
         assert_eq!((b.theta_min_1, b.theta_max_1), (1.0 / 400.0, 1.0 / 100.0));
     }
 
     #[test]
     fn impossible_ranges_name_the_variable() {
-        let e = MassAndLoad { m_min: 0.0, m_max: 1.0, f_min: 0.0, f_max: 0.0 }.theta_bounds().unwrap_err();
+        let e = MassAndLoad {
+            m_min: 0.0,
+            m_max: 1.0,
+            f_min: 0.0,
+            f_max: 0.0,
+        }
+        .theta_bounds()
+        .unwrap_err();
         assert_eq!(e.0, "m_min");
-        let e = MassAndLoad { m_min: 2.0, m_max: 1.0, f_min: 0.0, f_max: 0.0 }.theta_bounds().unwrap_err();
+        let e = MassAndLoad {
+            m_min: 2.0,
+            m_max: 1.0,
+            f_min: 0.0,
+            f_max: 0.0,
+        }
+        .theta_bounds()
+        .unwrap_err();
         assert_eq!(e.0, "m_max");
-        let e = MassAndLoad { m_min: 1.0, m_max: 1.0, f_min: 1.0, f_max: f64::NAN }.theta_bounds().unwrap_err();
+        let e = MassAndLoad {
+            m_min: 1.0,
+            m_max: 1.0,
+            f_min: 1.0,
+            f_max: f64::NAN,
+        }
+        .theta_bounds()
+        .unwrap_err();
         assert_eq!(e.0, "F_max");
     }
 }

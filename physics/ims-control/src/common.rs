@@ -11,7 +11,7 @@ use crate::{planner, Measurements};
 /// Planned trajectory at one sample.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Trajectory {
-    /// x_r [m].
+    /// x_r \[m\].
     pub x_r: f64,
     /// xr_dot [m/s].
     pub xr_dot: f64,
@@ -28,7 +28,7 @@ pub struct Common {
     pub x_r: Vector2<f64>,
     /// Planned acceleration of the previous sample [m/s^2] (for the jerk in dF_Ld/dt).
     pub xr_ddot_prev: f64,
-    /// Previous reference sample x_d(k-1) [m] (backward differences).
+    /// Previous reference sample x_d(k-1) \[m\] (backward differences).
     pub xd_prev: f64,
     /// Previous differenced reference velocity xd_dot(k-1) [m/s].
     pub xd_dot_prev: f64,
@@ -36,7 +36,7 @@ pub struct Common {
     pub k: u64,
     /// Load/velocity observer ([`crate::observer`]).
     pub obs: Observer,
-    /// Planned positions of the last samples, newest first [m] (compared with a delayed measurement).
+    /// Planned positions of the last samples, newest first \[m\] (compared with a delayed measurement).
     pub x_r_hist: [f64; MAX_MEAS_DELAY + 1],
 }
 
@@ -49,11 +49,11 @@ pub struct Sample {
     pub traj: Trajectory,
     /// The measurements, with x_dot taken from the observer when `velocity_source` = Estimated.
     pub m: Measurements,
-    /// The planned position at the instant the position measurement was taken [m] (`meas_delay`).
+    /// The planned position at the instant the position measurement was taken \[m\] (`meas_delay`).
     pub x_r_meas: f64,
-    /// The observer's load estimate after this sample [N].
+    /// The observer's load estimate after this sample \[N\].
     pub f_obs: f64,
-    /// Hydraulic force F_L = P1*A1 - P2*A2 of the previous sample [N].
+    /// Hydraulic force F_L = P1*A1 - P2*A2 of the previous sample \[N\].
     pub f_l_prev: f64,
 }
 
@@ -66,7 +66,14 @@ pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
 }
 
 fn limits(p: &ControllerParams) -> planner::Limits {
-    planner::Limits { t_s: p.T_s, v_min: p.v_min, v_max: p.v_max, a_min: p.a_min, a_max: p.a_max, ff_guard: p.ff_guard }
+    planner::Limits {
+        t_s: p.T_s,
+        v_min: p.v_min,
+        v_max: p.v_max,
+        a_min: p.a_min,
+        a_max: p.a_max,
+        ff_guard: p.ff_guard,
+    }
 }
 
 impl Common {
@@ -112,7 +119,12 @@ impl Common {
             (m.x_d, xd_dot, xd_ddot, Vector2::new(m.x_d, xd_dot))
         };
         let xr_dddot = if first { 0.0 } else { (xr_ddot - self.xr_ddot_prev) / t };
-        let traj = Trajectory { x_r, xr_dot, xr_ddot, xr_dddot };
+        let traj = Trajectory {
+            x_r,
+            xr_dot,
+            xr_ddot,
+            xr_dddot,
+        };
 
         // The observer runs in every mode: it supplies the velocity when there is no velocity sensor.
         let obs = self.obs.step(p, m.x, m.x_dot, m.p1 * p.A1 - m.p2 * p.A2);
@@ -126,9 +138,19 @@ impl Common {
         let mut x_r_hist = self.x_r_hist;
         x_r_hist.rotate_right(1);
         x_r_hist[0] = x_r;
-        let finite = [x_r, xr_dot, xr_ddot, xr_dddot, x_r_next[0], x_r_next[1], obs.x, obs.v, obs.d]
-            .iter()
-            .all(|v| v.is_finite());
+        let finite = [
+            x_r,
+            xr_dot,
+            xr_ddot,
+            xr_dddot,
+            x_r_next[0],
+            x_r_next[1],
+            obs.x,
+            obs.v,
+            obs.d,
+        ]
+        .iter()
+        .all(|v| v.is_finite());
         if !finite {
             return None;
         }
@@ -142,16 +164,31 @@ impl Common {
             x_r_hist,
         };
         let x_r_meas = x_r_hist[(p.meas_delay as usize).min(MAX_MEAS_DELAY)];
-        let sample = Sample { first, traj, m, x_r_meas, f_obs: obs.f_hat(p), f_l_prev: self.obs.f_l_prev };
+        let sample = Sample {
+            first,
+            traj,
+            m,
+            x_r_meas,
+            f_obs: obs.f_hat(p),
+            f_l_prev: self.obs.f_l_prev,
+        };
         Some((next, sample))
     }
 
     /// Invariants of a restored shared state.
     pub fn check(&self) -> Result<(), &'static str> {
         let finite = self.x_r.iter().chain(self.x_r_hist.iter()).all(|x| x.is_finite())
-            && [self.xr_ddot_prev, self.xd_prev, self.xd_dot_prev, self.obs.x, self.obs.v, self.obs.d, self.obs.f_l_prev]
-                .iter()
-                .all(|x| x.is_finite());
+            && [
+                self.xr_ddot_prev,
+                self.xd_prev,
+                self.xd_dot_prev,
+                self.obs.x,
+                self.obs.v,
+                self.obs.d,
+                self.obs.f_l_prev,
+            ]
+            .iter()
+            .all(|x| x.is_finite());
         if finite {
             Ok(())
         } else {

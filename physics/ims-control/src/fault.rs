@@ -20,21 +20,39 @@ pub enum Fault {
     /// Code 2: a non-finite value appeared inside the control law (e.g. a corrupted state).
     NonFiniteInternal,
     /// Code 3: sensor fault or wrong unit: a pressure outside [lo, hi] = [-P_margin, OVERLOAD_CEILING x Ps]
-    /// [Pa], which no load can cause.
+    /// \[Pa\], which no load can cause.
     PressureRange { p1: f64, p2: f64, lo: f64, hi: f64 },
-    /// Code 4: x outside [-x_margin, x_max + x_margin], and x/1000 outside [0, x_max] too [m].
+    /// Code 4: x outside [-x_margin, x_max + x_margin], and x/1000 outside [0, x_max] too \[m\].
     PositionOutsideStroke { x: f64, x_max: f64, x_margin: f64 },
     /// Code 5: |x_dot| above x_dot_max [m/s].
     Velocity { x_dot: f64, x_dot_max: f64 },
     /// Code 6: both pressures stayed below the unit level for the whole window; `peak` is the largest |P|.
-    PressureUnit { p1: f64, p2: f64, peak: f64, unit: PressureUnit, ps: f64 },
+    PressureUnit {
+        p1: f64,
+        p2: f64,
+        peak: f64,
+        unit: PressureUnit,
+        ps: f64,
+    },
     /// Code 8: overload: a pressure above Ps + P_margin up to [`crate::plausibility::OVERLOAD_CEILING`] x Ps
     /// (the sensors are believed: a load beyond the cylinder's capacity compresses a chamber). `f_ext`,
-    /// `f_ret` are the capacities A1*(Ps - Pt) and A2*(Ps - Pt) [N].
-    Overload { p1: f64, p2: f64, ps: f64, p_margin: f64, f_ext: f64, f_ret: f64 },
+    /// `f_ret` are the capacities A1*(Ps - Pt) and A2*(Ps - Pt) \[N\].
+    Overload {
+        p1: f64,
+        p2: f64,
+        ps: f64,
+        p_margin: f64,
+        f_ext: f64,
+        f_ret: f64,
+    },
     /// Code 7: x looks like millimetres: outside the stroke while x/1000 lies in [0, x_max] (`rate` = 0), or
     /// moving faster between two samples than x_dot_max allows (`rate` [m/s] in the units received).
-    PositionInMillimetres { x: f64, rate: f64, x_max: f64, x_dot_max: f64 },
+    PositionInMillimetres {
+        x: f64,
+        rate: f64,
+        x_max: f64,
+        x_dot_max: f64,
+    },
 }
 
 impl Fault {

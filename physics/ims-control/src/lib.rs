@@ -38,22 +38,26 @@ use serde::{Deserialize, Serialize};
 /// Measurements and reference at one sample.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Measurements {
-    /// Piston position x1 [m].
+    /// Piston position x1 \[m\].
     pub x: f64,
     /// Piston velocity x2 [m/s].
     pub x_dot: f64,
-    /// Head-side pressure x3 = P1 [Pa].
+    /// Head-side pressure x3 = P1 \[Pa\].
     pub p1: f64,
-    /// Rod-side pressure x4 = P2 [Pa].
+    /// Rod-side pressure x4 = P2 \[Pa\].
     pub p2: f64,
-    /// Reference position x_d [m] (its derivatives are estimated by backward differences).
+    /// Reference position x_d \[m\] (its derivatives are estimated by backward differences).
     pub x_d: f64,
 }
 
 impl Measurements {
     /// Whether every measurement is finite.
     pub fn is_finite(&self) -> bool {
-        self.x.is_finite() && self.x_dot.is_finite() && self.p1.is_finite() && self.p2.is_finite() && self.x_d.is_finite()
+        self.x.is_finite()
+            && self.x_dot.is_finite()
+            && self.p1.is_finite()
+            && self.p2.is_finite()
+            && self.x_d.is_finite()
     }
 }
 
@@ -64,25 +68,25 @@ pub struct Outputs {
     pub u_v1: f64,
     /// Valve 2 command [-] in [-1, 1] (> 0: chamber 2 to supply), eq. (36).
     pub u_v2: f64,
-    /// Planned position x_r [m], eq. (7).
+    /// Planned position x_r \[m\], eq. (7).
     pub x_r: f64,
     /// Planned velocity xr_dot [m/s], eq. (7).
     pub x_r_dot: f64,
     /// Planned acceleration xr_ddot [m/s^2], eq. (18), applied over the coming sample.
     pub x_r_ddot: f64,
-    /// Load estimate F_hat = theta3_hat/theta1_hat [N] (paper Fig. 5).
+    /// Load estimate F_hat = theta3_hat/theta1_hat \[N\] (paper Fig. 5).
     pub f_hat: f64,
-    /// Position error z1 [m], eq. (20).
+    /// Position error z1 \[m\], eq. (20).
     pub z1: f64,
     /// Velocity error z2 [m/s], eq. (20).
     pub z2: f64,
-    /// Force error z3 = F_L - F_Ld [N], Step 2.
+    /// Force error z3 = F_L - F_Ld \[N\], Step 2.
     pub z3: f64,
-    /// Desired hydraulic force F_Ld [N], eq. (23).
+    /// Desired hydraulic force F_Ld \[N\], eq. (23).
     pub f_ld: f64,
-    /// Desired rod pressure P2d [Pa], eq. (31).
+    /// Desired rod pressure P2d \[Pa\], eq. (31).
     pub p2_d: f64,
-    /// Pressure error e_p2 [Pa], eq. (32).
+    /// Pressure error e_p2 \[Pa\], eq. (32).
     pub e_p2: f64,
     /// Estimates after this sample, eq. (19).
     pub theta_hat: [f64; 6],
@@ -129,7 +133,10 @@ pub fn update(p: &ControllerParams, s: &ControllerState, m: &Measurements) -> (C
         return (*s, Outputs::safe(p, s, Fault::NonFiniteInput(*m)));
     }
     // The reference is followed only inside the usable stroke.
-    let m = &Measurements { x_d: p.stroke().clamp(m.x_d), ..*m };
+    let m = &Measurements {
+        x_d: p.stroke().clamp(m.x_d),
+        ..*m
+    };
     let stepped = s.common.step(p, m).and_then(|(common, sample)| {
         let (law, out) = s.law.step(p, &sample)?;
         Some((ControllerState { common, law }, out))

@@ -17,17 +17,17 @@ use serde::{Deserialize, Serialize};
 /// Observer state.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Observer {
-    /// Position estimate [m].
+    /// Position estimate \[m\].
     pub x: f64,
     /// Velocity estimate [m/s].
     pub v: f64,
     /// External force over mass, d = F/m [m/s^2].
     pub d: f64,
-    /// Hydraulic force of the previous sample [N] (trapezoidal prediction).
+    /// Hydraulic force of the previous sample \[N\] (trapezoidal prediction).
     pub f_l_prev: f64,
 }
 
-/// Assumed moving mass [kg] and viscous friction [N*s/m] (the initial estimates of theta1, theta2).
+/// Assumed moving mass \[kg\] and viscous friction [N*s/m] (the initial estimates of theta1, theta2).
 pub fn mechanics(p: &ControllerParams) -> (f64, f64) {
     let m = 1.0 / p.theta_hat_0[0];
     (m, p.theta_hat_0[1] * m)
@@ -37,10 +37,15 @@ impl Observer {
     /// At the first sample: at rest, the load balancing the measured force (F = b*v - F_L).
     pub fn new(p: &ControllerParams, x: f64, v: f64, f_l: f64) -> Self {
         let (m, b) = mechanics(p);
-        Observer { x, v, d: (b * v - f_l) / m, f_l_prev: f_l }
+        Observer {
+            x,
+            v,
+            d: (b * v - f_l) / m,
+            f_l_prev: f_l,
+        }
     }
 
-    /// Load estimate F_hat = m*d [N].
+    /// Load estimate F_hat = m*d \[N\].
     pub fn f_hat(&self, p: &ControllerParams) -> f64 {
         mechanics(p).0 * self.d
     }
@@ -62,13 +67,23 @@ impl Observer {
                 let alpha = 1.0 - pole * pole * pole;
                 let gamma = q * q * q;
                 let beta = 2.0 - 3.0 * pole + pole * pole * pole - 0.5 * gamma;
-                Observer { x: x_p + alpha * e, v: v_p + beta * e / t, d: self.d + gamma * e / (t * t), f_l_prev: f_l }
+                Observer {
+                    x: x_p + alpha * e,
+                    v: v_p + beta * e / t,
+                    d: self.d + gamma * e / (t * t),
+                    f_l_prev: f_l,
+                }
             }
             VelocitySource::Input => {
                 let e = x_dot - v_p;
                 let alpha = 1.0 - pole * pole;
                 let beta = q * q;
-                Observer { x, v: v_p + alpha * e, d: self.d + beta * e / t, f_l_prev: f_l }
+                Observer {
+                    x,
+                    v: v_p + alpha * e,
+                    d: self.d + beta * e / t,
+                    f_l_prev: f_l,
+                }
             }
         }
     }

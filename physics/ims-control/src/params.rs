@@ -100,7 +100,7 @@ integer_codes!(VelocitySource { 1 => Input, 2 => Estimated });
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct ControllerParams {
-    /// Sampling time T [s] of the planner (7) and of the discrete adaptation (19).
+    /// Sampling time T \[s\] of the planner (7) and of the discrete adaptation (19).
     pub T_s: f64,
     /// Lower velocity constraint x_dot^- [m/s], eq. (6)/(37); must be < 0.
     pub v_min: f64,
@@ -121,19 +121,19 @@ pub struct ControllerParams {
     pub V01: f64,
     /// Dead volume of chamber 2 V02 [m^3], V2 = V02 + A2*(x_max - x1) (eq. 2).
     pub V02: f64,
-    /// Stroke x_Lmax [m] (eq. 2).
+    /// Stroke x_Lmax \[m\] (eq. 2).
     pub x_max: f64,
-    /// Supply pressure P_s [Pa], eq. (4).
+    /// Supply pressure P_s \[Pa\], eq. (4).
     pub Ps: f64,
-    /// Tank pressure P_t [Pa], eq. (4); must be < Ps.
+    /// Tank pressure P_t \[Pa\], eq. (4); must be < Ps.
     pub Pt: f64,
     /// Flow gain k_v1 of valve 1 (head side) [m^3/(s*sqrt(Pa))], eq. (3)/(36).
     pub kv1: f64,
     /// Flow gain k_v2 of valve 2 (rod side) [m^3/(s*sqrt(Pa))], eq. (3)/(36).
     pub kv2: f64,
-    /// Minimum working pressure P_eps [Pa] kept in chamber 1 by the pressure loop, eq. (31).
+    /// Minimum working pressure P_eps \[Pa\] kept in chamber 1 by the pressure loop, eq. (31).
     pub P_eps: f64,
-    /// Pressure-drop floor dP_min [Pa] under the square root of the valve inversion (36).
+    /// Pressure-drop floor dP_min \[Pa\] under the square root of the valve inversion (36).
     pub dP_min: f64,
     /// Lower bounds theta_min of theta = [1/m, b/m, F_n/m, beta_e, beta_e*Q1~, beta_e*Q2~],
     /// units [1/kg, 1/s, m/s^2, Pa, Pa*m^3/s, Pa*m^3/s].
@@ -147,17 +147,17 @@ pub struct ControllerParams {
     /// Loop structure (paper as printed, delay-robust backstepping, or observer-based flow control).
     pub structure: Structure,
     // --- usable stroke of the planner ---
-    /// Distance of the usable stroke's lower end from the retracted end stop x = 0 [m]: x_r and the
+    /// Distance of the usable stroke's lower end from the retracted end stop x = 0 \[m\]: x_r and the
     /// clamped reference stay in [stroke_margin_lo, x_max - stroke_margin_hi].
     pub stroke_margin_lo: f64,
-    /// Distance of the usable stroke's upper end from the extended end stop x = x_max [m].
+    /// Distance of the usable stroke's upper end from the extended end stop x = x_max \[m\].
     pub stroke_margin_hi: f64,
     /// Velocity used by the law: the `x_dot` input or the observer's estimate.
     pub velocity_source: VelocitySource,
     /// Bandwidth of the load/velocity observer [rad/s]: its poles sit at exp(-obs_w*T) (triple with
     /// an estimated velocity, double with a measured one).
     pub obs_w: f64,
-    /// Known measurement delay [samples] (0..=MAX_MEAS_DELAY): the position feedback of the flow law
+    /// Known measurement delay \[samples\] (0..=MAX_MEAS_DELAY): the position feedback of the flow law
     /// and of mode 4 compares the measured x with the plan of that many samples earlier.
     pub meas_delay: u32,
     /// Gains of the adaptive robust backstepping law (structures 1 and 2).
@@ -168,7 +168,7 @@ pub struct ControllerParams {
     pub baseline: BaselineGains,
 }
 
-/// Largest supported `meas_delay` [samples].
+/// Largest supported `meas_delay` \[samples\].
 pub const MAX_MEAS_DELAY: usize = 8;
 
 /// Head-side area of the default cylinder (bore 90 mm) [m^2].
@@ -214,19 +214,26 @@ impl Default for ControllerParams {
     }
 }
 
-/// Default distance of the usable stroke from each end stop [m].
+/// Default distance of the usable stroke from each end stop \[m\].
 pub const STROKE_MARGIN_DEFAULT: f64 = 0.005;
 
 impl ControllerParams {
     /// The paper's structure as printed (misprints fixed), with gains tuned for a Gauss-Seidel master
     /// (no computation delay). Unstable with one sample of delay; see the crate README.
     pub fn printed() -> Self {
-        ControllerParams { structure: Structure::Printed, arc: ArcGains::printed(), ..ControllerParams::default() }
+        ControllerParams {
+            structure: Structure::Printed,
+            arc: ArcGains::printed(),
+            ..ControllerParams::default()
+        }
     }
 
-    /// The usable stroke of the planner, [stroke_margin_lo, x_max - stroke_margin_hi] [m].
+    /// The usable stroke of the planner, [stroke_margin_lo, x_max - stroke_margin_hi] \[m\].
     pub fn stroke(&self) -> crate::planner::Stroke {
-        crate::planner::Stroke { lo: self.stroke_margin_lo, hi: self.x_max - self.stroke_margin_hi }
+        crate::planner::Stroke {
+            lo: self.stroke_margin_lo,
+            hi: self.x_max - self.stroke_margin_hi,
+        }
     }
 
     /// The same parameters with another comparative mode.
@@ -258,7 +265,12 @@ impl core::fmt::Display for ParamError {
 }
 
 fn err(name: &'static str, value: f64, rule: &'static str) -> ParamError {
-    ParamError { name, index: None, value, rule }
+    ParamError {
+        name,
+        index: None,
+        value,
+        rule,
+    }
 }
 
 pub(crate) fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result<(), ParamError> {
@@ -280,10 +292,20 @@ pub(crate) fn check_vec<const N: usize>(
     for i in 0..N {
         let x = v[i];
         if !x.is_finite() {
-            return Err(ParamError { name, index: Some(i), value: x, rule: "must be finite" });
+            return Err(ParamError {
+                name,
+                index: Some(i),
+                value: x,
+                rule: "must be finite",
+            });
         }
         if !pred(i, x) {
-            return Err(ParamError { name, index: Some(i), value: x, rule });
+            return Err(ParamError {
+                name,
+                index: Some(i),
+                value: x,
+                rule,
+            });
         }
     }
     Ok(())
@@ -298,7 +320,12 @@ impl ControllerParams {
         check(p.v_max > 0.0, "v_max", p.v_max, "must be > 0")?;
         check(p.a_min < 0.0, "a_min", p.a_min, "must be < 0")?;
         check(p.a_max > 0.0, "a_max", p.a_max, "must be > 0")?;
-        check((0.0..1.0).contains(&p.ff_guard), "ff_guard", p.ff_guard, "must be in [0, 1)")?;
+        check(
+            (0.0..1.0).contains(&p.ff_guard),
+            "ff_guard",
+            p.ff_guard,
+            "must be in [0, 1)",
+        )?;
         check(p.A1 > 0.0, "A1", p.A1, "must be > 0")?;
         check(p.A2 > 0.0, "A2", p.A2, "must be > 0")?;
         check(p.A2 < p.A1, "A2", p.A2, "must be < A1")?;
@@ -309,12 +336,27 @@ impl ControllerParams {
         check(p.Ps > p.Pt, "Ps", p.Ps, "must be > Pt")?;
         check(p.kv1 > 0.0, "kv1", p.kv1, "must be > 0")?;
         check(p.kv2 > 0.0, "kv2", p.kv2, "must be > 0")?;
-        check(p.P_eps > p.Pt && p.P_eps < p.Ps, "P_eps", p.P_eps, "must be in (Pt, Ps)")?;
+        check(
+            p.P_eps > p.Pt && p.P_eps < p.Ps,
+            "P_eps",
+            p.P_eps,
+            "must be in (Pt, Ps)",
+        )?;
         check(p.dP_min > 0.0, "dP_min", p.dP_min, "must be > 0")?;
         p.arc.validate()?;
-        check_vec("theta_max", &p.theta_max, |i, x| x >= p.theta_min[i], "must be >= theta_min")?;
+        check_vec(
+            "theta_max",
+            &p.theta_max,
+            |i, x| x >= p.theta_min[i],
+            "must be >= theta_min",
+        )?;
         // The model divides by theta1 and theta4: their lower bounds must be positive.
-        check_vec("theta_min", &p.theta_min, |i, x| i != 0 && i != 3 || x > 0.0, "theta1, theta4 bounds must be > 0")?;
+        check_vec(
+            "theta_min",
+            &p.theta_min,
+            |i, x| i != 0 && i != 3 || x > 0.0,
+            "theta1, theta4 bounds must be > 0",
+        )?;
         check_vec(
             "theta_hat_0",
             &p.theta_hat_0,
@@ -322,13 +364,33 @@ impl ControllerParams {
             "must lie in [theta_min, theta_max]",
         )?;
         p.arc.validate_theta_p()?;
-        check(p.obs_w > 0.0 && p.obs_w * p.T_s < 20.0, "obs_w", p.obs_w, "must be > 0 and < 20/T_s")?;
+        check(
+            p.obs_w > 0.0 && p.obs_w * p.T_s < 20.0,
+            "obs_w",
+            p.obs_w,
+            "must be > 0 and < 20/T_s",
+        )?;
         p.flow.validate(p)?;
         p.baseline.validate(p)?;
-        check(p.meas_delay as usize <= MAX_MEAS_DELAY, "meas_delay", p.meas_delay as f64, "must be in 0..=8")?;
+        check(
+            p.meas_delay as usize <= MAX_MEAS_DELAY,
+            "meas_delay",
+            p.meas_delay as f64,
+            "must be in 0..=8",
+        )?;
         p.arc.validate_theta_p_hat_0()?;
-        check(p.stroke_margin_lo >= 0.0, "stroke_margin_lo", p.stroke_margin_lo, "must be >= 0")?;
-        check(p.stroke_margin_hi >= 0.0, "stroke_margin_hi", p.stroke_margin_hi, "must be >= 0")?;
+        check(
+            p.stroke_margin_lo >= 0.0,
+            "stroke_margin_lo",
+            p.stroke_margin_lo,
+            "must be >= 0",
+        )?;
+        check(
+            p.stroke_margin_hi >= 0.0,
+            "stroke_margin_hi",
+            p.stroke_margin_hi,
+            "must be >= 0",
+        )?;
         check(
             p.stroke_margin_lo + p.stroke_margin_hi < p.x_max,
             "stroke_margin_hi",

@@ -14,7 +14,7 @@ use nalgebra::{Matrix2, Vector2};
 /// Planner bounds and sample time.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limits {
-    /// Sample time T [s].
+    /// Sample time T \[s\].
     pub t_s: f64,
     /// Velocity bounds [m/s] (v_min < 0 < v_max).
     pub v_min: f64,
@@ -28,7 +28,7 @@ pub struct Limits {
     pub ff_guard: f64,
 }
 
-/// Position error below which the filter counts as on the reference [m] (rounding level).
+/// Position error below which the filter counts as on the reference \[m\] (rounding level).
 pub const SNAP_X: f64 = 1e-12;
 /// Velocity error below which the filter counts as on the reference [m/s] (rounding level).
 pub const SNAP_V: f64 = 1e-12;
@@ -111,21 +111,29 @@ pub fn step(lim: &Limits, xr: Vector2<f64>, x_d: f64, xd_dot: f64, xd_ddot: f64)
         // On the reference up to rounding: follow it exactly. Without this the sliding law keeps
         // correcting rounding residues (|v| ~ 1e-80) instead of resting at v = 0.
         let next = a_c(t) * r + b_c(t) * xd_ddot;
-        return finite(PlanStep { xr_ddot: xd_ddot, v: 0.0, next });
+        return finite(PlanStep {
+            xr_ddot: xd_ddot,
+            v: 0.0,
+            next,
+        });
     }
     let eta = w_inv(t) * y;
     let d1 = eta[1] - (lim.v_max - xd_dot - t * xd_ddot) / t;
     let d2 = eta[1] - (lim.v_min - xd_dot - t * xd_ddot) / t;
     let dl = delta(eta, ap, am, d1, d2);
     // Eq. (17) with signed bounds: v in [-am, ap], so xr_ddot in [a_min, a_max].
-    let v = if dl >= 0.0 { -am * sat(dl / am) } else { -ap * sat(dl / ap) };
+    let v = if dl >= 0.0 {
+        -am * sat(dl / am)
+    } else {
+        -ap * sat(dl / ap)
+    };
     let xr_ddot = xd_ddot + v;
     // Eq. (8) with eq. (7)'s trapezoidal position update.
     let next = a_c(t) * xr + b_c(t) * xr_ddot;
     finite(PlanStep { xr_ddot, v, next })
 }
 
-/// The usable stroke [lo, hi] [m]: the planned position never leaves it.
+/// The usable stroke [lo, hi] \[m\]: the planned position never leaves it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Stroke {
     pub lo: f64,
@@ -149,7 +157,7 @@ impl Stroke {
     }
 }
 
-/// The largest velocity at the next sample from which the filter, starting at distance `dist` [m]
+/// The largest velocity at the next sample from which the filter, starting at distance `dist` \[m\]
 /// before a stroke end with velocity `v` towards it and braking with `a` > 0 from then on, still
 /// stops at the end. Motion under piecewise-constant acceleration is exact, so braking from a state on
 /// the curve v^2 = 2*a*dist follows it to rest: with u the next velocity and the trapezoidal position
@@ -183,7 +191,11 @@ pub fn step_in_stroke(
     let t = lim.t_s;
     let up = v_stop(stroke.hi - xr[0], xr[1], -lim.a_min, t);
     let down = v_stop(xr[0] - stroke.lo, -xr[1], lim.a_max, t);
-    let l = Limits { v_max: lim.v_max.min(up), v_min: lim.v_min.max(-down), ..*lim };
+    let l = Limits {
+        v_max: lim.v_max.min(up),
+        v_min: lim.v_min.max(-down),
+        ..*lim
+    };
     let mut st = step(&l, xr, x_d, xd_dot, xd_ddot)?;
     // Braking exactly along the curve can land a rounding error beyond the end.
     st.next[0] = stroke.clamp(st.next[0]);

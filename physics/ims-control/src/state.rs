@@ -21,7 +21,10 @@ impl ControllerState {
     /// velocity, the difference memories at the first x_d, so neither creates a jump; the estimates start
     /// at their initial values.
     pub fn new(p: &ControllerParams, first: &Measurements) -> Self {
-        ControllerState { common: Common::new(p, first), law: LawState::new(p) }
+        ControllerState {
+            common: Common::new(p, first),
+            law: LawState::new(p),
+        }
     }
 
     /// Number of completed samples.

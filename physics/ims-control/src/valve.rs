@@ -5,10 +5,10 @@
 //! "Ps - Pi if u > 0" for both valves while eq. (2) counts Q2 as flow out; we keep one convention for
 //! the valves and let the pressure loop's Q_v2 be the flow out of chamber 2.
 
-/// Spool command [-] in [-1, 1] that makes the flow INTO a chamber at pressure `p` [Pa] equal to
+/// Spool command [-] in [-1, 1] that makes the flow INTO a chamber at pressure `p` \[Pa\] equal to
 /// `q_in` [m^3/s]: u = q_in / (kv*sqrt(dP)), eq. (36).
 ///
-/// The drop dP is chosen by the sign of the flow (eq. (4)) and floored at `dp_min` [Pa] so the
+/// The drop dP is chosen by the sign of the flow (eq. (4)) and floored at `dp_min` \[Pa\] so the
 /// inversion stays bounded when the chamber approaches supply or tank pressure. Returns 0 for a
 /// non-finite request.
 pub fn u_for_inflow(q_in: f64, p: f64, ps: f64, pt: f64, kv: f64, dp_min: f64) -> f64 {

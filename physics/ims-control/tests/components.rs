@@ -126,18 +126,80 @@ fn defaults_validate_and_each_rule_names_its_parameter() {
         (ControllerParams { v_max: 0.0, ..d() }, "v_max", None),
         (ControllerParams { a_min: 0.1, ..d() }, "a_min", None),
         (ControllerParams { a_max: -0.1, ..d() }, "a_max", None),
-        (ControllerParams { A2: ControllerParams::default().A1, ..d() }, "A2", None),
+        (
+            ControllerParams {
+                A2: ControllerParams::default().A1,
+                ..d()
+            },
+            "A2",
+            None,
+        ),
         (ControllerParams { Ps: 0.2e6, ..d() }, "Ps", None),
-        (ControllerParams { kv1: f64::INFINITY, ..d() }, "kv1", None),
+        (
+            ControllerParams {
+                kv1: f64::INFINITY,
+                ..d()
+            },
+            "kv1",
+            None,
+        ),
         (ControllerParams { kv2: -1.0, ..d() }, "kv2", None),
         (ControllerParams { P_eps: 25e6, ..d() }, "P_eps", None),
-        ({ let mut p = d(); p.arc.k2 = -1.0; p }, "k2", None),
+        (
+            {
+                let mut p = d();
+                p.arc.k2 = -1.0;
+                p
+            },
+            "k2",
+            None,
+        ),
         (ControllerParams { ff_guard: 1.0, ..d() }, "ff_guard", None),
-        ({ let mut p = d(); p.theta_max[2] = p.theta_min[2] - 1.0; p }, "theta_max", Some(2)),
-        ({ let mut p = d(); p.theta_hat_0[3] = 2e9; p }, "theta_hat_0", Some(3)),
-        ({ let mut p = d(); p.theta_min[0] = 0.0; p }, "theta_min", Some(0)),
-        ({ let mut p = d(); p.arc.gamma[4] = -1.0; p }, "gamma", Some(4)),
-        ({ let mut p = d(); p.arc.theta_p_hat_0[0] = 0.1e9; p }, "theta_p_hat_0", Some(0)),
+        (
+            {
+                let mut p = d();
+                p.theta_max[2] = p.theta_min[2] - 1.0;
+                p
+            },
+            "theta_max",
+            Some(2),
+        ),
+        (
+            {
+                let mut p = d();
+                p.theta_hat_0[3] = 2e9;
+                p
+            },
+            "theta_hat_0",
+            Some(3),
+        ),
+        (
+            {
+                let mut p = d();
+                p.theta_min[0] = 0.0;
+                p
+            },
+            "theta_min",
+            Some(0),
+        ),
+        (
+            {
+                let mut p = d();
+                p.arc.gamma[4] = -1.0;
+                p
+            },
+            "gamma",
+            Some(4),
+        ),
+        (
+            {
+                let mut p = d();
+                p.arc.theta_p_hat_0[0] = 0.1e9;
+                p
+            },
+            "theta_p_hat_0",
+            Some(0),
+        ),
     ];
     for (p, name, index) in cases {
         let e = p.validate().expect_err(name);
@@ -146,7 +208,13 @@ fn defaults_validate_and_each_rule_names_its_parameter() {
 }
 
 fn some_meas() -> Measurements {
-    Measurements { x: 0.2, x_dot: 0.05, p1: 4e6, p2: 2e6, x_d: 0.25 }
+    Measurements {
+        x: 0.2,
+        x_dot: 0.05,
+        p1: 4e6,
+        p2: 2e6,
+        x_d: 0.25,
+    }
 }
 
 #[test]
@@ -154,8 +222,22 @@ fn update_is_pure_and_deterministic() {
     let c = ControllerParams::default();
     let s0 = ControllerState::new(&c, &some_meas());
     let copy = s0;
-    let a = update(&c, &s0, &Measurements { x_d: 0.3, ..some_meas() });
-    let b = update(&c, &s0, &Measurements { x_d: 0.3, ..some_meas() });
+    let a = update(
+        &c,
+        &s0,
+        &Measurements {
+            x_d: 0.3,
+            ..some_meas()
+        },
+    );
+    let b = update(
+        &c,
+        &s0,
+        &Measurements {
+            x_d: 0.3,
+            ..some_meas()
+        },
+    );
     assert_eq!(a, b);
     assert_eq!(s0, copy);
     assert_ne!(a.0, s0, "the returned state advances");
@@ -167,15 +249,26 @@ fn non_finite_input_or_state_gives_safe_output_and_keeps_state() {
     let c = ControllerParams::default();
     let s0 = ControllerState::new(&c, &some_meas());
     for bad in [
-        Measurements { p1: f64::NAN, ..some_meas() },
-        Measurements { x_d: f64::INFINITY, ..some_meas() },
-        Measurements { x_dot: f64::NEG_INFINITY, ..some_meas() },
+        Measurements {
+            p1: f64::NAN,
+            ..some_meas()
+        },
+        Measurements {
+            x_d: f64::INFINITY,
+            ..some_meas()
+        },
+        Measurements {
+            x_dot: f64::NEG_INFINITY,
+            ..some_meas()
+        },
     ] {
         let (s, o) = update(&c, &s0, &bad);
         assert_eq!(s, s0);
         assert_eq!((o.u_v1, o.u_v2), (0.0, 0.0));
         assert_eq!(o.fault.map(|f| f.code()), Some(1));
-        assert!(matches!(o.fault, Some(Fault::NonFiniteInput(m)) if m.x == bad.x && m.x_d.is_finite() == bad.x_d.is_finite()));
+        assert!(
+            matches!(o.fault, Some(Fault::NonFiniteInput(m)) if m.x == bad.x && m.x_d.is_finite() == bad.x_d.is_finite())
+        );
         assert!(o.f_hat.is_finite() && o.x_r.is_finite());
     }
     let mut corrupt = s0;
@@ -184,7 +277,10 @@ fn non_finite_input_or_state_gives_safe_output_and_keeps_state() {
     assert_eq!(o.fault, Some(Fault::NonFiniteInternal));
     assert_eq!((o.u_v1, o.u_v2), (0.0, 0.0));
     assert!(s.common.obs.d.is_nan(), "state returned unchanged");
-    assert_eq!(s.check(&c), Err("the planner or observer state holds a non-finite value"));
+    assert_eq!(
+        s.check(&c),
+        Err("the planner or observer state holds a non-finite value")
+    );
     assert!(o.theta_hat.iter().all(|v| v.is_finite()));
 }
 
@@ -193,7 +289,15 @@ fn state_round_trips_through_serde() {
     let c = ControllerParams::default();
     let mut s = ControllerState::new(&c, &some_meas());
     for k in 0..20 {
-        s = update(&c, &s, &Measurements { x_d: 0.25 + 0.001 * k as f64, ..some_meas() }).0;
+        s = update(
+            &c,
+            &s,
+            &Measurements {
+                x_d: 0.25 + 0.001 * k as f64,
+                ..some_meas()
+            },
+        )
+        .0;
     }
     let j = serde_json::to_string(&s).unwrap();
     let back: ControllerState = serde_json::from_str(&j).unwrap();
@@ -204,7 +308,13 @@ fn state_round_trips_through_serde() {
 #[test]
 fn first_sample_creates_no_fake_jump() {
     let c = ControllerParams::default();
-    let m = Measurements { x: 0.3, x_dot: 0.0, p1: 3e6, p2: 2e6, x_d: 0.3 };
+    let m = Measurements {
+        x: 0.3,
+        x_dot: 0.0,
+        p1: 3e6,
+        p2: 2e6,
+        x_d: 0.3,
+    };
     let s = ControllerState::new(&c, &m);
     let (_, o) = update(&c, &s, &m);
     assert_eq!((o.x_r, o.x_r_dot, o.x_r_ddot), (0.3, 0.0, 0.0));
@@ -215,7 +325,15 @@ fn c2_does_not_adapt() {
     let c = ControllerParams::default().with_mode(Mode::C2);
     let mut s = ControllerState::new(&c, &some_meas());
     for _ in 0..50 {
-        s = update(&c, &s, &Measurements { x_dot: -0.3, ..some_meas() }).0;
+        s = update(
+            &c,
+            &s,
+            &Measurements {
+                x_dot: -0.3,
+                ..some_meas()
+            },
+        )
+        .0;
     }
     let (theta_hat, theta_p_hat) = s.estimates(&c);
     assert_eq!(theta_hat, <[f64; 6]>::from(c.theta_hat_0));
@@ -223,7 +341,15 @@ fn c2_does_not_adapt() {
     let c1 = c.with_mode(Mode::C1);
     let mut s1 = ControllerState::new(&c1, &some_meas());
     for _ in 0..50 {
-        s1 = update(&c1, &s1, &Measurements { x_dot: -0.3, ..some_meas() }).0;
+        s1 = update(
+            &c1,
+            &s1,
+            &Measurements {
+                x_dot: -0.3,
+                ..some_meas()
+            },
+        )
+        .0;
     }
     assert!(s1.estimates(&c1).0[2] < c1.theta_hat_0[2], "C1 adapts the load");
 }
@@ -233,9 +359,23 @@ fn c2_does_not_adapt() {
 fn estimated_velocity_ignores_the_x_dot_input() {
     for structure in [Structure::Flow, Structure::DelayRobust, Structure::Printed] {
         for mode in [Mode::C1, Mode::C2, Mode::C3, Mode::Baseline] {
-            let c = ControllerParams { structure, mode, velocity_source: VelocitySource::Estimated, ..ControllerParams::default() };
-            let m = |k: usize, v: f64| Measurements { x: 0.1 + 1e-4 * k as f64, x_dot: v, p1: 6e6, p2: 3e6, x_d: 0.1 + 2e-4 * k as f64 };
-            let (mut a, mut b) = (ControllerState::new(&c, &m(0, 0.0)), ControllerState::new(&c, &m(0, 7.0)));
+            let c = ControllerParams {
+                structure,
+                mode,
+                velocity_source: VelocitySource::Estimated,
+                ..ControllerParams::default()
+            };
+            let m = |k: usize, v: f64| Measurements {
+                x: 0.1 + 1e-4 * k as f64,
+                x_dot: v,
+                p1: 6e6,
+                p2: 3e6,
+                x_d: 0.1 + 2e-4 * k as f64,
+            };
+            let (mut a, mut b) = (
+                ControllerState::new(&c, &m(0, 0.0)),
+                ControllerState::new(&c, &m(0, 7.0)),
+            );
             for k in 0..20 {
                 let (na, oa) = update(&c, &a, &m(k, 0.0));
                 let (nb, ob) = update(&c, &b, &m(k, -3.0 + k as f64));
@@ -251,7 +391,10 @@ fn estimated_velocity_ignores_the_x_dot_input() {
 fn observer_estimates_a_load_step_from_the_pressure_force() {
     use ims_control::observer::Observer;
     for source in [VelocitySource::Input, VelocitySource::Estimated] {
-        let p = ControllerParams { velocity_source: source, ..ControllerParams::default() };
+        let p = ControllerParams {
+            velocity_source: source,
+            ..ControllerParams::default()
+        };
         // A mass at rest held by the hydraulic force against F = -32 kN: F_L = 32 kN, x and v constant.
         let mut o = Observer::new(&p, 0.1, 0.0, 0.0);
         let mut k_in = None;

@@ -9,7 +9,14 @@ use proptest::prelude::*;
 const T: f64 = 5e-3;
 
 fn lim(a_min: f64, a_max: f64) -> Limits {
-    Limits { t_s: T, v_min: -0.5, v_max: 0.5, a_min, a_max, ff_guard: 0.03 }
+    Limits {
+        t_s: T,
+        v_min: -0.5,
+        v_max: 0.5,
+        a_min,
+        a_max,
+        ff_guard: 0.03,
+    }
 }
 
 /// Analytic minimum time of a rest-to-rest move of length |d| with acceleration a1, deceleration a2
@@ -97,7 +104,13 @@ fn no_chattering_at_rest() {
 fn feasible_reference_is_tracked_exactly_after_the_transient() {
     // 0.05 m sine at 2 rad/s: |v| <= 0.1 m/s, |a| <= 0.2 m/s^2, inside the bounds.
     let l = lim(-1.0, 1.0);
-    let r = |t: f64| (0.3 + 0.05 * (2.0 * t).sin(), 0.1 * (2.0 * t).cos(), -0.2 * (2.0 * t).sin());
+    let r = |t: f64| {
+        (
+            0.3 + 0.05 * (2.0 * t).sin(),
+            0.1 * (2.0 * t).cos(),
+            -0.2 * (2.0 * t).sin(),
+        )
+    };
     let mut xr = Vector2::new(0.25, 0.0);
     let mut max_late: f64 = 0.0;
     for j in 0..2000 {
@@ -115,7 +128,13 @@ fn feasible_reference_is_tracked_exactly_after_the_transient() {
 /// Planner outputs through the controller (reference derivatives by backward differences).
 fn planned(xd: impl Fn(f64) -> f64, n: usize) -> Vec<(f64, f64, f64, f64)> {
     let p = ControllerParams::default();
-    let m = |t: f64| Measurements { x: 0.1, x_dot: 0.0, p1: 2e6, p2: 2e6, x_d: xd(t) };
+    let m = |t: f64| Measurements {
+        x: 0.1,
+        x_dot: 0.0,
+        p1: 2e6,
+        p2: 2e6,
+        x_d: xd(t),
+    };
     let mut s = ControllerState::new(&p, &m(0.0));
     let mut v = Vec::new();
     for j in 0..n {
@@ -144,7 +163,10 @@ fn step_jump_in_x_d_is_absorbed() {
     let got = arrive.expect("arrives");
     let want = t_min(0.3, 0.5, 1.0, 1.0);
     // The output at sample j is the state before step j: one sample of filter latency.
-    assert!((got - want).abs() <= T + 1e-9, "arrival {got} s after the jump, minimum {want} s");
+    assert!(
+        (got - want).abs() <= T + 1e-9,
+        "arrival {got} s after the jump, minimum {want} s"
+    );
 }
 
 #[test]
@@ -161,7 +183,13 @@ fn ramp_through_differences_is_tracked_exactly() {
 #[test]
 fn c3_passes_the_reference_through() {
     let p = ControllerParams::default().with_mode(Mode::C3);
-    let m = |xd: f64| Measurements { x: 0.1, x_dot: 0.0, p1: 2e6, p2: 2e6, x_d: xd };
+    let m = |xd: f64| Measurements {
+        x: 0.1,
+        x_dot: 0.0,
+        p1: 2e6,
+        p2: 2e6,
+        x_d: xd,
+    };
     let s = ControllerState::new(&p, &m(0.1));
     let (s, o) = update(&p, &s, &m(0.1));
     assert_eq!((o.x_r, o.x_r_dot, o.x_r_ddot), (0.1, 0.0, 0.0));
@@ -196,7 +224,6 @@ proptest! {
     }
 }
 
-
 #[test]
 fn transformation_isolates_the_sample_time() {
     // Eqs. (12)-(16): with W = [[T^2, -T^2/2], [0, T]], W^-1 A_c W = A_d and W^-1 B_c = B_d.
@@ -207,7 +234,10 @@ fn transformation_isolates_the_sample_time() {
         assert!((w.try_inverse().unwrap() - wi).norm() < 1e-9 * wi.norm());
         let a_d = wi * planner::a_c(t) * w;
         let b_d = wi * planner::b_c(t);
-        assert!((a_d - nalgebra::Matrix2::new(1.0, 1.0, 0.0, 1.0)).norm() < 1e-12, "{a_d}");
+        assert!(
+            (a_d - nalgebra::Matrix2::new(1.0, 1.0, 0.0, 1.0)).norm() < 1e-12,
+            "{a_d}"
+        );
         assert!((b_d - Vector2::new(1.0, 1.0)).norm() < 1e-12, "{b_d}");
     }
 }
@@ -233,7 +263,10 @@ fn a_ramp_ending_near_the_stroke_end_is_stopped_inside_it() {
     let tr = planned(ramp, 1200);
     let peak = tr.iter().map(|s| s.1).fold(f64::MIN, f64::max);
     assert!(peak <= stroke().hi, "x_r peaks at {peak}");
-    assert!(peak > 0.58, "the move still overshoots the reference a little ({peak}): it is the stroke that stops it");
+    assert!(
+        peak > 0.58,
+        "the move still overshoots the reference a little ({peak}): it is the stroke that stops it"
+    );
     // It decelerates in time: the velocity reaches zero at the stroke end, never with speed at it.
     for w in tr.windows(2) {
         assert!(w[1].1 <= stroke().hi);

@@ -24,9 +24,18 @@ fn run(case: Case, cp: &ControllerParams, pp: &PlantParams, m: Master, sp: &Sens
 #[test]
 fn nominal_accuracy_and_load_estimate() {
     for m in MASTERS {
-        let r = run(Case::One, &ControllerParams::default(), &PlantParams::default(), m, &SensorParams::default());
+        let r = run(
+            Case::One,
+            &ControllerParams::default(),
+            &PlantParams::default(),
+            m,
+            &SensorParams::default(),
+        );
         let (e, te) = (r.rms_e(2.0, 7.0), r.load_entry());
-        eprintln!("{m:?}: case 1 RMS(x - x_d) [2, 7] s {:.4} mm, F_hat in the 5 % band {te:.3} s after the step", e * 1e3);
+        eprintln!(
+            "{m:?}: case 1 RMS(x - x_d) [2, 7] s {:.4} mm, F_hat in the 5 % band {te:.3} s after the step",
+            e * 1e3
+        );
         let lim = if m == Master::GaussSeidel { 0.13e-3 } else { 0.20e-3 };
         assert!(e <= lim, "{m:?}: RMS {e}");
         assert!(te <= 0.75, "{m:?}: F_hat entry {te}");
@@ -39,7 +48,11 @@ fn no_limit_cycle_with_realistic_sensing() {
     for s in ["S1", "S2", "S3"] {
         let sp = sensing(s);
         let cp = ControllerParams {
-            velocity_source: if s == "S1" { VelocitySource::Estimated } else { VelocitySource::Input },
+            velocity_source: if s == "S1" {
+                VelocitySource::Estimated
+            } else {
+                VelocitySource::Input
+            },
             meas_delay: sp.delay as u32,
             ..ControllerParams::default()
         };
@@ -47,13 +60,20 @@ fn no_limit_cycle_with_realistic_sensing() {
             let r = run(Case::One, &cp, &PlantParams::default(), m, &sp);
             eprintln!(
                 "{s} {m:?}: hold p2p {:.2} um, TV(u_v1) {:.3} 1/s, RMS x - x_d {:.3} mm, F_hat entry {:.3} s",
-                r.hold_p2p() * 1e6, r.hold_tv_u1(), r.rms_e(2.0, 7.0) * 1e3, r.load_entry()
+                r.hold_p2p() * 1e6,
+                r.hold_tv_u1(),
+                r.rms_e(2.0, 7.0) * 1e3,
+                r.load_entry()
             );
             assert!(r.hold_p2p() < 20e-6 && r.hold_tv_u1() < 0.2, "{s} {m:?}: limit cycle");
             assert!(r.load_entry() <= 1.5, "{s} {m:?}: F_hat entry {}", r.load_entry());
             // The true z1 = x - x_d (x - x_r with the recorded x_r carries v*T under Jacobi, where x_r
             // belongs to the previous instant's reference).
-            assert!(r.rms_e(2.0, 7.0) <= 0.5e-3, "{s} {m:?}: RMS x - x_d {}", r.rms_e(2.0, 7.0));
+            assert!(
+                r.rms_e(2.0, 7.0) <= 0.5e-3,
+                "{s} {m:?}: RMS x - x_d {}",
+                r.rms_e(2.0, 7.0)
+            );
             if m == Master::GaussSeidel {
                 assert!(r.rms_z1(2.0, 7.0) <= 0.5e-3, "{s} {m:?}: RMS z1 {}", r.rms_z1(2.0, 7.0));
             }
@@ -64,13 +84,24 @@ fn no_limit_cycle_with_realistic_sensing() {
 #[test]
 fn valve_dynamics_keep_pressures_in_range() {
     for tau in [0.01, 0.02] {
-        let pp = PlantParams { tau_spool: tau, ..PlantParams::default() };
+        let pp = PlantParams {
+            tau_spool: tau,
+            ..PlantParams::default()
+        };
         for m in MASTERS {
             for case in [Case::One, Case::Three] {
                 let r = run(case, &ControllerParams::default(), &pp, m, &SensorParams::default());
                 let (lo, hi) = r.pressure_range();
-                assert!(lo >= 0.5e6 && hi <= 18e6, "tau {tau} {m:?} {case:?}: pressures [{lo}, {hi}]");
-                assert!(r.holds(), "tau {tau} {m:?} {case:?}: hold p2p {}, TV {}", r.hold_p2p(), r.hold_tv_u1());
+                assert!(
+                    lo >= 0.5e6 && hi <= 18e6,
+                    "tau {tau} {m:?} {case:?}: pressures [{lo}, {hi}]"
+                );
+                assert!(
+                    r.holds(),
+                    "tau {tau} {m:?} {case:?}: hold p2p {}, TV {}",
+                    r.hold_p2p(),
+                    r.hold_tv_u1()
+                );
             }
         }
     }
@@ -80,16 +111,40 @@ fn valve_dynamics_keep_pressures_in_range() {
 fn stability_margins() {
     let d = PlantParams::default();
     let cp = ControllerParams::default();
-    for pp in [PlantParams { beta_e: 0.25e9, ..d }, PlantParams { beta_e: 0.4e9, m: 600.0, ..d }] {
+    for pp in [
+        PlantParams { beta_e: 0.25e9, ..d },
+        PlantParams {
+            beta_e: 0.4e9,
+            m: 600.0,
+            ..d
+        },
+    ] {
         for case in [Case::One, Case::Three] {
             let r = run(case, &cp, &pp, Master::GaussSeidel, &SensorParams::default());
-            assert!(r.holds(), "beta {} m {} {case:?}: hold p2p {}, TV {}", pp.beta_e, pp.m, r.hold_p2p(), r.hold_tv_u1());
+            assert!(
+                r.holds(),
+                "beta {} m {} {case:?}: hold p2p {}, TV {}",
+                pp.beta_e,
+                pp.m,
+                r.hold_p2p(),
+                r.hold_tv_u1()
+            );
         }
     }
-    for pp in [PlantParams { kv2: 0.5 * d.kv2, ..d }, PlantParams { kv1: 0.7 * d.kv1, ..d }, PlantParams { kv1: 1.3 * d.kv1, ..d }] {
+    for pp in [
+        PlantParams { kv2: 0.5 * d.kv2, ..d },
+        PlantParams { kv1: 0.7 * d.kv1, ..d },
+        PlantParams { kv1: 1.3 * d.kv1, ..d },
+    ] {
         let r = run(Case::One, &cp, &pp, Master::GaussSeidel, &SensorParams::default());
-        eprintln!("kv1 x{:.1} kv2 x{:.1}: RMS {:.3} mm, max pressure {:.1} MPa, final F_hat error {:.2} %",
-            pp.kv1 / d.kv1, pp.kv2 / d.kv2, r.rms_e(2.0, 7.0) * 1e3, r.pressure_range().1 / 1e6, r.load_final_err() * 100.0);
+        eprintln!(
+            "kv1 x{:.1} kv2 x{:.1}: RMS {:.3} mm, max pressure {:.1} MPa, final F_hat error {:.2} %",
+            pp.kv1 / d.kv1,
+            pp.kv2 / d.kv2,
+            r.rms_e(2.0, 7.0) * 1e3,
+            r.pressure_range().1 / 1e6,
+            r.load_final_err() * 100.0
+        );
         assert!(r.rms_e(2.0, 7.0) <= 2e-3 && r.pressure_range().1 <= d.Ps && r.load_final_err() <= 0.10);
     }
 }
@@ -107,9 +162,16 @@ fn plant_mismatch_subset() {
         let b1 = simulate(Case::One, &base, &pp, Master::GaussSeidel, &s, 7);
         let e = c1.rms_e(2.0, 7.0);
         assert!(e <= 2e-3, "plant {i}: RMS {e}");
-        assert!(c1.pressure_range().1.max(c3.pressure_range().1) <= 18e6, "plant {i}: pressure");
+        assert!(
+            c1.pressure_range().1.max(c3.pressure_range().1) <= 18e6,
+            "plant {i}: pressure"
+        );
         assert!(c1.holds() && c3.holds(), "plant {i}: limit cycle");
         assert!(c3.settle() <= 2.5, "plant {i}: case 3 settles at {}", c3.settle());
-        assert!(e < b1.rms_e(2.0, 7.0), "plant {i}: C1 {e} vs mode 4 {}", b1.rms_e(2.0, 7.0));
+        assert!(
+            e < b1.rms_e(2.0, 7.0),
+            "plant {i}: C1 {e} vs mode 4 {}",
+            b1.rms_e(2.0, 7.0)
+        );
     }
 }

@@ -12,11 +12,19 @@ use std::time::Instant;
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // cargo bench passes "--bench"; ignore flags.
     let args: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with("--")).collect();
-    let tol: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(DEFAULT_TOLERANCE);
+    let tol: f64 = args
+        .first()
+        .map(|s| s.parse())
+        .transpose()?
+        .unwrap_or(DEFAULT_TOLERANCE);
     let tau: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(0.0);
     let name = args.get(2).map(String::as_str).unwrap_or("case1");
     let prof = by_name(name).ok_or("unknown profile")?;
-    let params = PlantParams { x0: prof.x0, tau_spool: tau, ..PlantParams::default() };
+    let params = PlantParams {
+        x0: prof.x0,
+        tau_spool: tau,
+        ..PlantParams::default()
+    };
     let tolerance = Tolerance::scaled(tol, &params);
     let n = (prof.duration / COMM_STEP).round() as usize;
     let inputs: Vec<_> = (0..n).map(|k| (prof.inputs)(k as f64 * COMM_STEP)).collect();

@@ -3,7 +3,7 @@
 //!
 //! cargo run --release -p ims-hydraulics --example trajectory -- <profile> [tol] [tau_spool]
 
-use ims_hydraulics::profiles::{by_name, PROFILES, COMM_STEP};
+use ims_hydraulics::profiles::{by_name, COMM_STEP, PROFILES};
 use ims_hydraulics::{Plant, PlantParams, PlantState, Tolerance, DEFAULT_TOLERANCE};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -15,7 +15,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let tol: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(DEFAULT_TOLERANCE);
     let tau: f64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0.0);
-    let params = PlantParams { x0: prof.x0, tau_spool: tau, ..PlantParams::default() };
+    let params = PlantParams {
+        x0: prof.x0,
+        tau_spool: tau,
+        ..PlantParams::default()
+    };
     let tolerance = Tolerance::scaled(tol, &params);
     let mut plant = Plant::new(PlantState::initial(&params, (prof.inputs)(0.0).F_ext)?);
 
@@ -31,8 +35,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let a = plant.aux(&params, &u);
         println!(
             "{:.6},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{:e},{},{},{}",
-            t + COMM_STEP, u.u_v1, u.u_v2, u.F_ext, s.x, s.v, s.P1, s.P2, s.s1, s.s2,
-            a.x_ddot, a.Q1, a.Q2, st.accepted, st.rejected, st.rhs_evals
+            t + COMM_STEP,
+            u.u_v1,
+            u.u_v2,
+            u.F_ext,
+            s.x,
+            s.v,
+            s.P1,
+            s.P2,
+            s.s1,
+            s.s2,
+            a.x_ddot,
+            a.Q1,
+            a.Q2,
+            st.accepted,
+            st.rejected,
+            st.rhs_evals
         );
     }
     eprintln!("{name}: totals {:?}", plant.totals);

@@ -13,7 +13,7 @@ pub fn volumes(p: &PlantParams, x: f64) -> (f64, f64) {
     (v1, v2)
 }
 
-/// End-stop force in +x [N]: a spring `k_stop` plus a damper whose coefficient ramps from 0 to
+/// End-stop force in +x \[N\]: a spring `k_stop` plus a damper whose coefficient ramps from 0 to
 /// `c_stop` over the first `d_stop` of penetration (so the force is continuous at contact).
 /// Zero inside the stroke [0, x_max].
 #[inline]
@@ -66,7 +66,14 @@ pub(crate) fn rhs(p: &PlantParams, y: &[f64; N_STATES], u: &PlantInputs) -> ([f6
     let dp1 = cavitation_barrier(p, p1, p.beta_e / v1 * (-p.A1 * v + q1));
     let dp2 = cavitation_barrier(p, p2, p.beta_e / v2 * (p.A2 * v + q2));
 
-    ([v, acc, dp1, dp2, ds1, ds2], Aux { x_ddot: acc, Q1: q1, Q2: q2 })
+    (
+        [v, acc, dp1, dp2, ds1, ds2],
+        Aux {
+            x_ddot: acc,
+            Q1: q1,
+            Q2: q2,
+        },
+    )
 }
 
 /// Pure state derivative and auxiliary outputs, eqs (1)-(4); saturates the spool commands.

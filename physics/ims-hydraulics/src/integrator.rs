@@ -69,7 +69,10 @@ pub struct Limits {
 
 impl Default for Limits {
     fn default() -> Self {
-        Self { max_steps: 200_000, min_step_ratio: 1e-12 }
+        Self {
+            max_steps: 200_000,
+            min_step_ratio: 1e-12,
+        }
     }
 }
 
@@ -93,7 +96,7 @@ pub enum SolverError {
     NonFiniteInput,
     /// The state itself was not finite on entry.
     NonFiniteState,
-    /// The step size fell below the allowed minimum at local time `t` [s].
+    /// The step size fell below the allowed minimum at local time `t` \[s\].
     StepSizeUnderflow { t: f64, h: f64 },
     /// More than `Limits::max_steps` steps were needed.
     TooManySteps { t: f64 },
@@ -106,7 +109,10 @@ impl fmt::Display for SolverError {
             Self::NonFiniteInput => write!(f, "an input is NaN or infinite"),
             Self::NonFiniteState => write!(f, "the plant state is not finite"),
             Self::StepSizeUnderflow { t, h } => {
-                write!(f, "step size underflow ({h:e} s) at {t:e} s into the communication step")
+                write!(
+                    f,
+                    "step size underflow ({h:e} s) at {t:e} s into the communication step"
+                )
             }
             Self::TooManySteps { t } => write!(f, "too many internal steps, stopped {t:e} s into the step"),
         }
@@ -139,7 +145,7 @@ fn error_norm<const N: usize>(err: &[f64; N], y0: &[f64; N], y1: &[f64; N], rtol
     (s / N as f64).sqrt()
 }
 
-/// Integrates dy/dt = f(y) over a time span `span` [s] from `y`.
+/// Integrates dy/dt = f(y) over a time span `span` \[s\] from `y`.
 ///
 /// `h_next` carries the proposed step size between calls (in and out); 0 (or non-finite)
 /// requests an automatic initial step. `y` and `h_next` change only on success.
@@ -204,7 +210,11 @@ where
         let k3 = f(&lin(&yc, hs, &[(A31, &k1), (A32, &k2)]));
         let k4 = f(&lin(&yc, hs, &[(A41, &k1), (A42, &k2), (A43, &k3)]));
         let k5 = f(&lin(&yc, hs, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]));
-        let k6 = f(&lin(&yc, hs, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]));
+        let k6 = f(&lin(
+            &yc,
+            hs,
+            &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+        ));
         let y5 = lin(&yc, hs, &[(B1, &k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)]);
         let k7 = f(&y5);
         st.rhs_evals += 6;
@@ -250,7 +260,11 @@ where
         } else {
             st.rejected += 1;
             last_rejected = true;
-            let fac = if err.is_finite() { (err.powf(ALPHA) / SAFETY).min(1.0 / FAC_MIN) } else { 1.0 / FAC_MIN };
+            let fac = if err.is_finite() {
+                (err.powf(ALPHA) / SAFETY).min(1.0 / FAC_MIN)
+            } else {
+                1.0 / FAC_MIN
+            };
             h = hs / fac;
             proposed = h;
         }
@@ -259,7 +273,14 @@ where
 
 /// Initial step guess (Hairer-Norsett-Wanner, II.4): one explicit Euler probe. Returns the step
 /// and the number of right-hand-side evaluations used.
-fn initial_step<const N: usize, F>(f: &mut F, y: &[f64; N], k1: &[f64; N], span: f64, rtol: f64, atol: &[f64; N]) -> (f64, u32)
+fn initial_step<const N: usize, F>(
+    f: &mut F,
+    y: &[f64; N],
+    k1: &[f64; N],
+    span: f64,
+    rtol: f64,
+    atol: &[f64; N],
+) -> (f64, u32)
 where
     F: FnMut(&[f64; N]) -> [f64; N],
 {

@@ -10,7 +10,7 @@ use std::fmt;
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, PartialEq, Debug, Serialize, Deserialize)]
 pub struct PlantParams {
-    /// Moving mass, eq. (1) [kg].
+    /// Moving mass, eq. (1) \[kg\].
     pub m: f64,
     /// Viscous friction coefficient, eq. (1) [N*s/m].
     pub b: f64,
@@ -18,7 +18,7 @@ pub struct PlantParams {
     pub A1: f64,
     /// Annulus (rod side) area, eqs (1)-(2) [m^2].
     pub A2: f64,
-    /// Effective bulk modulus, eq. (2) [Pa].
+    /// Effective bulk modulus, eq. (2) \[Pa\].
     pub beta_e: f64,
     /// Flow gain of valve 1 (head side), eq. (3) [m^3/(s*sqrt(Pa))].
     pub kv1: f64,
@@ -28,19 +28,19 @@ pub struct PlantParams {
     pub V01: f64,
     /// Dead volume of chamber 2 at x = x_max, eq. (2) [m^3].
     pub V02: f64,
-    /// Stroke, eq. (2) [m].
+    /// Stroke, eq. (2) \[m\].
     pub x_max: f64,
-    /// Supply pressure, eq. (4) [Pa].
+    /// Supply pressure, eq. (4) \[Pa\].
     pub Ps: f64,
-    /// Tank pressure, eq. (4) [Pa].
+    /// Tank pressure, eq. (4) \[Pa\].
     pub Pt: f64,
-    /// Spool time constant of the first-order valve lag [s]; 0 = static valve as in eq. (3).
+    /// Spool time constant of the first-order valve lag \[s\]; 0 = static valve as in eq. (3).
     pub tau_spool: f64,
-    /// Orifice regularization pressure of eq. (3): below |dP| ~ p_cr the law turns linear [Pa].
+    /// Orifice regularization pressure of eq. (3): below |dP| ~ p_cr the law turns linear \[Pa\].
     pub p_cr: f64,
-    /// Cavitation floor: chamber pressures do not fall below it [Pa].
+    /// Cavitation floor: chamber pressures do not fall below it \[Pa\].
     pub p_min: f64,
-    /// Width of the smooth barrier above `p_min` in which falling pressure rates are damped [Pa].
+    /// Width of the smooth barrier above `p_min` in which falling pressure rates are damped \[Pa\].
     pub p_band: f64,
     /// Lower bound of the chamber volumes of eq. (2) [m^3].
     pub V_min: f64,
@@ -48,11 +48,11 @@ pub struct PlantParams {
     pub k_stop: f64,
     /// End-stop damping coefficient at full engagement [N*s/m].
     pub c_stop: f64,
-    /// Penetration over which the end-stop damping ramps from 0 to `c_stop` [m].
+    /// Penetration over which the end-stop damping ramps from 0 to `c_stop` \[m\].
     pub d_stop: f64,
-    /// Initial piston position [m], must lie in [0, x_max].
+    /// Initial piston position \[m\], must lie in [0, x_max].
     pub x0: f64,
-    /// Initial rod-side pressure [Pa].
+    /// Initial rod-side pressure \[Pa\].
     pub P2_0: f64,
     /// Start at static equilibrium with the initial load (P1 from P2_0), else P1 = P2_0.
     pub init_equilibrium: bool,
@@ -119,7 +119,11 @@ fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result
     if ok && value.is_finite() {
         Ok(())
     } else if !value.is_finite() {
-        Err(ParamError { name, value, rule: "must be finite" })
+        Err(ParamError {
+            name,
+            value,
+            rule: "must be finite",
+        })
     } else {
         Err(ParamError { name, value, rule })
     }
@@ -148,18 +152,28 @@ impl PlantParams {
         check(p.p_min < p.Pt, "p_min", p.p_min, "must be < Pt")?;
         check(p.p_band > 0.0, "p_band", p.p_band, "must be > 0")?;
         check(p.V_min > 0.0, "V_min", p.V_min, "must be > 0")?;
-        check(p.V_min <= p.V01.min(p.V02), "V_min", p.V_min, "must be <= min(V01, V02)")?;
+        check(
+            p.V_min <= p.V01.min(p.V02),
+            "V_min",
+            p.V_min,
+            "must be <= min(V01, V02)",
+        )?;
         check(p.k_stop > 0.0, "k_stop", p.k_stop, "must be > 0")?;
         check(p.c_stop >= 0.0, "c_stop", p.c_stop, "must be >= 0")?;
         check(p.d_stop > 0.0, "d_stop", p.d_stop, "must be > 0")?;
         check((0.0..=p.x_max).contains(&p.x0), "x0", p.x0, "must lie in [0, x_max]")?;
         check(p.P2_0 >= p.p_min, "P2_0", p.P2_0, "must be >= p_min")?;
-        check(p.P2_0 <= p.Ps, "P2_0", p.P2_0, "must be <= Ps (a chamber cannot start above supply pressure)")?;
+        check(
+            p.P2_0 <= p.Ps,
+            "P2_0",
+            p.P2_0,
+            "must be <= Ps (a chamber cannot start above supply pressure)",
+        )?;
         Ok(())
     }
 
     /// Hydraulic stiffness with both valves closed, k_h = beta_e*(A1^2/V1 + A2^2/V2) [N/m]
-    /// (linearization of eqs (1)-(2) about rest at position `x` [m]).
+    /// (linearization of eqs (1)-(2) about rest at position `x` \[m\]).
     pub fn hydraulic_stiffness(&self, x: f64) -> f64 {
         let v1 = self.V01 + self.A1 * x;
         let v2 = self.V02 + self.A2 * (self.x_max - x);

@@ -27,7 +27,10 @@ impl Tolerance {
     /// x_max for x, 1 m/s for v, Ps for the pressures, 1 for the spools. A near-zero velocity
     /// or position therefore does not force the absurd accuracy a pure rtol would.
     pub fn scaled(tol: f64, params: &PlantParams) -> Self {
-        Self { rtol: tol, atol: [tol * params.x_max, tol, tol * params.Ps, tol * params.Ps, tol, tol] }
+        Self {
+            rtol: tol,
+            atol: [tol * params.x_max, tol, tol * params.Ps, tol * params.Ps, tol, tol],
+        }
     }
 }
 
@@ -47,7 +50,7 @@ pub struct SolverTotals {
 pub struct Plant {
     /// Continuous state.
     pub state: PlantState,
-    /// Internal step size proposed by the last accepted step [s] (0 = choose automatically).
+    /// Internal step size proposed by the last accepted step \[s\] (0 = choose automatically).
     pub h_next: f64,
     /// Cumulative statistics.
     pub totals: SolverTotals,
@@ -56,10 +59,14 @@ pub struct Plant {
 impl Plant {
     /// A plant at `state` with a fresh integrator.
     pub fn new(state: PlantState) -> Self {
-        Self { state, h_next: 0.0, totals: SolverTotals::default() }
+        Self {
+            state,
+            h_next: 0.0,
+            totals: SolverTotals::default(),
+        }
     }
 
-    /// Integrates over one communication step `h` [s] with `inputs` held (spools saturated).
+    /// Integrates over one communication step `h` \[s\] with `inputs` held (spools saturated).
     ///
     /// On any error (non-finite inputs, h <= 0, solver failure) the plant is left unchanged.
     pub fn advance(
@@ -90,7 +97,15 @@ impl Plant {
         let u = inputs.saturated();
         let mut y = self.state.to_array();
         let mut h_next = self.h_next;
-        let stats = integrate(|y| rhs(params, y, &u).0, &mut y, h, &mut h_next, tol.rtol, &tol.atol, limits)?;
+        let stats = integrate(
+            |y| rhs(params, y, &u).0,
+            &mut y,
+            h,
+            &mut h_next,
+            tol.rtol,
+            &tol.atol,
+            limits,
+        )?;
         if params.tau_spool <= 0.0 {
             // Static valve: report the spool at the held command.
             y[4] = u.u_v1;

@@ -4,7 +4,7 @@
 
 use crate::state::PlantInputs;
 
-/// Communication step used with the profiles [s] (200 Hz, as in the paper).
+/// Communication step used with the profiles \[s\] (200 Hz, as in the paper).
 pub const COMM_STEP: f64 = 0.005;
 
 /// An open-loop scenario.
@@ -12,23 +12,58 @@ pub const COMM_STEP: f64 = 0.005;
 pub struct Profile {
     /// Name used on the command line.
     pub name: &'static str,
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub duration: f64,
-    /// Initial position [m] (start at static equilibrium with P2_0 and the load at t = 0).
+    /// Initial position \[m\] (start at static equilibrium with P2_0 and the load at t = 0).
     pub x0: f64,
-    /// Inputs at time t [s].
+    /// Inputs at time t \[s\].
     pub inputs: fn(f64) -> PlantInputs,
 }
 
 /// All profiles.
 pub const PROFILES: [Profile; 7] = [
-    Profile { name: "case1", duration: 7.0, x0: 0.1, inputs: case1 },
-    Profile { name: "steps", duration: 4.0, x0: 0.3, inputs: steps },
-    Profile { name: "sines", duration: 4.0, x0: 0.3, inputs: sines },
-    Profile { name: "ramps", duration: 3.0, x0: 0.3, inputs: ramps },
-    Profile { name: "reverse", duration: 1.0, x0: 0.4, inputs: reverse },
-    Profile { name: "cavitation", duration: 1.0, x0: 0.4, inputs: cavitation },
-    Profile { name: "endstop", duration: 2.0, x0: 0.45, inputs: endstop },
+    Profile {
+        name: "case1",
+        duration: 7.0,
+        x0: 0.1,
+        inputs: case1,
+    },
+    Profile {
+        name: "steps",
+        duration: 4.0,
+        x0: 0.3,
+        inputs: steps,
+    },
+    Profile {
+        name: "sines",
+        duration: 4.0,
+        x0: 0.3,
+        inputs: sines,
+    },
+    Profile {
+        name: "ramps",
+        duration: 3.0,
+        x0: 0.3,
+        inputs: ramps,
+    },
+    Profile {
+        name: "reverse",
+        duration: 1.0,
+        x0: 0.4,
+        inputs: reverse,
+    },
+    Profile {
+        name: "cavitation",
+        duration: 1.0,
+        x0: 0.4,
+        inputs: cavitation,
+    },
+    Profile {
+        name: "endstop",
+        duration: 2.0,
+        x0: 0.45,
+        inputs: endstop,
+    },
 ];
 
 /// Looks a profile up by name.
@@ -37,7 +72,11 @@ pub fn by_name(name: &str) -> Option<Profile> {
 }
 
 fn inp(u_v1: f64, u_v2: f64, f_ext: f64) -> PlantInputs {
-    PlantInputs { u_v1, u_v2, F_ext: f_ext }
+    PlantInputs {
+        u_v1,
+        u_v2,
+        F_ext: f_ext,
+    }
 }
 
 /// sin^2 bump on [t0, t0 + d], 0 outside.

@@ -10,13 +10,13 @@ pub const N_STATES: usize = 6;
 #[allow(non_snake_case)]
 #[derive(Clone, Copy, PartialEq, Debug, Serialize, Deserialize)]
 pub struct PlantState {
-    /// Piston position x_L [m], 0 = fully retracted.
+    /// Piston position x_L \[m\], 0 = fully retracted.
     pub x: f64,
     /// Piston velocity [m/s].
     pub v: f64,
-    /// Head-side pressure P1 [Pa].
+    /// Head-side pressure P1 \[Pa\].
     pub P1: f64,
-    /// Rod-side pressure P2 [Pa].
+    /// Rod-side pressure P2 \[Pa\].
     pub P2: f64,
     /// Spool position of valve 1 [-], a state only when tau_spool > 0 (else it mirrors the command).
     pub s1: f64,
@@ -32,7 +32,7 @@ pub struct PlantInputs {
     pub u_v1: f64,
     /// Normalized spool command of valve 2, eq. (3) [-]; saturated to [-1, 1].
     pub u_v2: f64,
-    /// External force in +x, F of eq. (1) [N]; a load resisting extension is negative.
+    /// External force in +x, F of eq. (1) \[N\]; a load resisting extension is negative.
     pub F_ext: f64,
 }
 
@@ -44,7 +44,11 @@ impl PlantInputs {
 
     /// Inputs with the spool commands saturated to [-1, 1].
     pub fn saturated(&self) -> Self {
-        Self { u_v1: self.u_v1.clamp(-1.0, 1.0), u_v2: self.u_v2.clamp(-1.0, 1.0), F_ext: self.F_ext }
+        Self {
+            u_v1: self.u_v1.clamp(-1.0, 1.0),
+            u_v2: self.u_v2.clamp(-1.0, 1.0),
+            F_ext: self.F_ext,
+        }
     }
 }
 
@@ -79,13 +83,20 @@ pub struct Aux {
 }
 
 impl PlantState {
-    /// At rest at `x0` [m] with both chambers at `p2_0` [Pa] and closed spools.
+    /// At rest at `x0` \[m\] with both chambers at `p2_0` \[Pa\] and closed spools.
     pub fn at_rest(_params: &PlantParams, x0: f64, p2_0: f64) -> Self {
-        Self { x: x0, v: 0.0, P1: p2_0, P2: p2_0, s1: 0.0, s2: 0.0 }
+        Self {
+            x: x0,
+            v: 0.0,
+            P1: p2_0,
+            P2: p2_0,
+            s1: 0.0,
+            s2: 0.0,
+        }
     }
 
-    /// Static equilibrium of eq. (1) at rest: P2 = `p2_0`, P1 = (p2_0*A2 - f_ext0)/A1 [Pa],
-    /// so that P1*A1 - P2*A2 + F_ext = 0 with the initial load `f_ext0` [N].
+    /// Static equilibrium of eq. (1) at rest: P2 = `p2_0`, P1 = (p2_0*A2 - f_ext0)/A1 \[Pa\],
+    /// so that P1*A1 - P2*A2 + F_ext = 0 with the initial load `f_ext0` \[N\].
     ///
     /// Fails naming the load F_ext (the culprit: P2_0 alone is valid) when that P1 would fall below the
     /// cavitation floor or rise above supply pressure: the load cannot be held at rest then.
@@ -105,15 +116,18 @@ impl PlantState {
                 rule: "the initial load pushes too hard to be held at rest with P2_0: P1 = (P2_0*A2 - F_ext)/A1 exceeds Ps",
             });
         }
-        Ok(Self { P1: p1, ..Self::at_rest(params, x0, p2_0) })
+        Ok(Self {
+            P1: p1,
+            ..Self::at_rest(params, x0, p2_0)
+        })
     }
 
-    /// P1 of the static equilibrium with rod-side pressure `p2_0` [Pa] and load `f_ext0` [N].
+    /// P1 of the static equilibrium with rod-side pressure `p2_0` \[Pa\] and load `f_ext0` \[N\].
     pub fn equilibrium_p1(params: &PlantParams, p2_0: f64, f_ext0: f64) -> f64 {
         (p2_0 * params.A2 - f_ext0) / params.A1
     }
 
-    /// Initial state from the parameters (x0, P2_0, init_equilibrium) and the initial load [N].
+    /// Initial state from the parameters (x0, P2_0, init_equilibrium) and the initial load \[N\].
     pub fn initial(params: &PlantParams, f_ext0: f64) -> Result<Self, ParamError> {
         params.validate()?;
         if params.init_equilibrium {
@@ -130,7 +144,14 @@ impl PlantState {
 
     /// Inverse of [`PlantState::to_array`].
     pub fn from_array(a: &[f64; N_STATES]) -> Self {
-        Self { x: a[0], v: a[1], P1: a[2], P2: a[3], s1: a[4], s2: a[5] }
+        Self {
+            x: a[0],
+            v: a[1],
+            P1: a[2],
+            P2: a[3],
+            s1: a[4],
+            s2: a[5],
+        }
     }
 
     /// True when every component is finite.
@@ -142,6 +163,13 @@ impl PlantState {
 impl StateDerivative {
     /// Derivative from the integrator's array.
     pub fn from_array(a: &[f64; N_STATES]) -> Self {
-        Self { dx: a[0], dv: a[1], dP1: a[2], dP2: a[3], ds1: a[4], ds2: a[5] }
+        Self {
+            dx: a[0],
+            dv: a[1],
+            dP1: a[2],
+            dP2: a[3],
+            ds1: a[4],
+            ds2: a[5],
+        }
     }
 }

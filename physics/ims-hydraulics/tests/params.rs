@@ -20,7 +20,13 @@ fn validate_names_the_parameter() {
     assert_eq!(name_of(PlantParams { A1: -1.0, ..d }), "A1");
     assert_eq!(name_of(PlantParams { m: 0.0, ..d }), "m");
     assert_eq!(name_of(PlantParams { beta_e: f64::NAN, ..d }), "beta_e");
-    assert_eq!(name_of(PlantParams { kv1: f64::INFINITY, ..d }), "kv1");
+    assert_eq!(
+        name_of(PlantParams {
+            kv1: f64::INFINITY,
+            ..d
+        }),
+        "kv1"
+    );
     assert_eq!(name_of(PlantParams { kv2: 0.0, ..d }), "kv2");
     assert_eq!(name_of(PlantParams { V01: 0.0, ..d }), "V01");
     assert_eq!(name_of(PlantParams { V02: -1e-4, ..d }), "V02");
@@ -29,9 +35,21 @@ fn validate_names_the_parameter() {
     assert_eq!(name_of(PlantParams { x0: -0.01, ..d }), "x0");
     assert_eq!(name_of(PlantParams { tau_spool: -0.1, ..d }), "tau_spool");
     assert_eq!(name_of(PlantParams { p_cr: 0.0, ..d }), "p_cr");
-    assert_eq!(name_of(PlantParams { x_max: 0.0, x0: 0.0, ..d }), "x_max");
+    assert_eq!(
+        name_of(PlantParams {
+            x_max: 0.0,
+            x0: 0.0,
+            ..d
+        }),
+        "x_max"
+    );
     let e = PlantParams { b: -1.0, ..d }.validate().unwrap_err();
     assert!(e.to_string().contains(" b = -1"), "{e}");
     // initial() validates too
-    assert_eq!(PlantState::initial(&PlantParams { m: -1.0, ..d }, 0.0).unwrap_err().name, "m");
+    assert_eq!(
+        PlantState::initial(&PlantParams { m: -1.0, ..d }, 0.0)
+            .unwrap_err()
+            .name,
+        "m"
+    );
 }

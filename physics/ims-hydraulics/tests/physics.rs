@@ -6,12 +6,20 @@ use ims_hydraulics::orifice::regularized_sqrt;
 use ims_hydraulics::profiles::{by_name, PROFILES};
 use ims_hydraulics::*;
 
-const CLOSED: PlantInputs = PlantInputs { u_v1: 0.0, u_v2: 0.0, F_ext: 0.0 };
+const CLOSED: PlantInputs = PlantInputs {
+    u_v1: 0.0,
+    u_v2: 0.0,
+    F_ext: 0.0,
+};
 
 #[test]
 fn closed_valves_hold_a_load_step_with_the_hydraulic_stiffness() {
     // Rest at mid-stroke, then a -10 kN load step with both valves closed.
-    let p = PlantParams { x0: 0.3, P2_0: 5e6, ..PlantParams::default() };
+    let p = PlantParams {
+        x0: 0.3,
+        P2_0: 5e6,
+        ..PlantParams::default()
+    };
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
     let df = -10e3;
     let states = run_const(&p, &mut plant, PlantInputs { F_ext: df, ..CLOSED }, 1200);
@@ -21,7 +29,10 @@ fn closed_valves_hold_a_load_step_with_the_hydraulic_stiffness() {
     let end = states.last().unwrap();
     let expected = df / kh;
     let got = end.x - p.x0;
-    assert!((got / expected - 1.0).abs() < 5e-3, "deflection {got:e} vs {expected:e}");
+    assert!(
+        (got / expected - 1.0).abs() < 5e-3,
+        "deflection {got:e} vs {expected:e}"
+    );
     assert!(end.v.abs() < 1e-6);
 
     // Oscillation frequency from the velocity's zero crossings over the first 0.5 s, sampled
@@ -46,14 +57,24 @@ fn closed_valves_hold_a_load_step_with_the_hydraulic_stiffness() {
     let omega = std::f64::consts::PI / half_period;
     let zeta = p.b / (2.0 * (kh * p.m).sqrt());
     let omega_d = (kh / p.m).sqrt() * (1.0 - zeta * zeta).sqrt();
-    assert!((omega / omega_d - 1.0).abs() < 2e-3, "omega {omega} vs analytic {omega_d}");
-    assert!((200.0..300.0).contains(&omega), "mid-stroke natural frequency {omega} rad/s");
+    assert!(
+        (omega / omega_d - 1.0).abs() < 2e-3,
+        "omega {omega} vs analytic {omega_d}"
+    );
+    assert!(
+        (200.0..300.0).contains(&omega),
+        "mid-stroke natural frequency {omega} rad/s"
+    );
 }
 
 #[test]
 fn static_equilibrium_stays_at_rest() {
     for &f in &[-32e3, 0.0, 5e3] {
-        let p = PlantParams { x0: 0.25, P2_0: 3e6, ..PlantParams::default() };
+        let p = PlantParams {
+            x0: 0.25,
+            P2_0: 3e6,
+            ..PlantParams::default()
+        };
         let s0 = PlantState::at_equilibrium(&p, p.x0, p.P2_0, f).unwrap();
         // P1*A1 - P2*A2 + F = 0
         assert!((s0.P1 * p.A1 - s0.P2 * p.A2 + f).abs() < 1e-9);
@@ -73,7 +94,11 @@ fn equilibrium_that_cannot_hold_the_load_is_refused() {
     let p = PlantParams::default();
     // An assisting +50 kN load would need P1 < 0 with P2 = 2 MPa.
     let e = PlantState::at_equilibrium(&p, 0.3, 2e6, 50e3).unwrap_err();
-    assert_eq!((e.name, e.value), ("F_ext", 50e3), "the load is the culprit, not the valid P2_0");
+    assert_eq!(
+        (e.name, e.value),
+        ("F_ext", 50e3),
+        "the load is the culprit, not the valid P2_0"
+    );
     // A resisting -200 kN load would need P1 above supply (> Ps*A1 = 127 kN).
     let e = PlantState::at_equilibrium(&p, 0.3, 2e6, -200e3).unwrap_err();
     assert_eq!((e.name, e.value), ("F_ext", -200e3));
@@ -82,7 +107,10 @@ fn equilibrium_that_cannot_hold_the_load_is_refused() {
 
 #[test]
 fn a_start_pressure_above_supply_is_refused() {
-    let p = PlantParams { P2_0: 25e6, ..PlantParams::default() };
+    let p = PlantParams {
+        P2_0: 25e6,
+        ..PlantParams::default()
+    };
     let e = p.validate().unwrap_err();
     assert_eq!((e.name, e.value), ("P2_0", 25e6));
 }
@@ -93,7 +121,11 @@ fn pressures_stay_above_the_floor_in_every_profile() {
         for tau in [0.0, 0.01] {
             let (p, run) = run_profile(&prof, tau);
             for (t, _, s, _) in &run {
-                assert!(s.P1 >= p.p_min - 1e-6 && s.P2 >= p.p_min - 1e-6, "{} t={t}: {s:?}", prof.name);
+                assert!(
+                    s.P1 >= p.p_min - 1e-6 && s.P2 >= p.p_min - 1e-6,
+                    "{} t={t}: {s:?}",
+                    prof.name
+                );
                 assert!(s.is_finite());
             }
         }
@@ -129,7 +161,10 @@ fn crushing_load_drives_reverse_flow_into_supply() {
 fn assisting_load_runs_the_fed_chamber_into_the_cavitation_floor() {
     let (p, run) = run_profile(&by_name("cavitation").unwrap(), 0.0);
     let p2min = run.iter().map(|r| r.2.P2).fold(f64::INFINITY, f64::min);
-    assert!(p2min >= p.p_min - 1e-6 && p2min < p.p_min + 0.1 * p.p_band, "P2 min {p2min}");
+    assert!(
+        p2min >= p.p_min - 1e-6 && p2min < p.p_min + 0.1 * p.p_band,
+        "P2 min {p2min}"
+    );
 }
 
 #[test]
@@ -145,16 +180,31 @@ fn end_stops_hold() {
     assert!(r.2.v.abs() < 1e-6, "v at the stop {}", r.2.v);
     let f_h = r.2.P1 * p.A1 - r.2.P2 * p.A2 + r.1.F_ext - p.b * r.2.v;
     let pen = r.2.x - p.x_max;
-    assert!((pen * p.k_stop / f_h - 1.0).abs() < 1e-3, "penetration {pen} vs force {f_h}");
+    assert!(
+        (pen * p.k_stop / f_h - 1.0).abs() < 1e-3,
+        "penetration {pen} vs force {f_h}"
+    );
 }
 
 #[test]
 fn valve_commands_move_the_piston_in_the_expected_direction() {
-    let p = PlantParams { x0: 0.3, ..PlantParams::default() };
+    let p = PlantParams {
+        x0: 0.3,
+        ..PlantParams::default()
+    };
     for (u1, u2, sign) in [(0.3, -0.3, 1.0), (-0.3, 0.3, -1.0)] {
         for f in [0.0, -10e3] {
             let mut plant = Plant::new(PlantState::initial(&p, f).unwrap());
-            let s = run_const(&p, &mut plant, PlantInputs { u_v1: u1, u_v2: u2, F_ext: f }, 40);
+            let s = run_const(
+                &p,
+                &mut plant,
+                PlantInputs {
+                    u_v1: u1,
+                    u_v2: u2,
+                    F_ext: f,
+                },
+                40,
+            );
             let last = s.last().unwrap();
             assert!(sign * (last.x - p.x0) > 0.01, "u=({u1},{u2}) F={f}: x {}", last.x);
             assert!(sign * last.v > 0.05);
@@ -164,9 +214,22 @@ fn valve_commands_move_the_piston_in_the_expected_direction() {
 
 #[test]
 fn spool_lag_is_first_order() {
-    let p = PlantParams { tau_spool: 0.01, x0: 0.3, ..PlantParams::default() };
+    let p = PlantParams {
+        tau_spool: 0.01,
+        x0: 0.3,
+        ..PlantParams::default()
+    };
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
-    let s = run_const(&p, &mut plant, PlantInputs { u_v1: 0.5, u_v2: -2.0, F_ext: 0.0 }, 1);
+    let s = run_const(
+        &p,
+        &mut plant,
+        PlantInputs {
+            u_v1: 0.5,
+            u_v2: -2.0,
+            F_ext: 0.0,
+        },
+        1,
+    );
     let e = 1.0 - (-0.005f64 / 0.01).exp();
     assert!((s[0].s1 - 0.5 * e).abs() < 1e-10, "s1 {}", s[0].s1);
     // the command -2 saturates to -1

@@ -34,7 +34,10 @@ fn single_step_local_error_has_order_six() {
     };
     let (e1, e2) = (err(2e-3), err(1e-3));
     let order = (e1 / e2).log2();
-    assert!((order - f64::from(ORDER + 1)).abs() < 0.3, "observed local order {order}");
+    assert!(
+        (order - f64::from(ORDER + 1)).abs() < 0.3,
+        "observed local order {order}"
+    );
 }
 
 #[test]
@@ -44,7 +47,16 @@ fn adaptive_solution_meets_the_tolerance_on_an_oscillator() {
         let mut hn = 0.0;
         let mut worst: f64 = 0.0;
         for k in 1..=100 {
-            integrate(osc, &mut y, COMM_STEP, &mut hn, tol, &[tol, tol * 300.0], &Limits::default()).unwrap();
+            integrate(
+                osc,
+                &mut y,
+                COMM_STEP,
+                &mut hn,
+                tol,
+                &[tol, tol * 300.0],
+                &Limits::default(),
+            )
+            .unwrap();
             let ex = osc_exact(k as f64 * COMM_STEP);
             worst = worst.max((y[0] - ex[0]).abs());
         }
@@ -57,11 +69,16 @@ fn global_error_shrinks_with_the_tolerance_on_the_plant() {
     // Self-convergence on the Case-1 profile up to the load step ringing (2.3 s).
     let prof = by_name("case1").unwrap();
     let run = |tol: f64| {
-        let p = PlantParams { x0: prof.x0, ..PlantParams::default() };
+        let p = PlantParams {
+            x0: prof.x0,
+            ..PlantParams::default()
+        };
         let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
         let t = Tolerance::scaled(tol, &p);
         for k in 0..460 {
-            plant.advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t).unwrap();
+            plant
+                .advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t)
+                .unwrap();
         }
         plant.state
     };
@@ -75,20 +92,42 @@ fn global_error_shrinks_with_the_tolerance_on_the_plant() {
 fn bad_inputs_are_rejected_and_leave_the_plant_unchanged() {
     let p = PlantParams::default();
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
-    run_const(&p, &mut plant, PlantInputs { u_v1: 0.2, u_v2: -0.2, F_ext: -1e3 }, 3);
+    run_const(
+        &p,
+        &mut plant,
+        PlantInputs {
+            u_v1: 0.2,
+            u_v2: -0.2,
+            F_ext: -1e3,
+        },
+        3,
+    );
     let before = plant;
     let t = tol(&p);
-    let good = PlantInputs { u_v1: 0.2, u_v2: -0.2, F_ext: -1e3 };
+    let good = PlantInputs {
+        u_v1: 0.2,
+        u_v2: -0.2,
+        F_ext: -1e3,
+    };
     for bad in [
         PlantInputs { u_v1: f64::NAN, ..good },
-        PlantInputs { u_v2: f64::INFINITY, ..good },
-        PlantInputs { F_ext: f64::NEG_INFINITY, ..good },
+        PlantInputs {
+            u_v2: f64::INFINITY,
+            ..good
+        },
+        PlantInputs {
+            F_ext: f64::NEG_INFINITY,
+            ..good
+        },
     ] {
         assert_eq!(plant.advance(&p, &bad, COMM_STEP, &t), Err(SolverError::NonFiniteInput));
         assert_eq!(plant, before);
     }
     for h in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
-        assert!(matches!(plant.advance(&p, &good, h, &t), Err(SolverError::BadStepSize(_))));
+        assert!(matches!(
+            plant.advance(&p, &good, h, &t),
+            Err(SolverError::BadStepSize(_))
+        ));
         assert_eq!(plant, before);
     }
 }
@@ -98,12 +137,22 @@ fn solver_failure_leaves_the_plant_unchanged() {
     let p = PlantParams::default();
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
     let before = plant;
-    let u = PlantInputs { u_v1: 1.0, u_v2: -1.0, F_ext: 0.0 };
-    let lim = Limits { max_steps: 2, ..Limits::default() };
+    let u = PlantInputs {
+        u_v1: 1.0,
+        u_v2: -1.0,
+        F_ext: 0.0,
+    };
+    let lim = Limits {
+        max_steps: 2,
+        ..Limits::default()
+    };
     let r = plant.advance_with_limits(&p, &u, 0.05, &tol(&p), &lim);
     assert!(matches!(r, Err(SolverError::TooManySteps { .. })), "{r:?}");
     assert_eq!(plant, before);
-    let lim = Limits { min_step_ratio: 0.5, ..Limits::default() };
+    let lim = Limits {
+        min_step_ratio: 0.5,
+        ..Limits::default()
+    };
     let r = plant.advance_with_limits(&p, &u, 0.05, &tol(&p), &lim);
     assert!(matches!(r, Err(SolverError::StepSizeUnderflow { .. })), "{r:?}");
     assert_eq!(plant, before);
@@ -113,7 +162,11 @@ fn solver_failure_leaves_the_plant_unchanged() {
 fn statistics_are_counted_per_call_and_cumulatively() {
     let p = PlantParams::default();
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
-    let u = PlantInputs { u_v1: 0.3, u_v2: -0.3, F_ext: 0.0 };
+    let u = PlantInputs {
+        u_v1: 0.3,
+        u_v2: -0.3,
+        F_ext: 0.0,
+    };
     let (mut acc, mut rej, mut ev) = (0u64, 0u64, 0u64);
     for k in 0..10 {
         let s = plant.advance(&p, &u, COMM_STEP, &tol(&p)).unwrap();
@@ -126,7 +179,14 @@ fn statistics_are_counted_per_call_and_cumulatively() {
         rej += u64::from(s.rejected);
         ev += u64::from(s.rhs_evals);
     }
-    assert_eq!(plant.totals, SolverTotals { accepted: acc, rejected: rej, rhs_evals: ev });
+    assert_eq!(
+        plant.totals,
+        SolverTotals {
+            accepted: acc,
+            rejected: rej,
+            rhs_evals: ev
+        }
+    );
 }
 
 fn bits(p: &Plant) -> Vec<u64> {
@@ -140,7 +200,16 @@ fn bits(p: &Plant) -> Vec<u64> {
 fn serde_round_trip_is_bit_identical() {
     let (p, _) = run_profile(&by_name("sines").unwrap(), 0.01);
     let mut plant = Plant::new(PlantState::initial(&p, -15e3).unwrap());
-    run_const(&p, &mut plant, PlantInputs { u_v1: 0.31, u_v2: -0.17, F_ext: -12345.678 }, 37);
+    run_const(
+        &p,
+        &mut plant,
+        PlantInputs {
+            u_v1: 0.31,
+            u_v2: -0.17,
+            F_ext: -12345.678,
+        },
+        37,
+    );
     let json = serde_json::to_string(&plant).unwrap();
     let back: Plant = serde_json::from_str(&json).unwrap();
     assert_eq!(bits(&back), bits(&plant));
@@ -152,17 +221,24 @@ fn serde_round_trip_is_bit_identical() {
 #[test]
 fn replay_from_a_copied_state_is_bit_identical() {
     let prof = by_name("steps").unwrap();
-    let p = PlantParams { x0: prof.x0, tau_spool: 0.005, ..PlantParams::default() };
+    let p = PlantParams {
+        x0: prof.x0,
+        tau_spool: 0.005,
+        ..PlantParams::default()
+    };
     let t = tol(&p);
     let mut plant = Plant::new(PlantState::initial(&p, 0.0).unwrap());
     for k in 0..150 {
-        plant.advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t).unwrap();
+        plant
+            .advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t)
+            .unwrap();
     }
     let saved: Plant = serde_json::from_str(&serde_json::to_string(&plant).unwrap()).unwrap();
     let copy = plant;
     let go = |mut pl: Plant| {
         for k in 150..500 {
-            pl.advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t).unwrap();
+            pl.advance(&p, &(prof.inputs)(k as f64 * COMM_STEP), COMM_STEP, &t)
+                .unwrap();
         }
         pl
     };

@@ -27,7 +27,7 @@ use rand_core::SeedableRng;
 use rand_distr::{Distribution, StandardNormal};
 use rand_pcg::Pcg64;
 
-/// Longest supported measurement delay [samples]: far beyond any real loop, small enough to bound memory.
+/// Longest supported measurement delay \[samples\]: far beyond any real loop, small enough to bound memory.
 pub const MAX_DELAY: usize = 10_000;
 
 /// Where the controller's `x_dot` input comes from.
@@ -56,11 +56,11 @@ impl Velocity {
 /// Settings of the measurement chain. `Default` is an ideal sensor: exact, undelayed, measured velocity.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SensorParams {
-    /// Position resolution `q` [m]; 0 = none.
+    /// Position resolution `q` \[m\]; 0 = none.
     pub x_quant: f64,
-    /// Position noise, standard deviation [m].
+    /// Position noise, standard deviation \[m\].
     pub x_noise: f64,
-    /// Pressure noise on P1 and P2, standard deviation [Pa].
+    /// Pressure noise on P1 and P2, standard deviation \[Pa\].
     pub p_noise: f64,
     /// Velocity-sensor noise, standard deviation [m/s] (used with [`Velocity::Measured`]).
     pub v_noise: f64,
@@ -72,7 +72,14 @@ pub struct SensorParams {
 
 impl Default for SensorParams {
     fn default() -> Self {
-        SensorParams { x_quant: 0.0, x_noise: 0.0, p_noise: 0.0, v_noise: 0.0, delay: 0, velocity: Velocity::Measured }
+        SensorParams {
+            x_quant: 0.0,
+            x_noise: 0.0,
+            p_noise: 0.0,
+            v_noise: 0.0,
+            delay: 0,
+            velocity: Velocity::Measured,
+        }
     }
 }
 
@@ -98,13 +105,13 @@ impl std::error::Error for SensorError {}
 /// The plant's true signals at one communication point (SI units: m, m/s, Pa).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Signals {
-    /// Position [m].
+    /// Position \[m\].
     pub x: f64,
     /// Velocity [m/s].
     pub x_dot: f64,
-    /// Head-side pressure [Pa].
+    /// Head-side pressure \[Pa\].
     pub p1: f64,
-    /// Rod-side pressure [Pa].
+    /// Rod-side pressure \[Pa\].
     pub p2: f64,
 }
 
@@ -127,7 +134,12 @@ fn check(ok: bool, name: &'static str, value: f64, rule: &'static str) -> Result
 }
 
 fn nonnegative(name: &'static str, value: f64) -> Result<(), SensorError> {
-    check(value.is_finite() && value >= 0.0, name, value, "must be finite and >= 0")
+    check(
+        value.is_finite() && value >= 0.0,
+        name,
+        value,
+        "must be finite and >= 0",
+    )
 }
 
 impl Sensor {
@@ -137,7 +149,12 @@ impl Sensor {
         nonnegative("x_noise", params.x_noise)?;
         nonnegative("p_noise", params.p_noise)?;
         nonnegative("v_noise", params.v_noise)?;
-        check(params.delay <= MAX_DELAY, "delay", params.delay as f64, "must be <= 10000 samples")?;
+        check(
+            params.delay <= MAX_DELAY,
+            "delay",
+            params.delay as f64,
+            "must be <= 10000 samples",
+        )?;
         Ok(Sensor {
             params,
             seed,
@@ -159,7 +176,7 @@ impl Sensor {
         self.line.clear();
     }
 
-    /// One reading at a communication point, `h` [s] after the previous one (any value at the first).
+    /// One reading at a communication point, `h` \[s\] after the previous one (any value at the first).
     /// Returns what the controller receives: this reading delayed by `delay` samples.
     pub fn sample(&mut self, truth: Signals, h: f64) -> Result<Signals, SensorError> {
         let p = self.params;
@@ -178,9 +195,14 @@ impl Sensor {
             },
         };
         self.last_x = Some(x_m);
-        let reading = Signals { x: x_m, x_dot, p1: truth.p1 + p.p_noise * n_p1, p2: truth.p2 + p.p_noise * n_p2 };
+        let reading = Signals {
+            x: x_m,
+            x_dot,
+            p1: truth.p1 + p.p_noise * n_p1,
+            p2: truth.p2 + p.p_noise * n_p2,
+        };
         if self.line.is_empty() {
-            self.line.extend(std::iter::repeat(reading).take(p.delay));
+            self.line.extend(std::iter::repeat_n(reading, p.delay));
         }
         self.line.push_back(reading);
         Ok(self.line.pop_front().unwrap_or(reading))
@@ -201,7 +223,12 @@ mod tests {
     use super::*;
 
     fn truth(k: usize) -> Signals {
-        Signals { x: 0.1 + 1e-4 * k as f64, x_dot: 0.02, p1: 5e6 + k as f64, p2: 3e6 - k as f64 }
+        Signals {
+            x: 0.1 + 1e-4 * k as f64,
+            x_dot: 0.02,
+            p1: 5e6 + k as f64,
+            p2: 3e6 - k as f64,
+        }
     }
 
     #[test]
@@ -227,7 +254,10 @@ mod tests {
 
     #[test]
     fn delay_hands_on_the_reading_of_delay_samples_earlier() {
-        let params = SensorParams { delay: 3, ..SensorParams::default() };
+        let params = SensorParams {
+            delay: 3,
+            ..SensorParams::default()
+        };
         let mut s = Sensor::new(params, 1).unwrap();
         let got: Vec<Signals> = (0..8).map(|k| s.sample(truth(k), 0.005).unwrap()).collect();
         for (k, g) in got.iter().enumerate() {
@@ -237,7 +267,11 @@ mod tests {
 
     #[test]
     fn difference_is_the_backward_difference_of_the_quantized_position() {
-        let params = SensorParams { x_quant: 1e-6, velocity: Velocity::Difference, ..SensorParams::default() };
+        let params = SensorParams {
+            x_quant: 1e-6,
+            velocity: Velocity::Difference,
+            ..SensorParams::default()
+        };
         let mut s = Sensor::new(params, 1).unwrap();
         let h = 0.005;
         let first = s.sample(truth(0), h).unwrap();
@@ -254,17 +288,28 @@ mod tests {
 
     #[test]
     fn unused_velocity_feeds_zero() {
-        let params = SensorParams { velocity: Velocity::Unused, v_noise: 1.0, ..SensorParams::default() };
+        let params = SensorParams {
+            velocity: Velocity::Unused,
+            v_noise: 1.0,
+            ..SensorParams::default()
+        };
         let mut s = Sensor::new(params, 1).unwrap();
         assert_eq!(s.sample(truth(3), 0.005).unwrap().x_dot, 0.0);
     }
 
     #[test]
     fn noise_has_the_requested_spread_and_is_reproducible() {
-        let params = SensorParams { x_noise: 5e-6, p_noise: 5e4, v_noise: 2e-3, ..SensorParams::default() };
+        let params = SensorParams {
+            x_noise: 5e-6,
+            p_noise: 5e4,
+            v_noise: 2e-3,
+            ..SensorParams::default()
+        };
         let run = |seed| {
             let mut s = Sensor::new(params, seed).unwrap();
-            (0..20_000).map(|_| s.sample(truth(0), 0.005).unwrap()).collect::<Vec<_>>()
+            (0..20_000)
+                .map(|_| s.sample(truth(0), 0.005).unwrap())
+                .collect::<Vec<_>>()
         };
         let a = run(7);
         assert_eq!(a, run(7));
@@ -284,7 +329,12 @@ mod tests {
 
     #[test]
     fn reset_replays_the_same_readings() {
-        let params = SensorParams { x_noise: 5e-6, delay: 2, velocity: Velocity::Difference, ..SensorParams::default() };
+        let params = SensorParams {
+            x_noise: 5e-6,
+            delay: 2,
+            velocity: Velocity::Difference,
+            ..SensorParams::default()
+        };
         let mut s = Sensor::new(params, 3).unwrap();
         let a: Vec<_> = (0..50).map(|k| s.sample(truth(k), 0.005).unwrap()).collect();
         s.reset();
@@ -298,10 +348,29 @@ mod tests {
         let d = SensorParams::default();
         assert_eq!(bad(SensorParams { x_quant: -1e-6, ..d }), "x_quant");
         assert_eq!(bad(SensorParams { x_noise: f64::NAN, ..d }), "x_noise");
-        assert_eq!(bad(SensorParams { p_noise: f64::INFINITY, ..d }), "p_noise");
+        assert_eq!(
+            bad(SensorParams {
+                p_noise: f64::INFINITY,
+                ..d
+            }),
+            "p_noise"
+        );
         assert_eq!(bad(SensorParams { v_noise: -1.0, ..d }), "v_noise");
-        assert_eq!(bad(SensorParams { delay: MAX_DELAY + 1, ..d }), "delay");
-        let mut s = Sensor::new(SensorParams { velocity: Velocity::Difference, ..d }, 0).unwrap();
+        assert_eq!(
+            bad(SensorParams {
+                delay: MAX_DELAY + 1,
+                ..d
+            }),
+            "delay"
+        );
+        let mut s = Sensor::new(
+            SensorParams {
+                velocity: Velocity::Difference,
+                ..d
+            },
+            0,
+        )
+        .unwrap();
         s.sample(truth(0), 0.005).unwrap();
         assert_eq!(s.sample(truth(1), 0.0).unwrap_err().name, "h");
     }

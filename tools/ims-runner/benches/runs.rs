@@ -52,12 +52,19 @@ fn main() {
         record: vec![],
     };
     if let Some(tol) = args.tolerance {
-        cfg.plant.insert("tolerance".into(), ims_runner::fmu::Value::Number(tol));
+        cfg.plant
+            .insert("tolerance".into(), ims_runner::fmu::Value::Number(tol));
     }
     if args.record {
-        cfg.record = ["t", "x", "x_d", "P1", "P2", "fault", "F_hat"].iter().map(|s| s.to_string()).collect();
+        cfg.record = ["t", "x", "x_d", "P1", "P2", "fault", "F_hat"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
     }
-    let fmu_dir = args.fmu_dir.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"));
+    let fmu_dir = args
+        .fmu_dir
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"));
     let t0 = Instant::now();
     let mut runner = Runner::load(&fmu_dir).expect("load the FMUs");
     let load = t0.elapsed().as_secs_f64();
@@ -96,7 +103,7 @@ fn best_and_median(v: &mut [f64]) -> (f64, f64) {
     (v[0], v[v.len() / 2])
 }
 
-/// CPU time of this process [s]: on a shared machine it counts only the cycles the runs got.
+/// CPU time of this process \[s\]: on a shared machine it counts only the cycles the runs got.
 fn cpu_seconds() -> f64 {
     let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
     // SAFETY: clock_gettime writes one timespec through a valid pointer.

@@ -60,7 +60,10 @@ fn cpu_seconds() -> f64 {
 
 fn main() {
     let args = Args::parse();
-    let dir = args.fmu_dir.clone().unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"));
+    let dir = args
+        .fmu_dir
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"));
     let mut runner = Runner::load(&dir).expect("load the FMUs");
     println!("| case | tolerance | CPU ms/run | runs/s/core | max abs x diff (m) | max abs P diff (Pa) | RMS(x-x_d) diff (m) |");
     println!("|---|---|---|---|---|---|---|");
@@ -83,7 +86,11 @@ fn main() {
             let dp = max_diff(tr.get("P1").unwrap(), reference.get("P1").unwrap())
                 .max(max_diff(tr.get("P2").unwrap(), reference.get("P2").unwrap()));
             let de = (rms_e(&tr) - rms_e(&reference)).abs();
-            println!("| {case} | {tol:e} | {:.3} | {:.0} | {dx:.2e} | {dp:.2e} | {de:.2e} |", best * 1e3, 1.0 / best);
+            println!(
+                "| {case} | {tol:e} | {:.3} | {:.0} | {dx:.2e} | {dp:.2e} | {de:.2e} |",
+                best * 1e3,
+                1.0 / best
+            );
         }
     }
 }

@@ -23,13 +23,13 @@ pub enum Master {
 #[derive(Clone, Debug, Default, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SensorConfig {
-    /// Position resolution [m]; 0 = none.
+    /// Position resolution \[m\]; 0 = none.
     #[serde(default)]
     pub x_quant: f64,
-    /// Position noise, standard deviation [m].
+    /// Position noise, standard deviation \[m\].
     #[serde(default)]
     pub x_noise: f64,
-    /// Pressure noise on P1 and P2, standard deviation [Pa].
+    /// Pressure noise on P1 and P2, standard deviation \[Pa\].
     #[serde(default)]
     pub p_noise: f64,
     /// Velocity-sensor noise, standard deviation [m/s].
@@ -48,7 +48,9 @@ impl SensorConfig {
         let velocity = match self.velocity.as_deref() {
             None => Velocity::Measured,
             Some(name) => Velocity::from_name(name).ok_or_else(|| {
-                RunError::new(format!("sensor.velocity = {name:?}: must be \"measured\", \"difference\" or \"unused\""))
+                RunError::new(format!(
+                    "sensor.velocity = {name:?}: must be \"measured\", \"difference\" or \"unused\""
+                ))
             })?,
         };
         if !(self.delay >= 0.0 && self.delay.fract() == 0.0 && self.delay <= ims_sensor::MAX_DELAY as f64) {
@@ -80,10 +82,10 @@ pub struct RunConfig {
     /// ImsScenario's case (1, 2 or 3).
     pub case: i32,
     pub master: Master,
-    /// Communication step [s].
+    /// Communication step \[s\].
     #[serde(default = "default_step")]
     pub step: f64,
-    /// Stop time [s]; default: the case's own length.
+    /// Stop time \[s\]; default: the case's own length.
     #[serde(default)]
     pub stop: Option<f64>,
     /// Parameter overrides by variable name.
@@ -102,7 +104,7 @@ pub struct RunConfig {
     pub record: Vec<String>,
 }
 
-/// Each case's length [s], as in the paper.
+/// Each case's length \[s\], as in the paper.
 pub fn case_stop(case: i32) -> Option<f64> {
     match case {
         1 => Some(7.0),
@@ -117,7 +119,9 @@ impl RunConfig {
     pub fn steps(&self) -> Result<usize, RunError> {
         let stop = match self.stop {
             Some(s) => s,
-            None => case_stop(self.case).ok_or_else(|| RunError::new(format!("case = {}: must be 1, 2 or 3", self.case)))?,
+            None => {
+                case_stop(self.case).ok_or_else(|| RunError::new(format!("case = {}: must be 1, 2 or 3", self.case)))?
+            }
         };
         if !(self.step.is_finite() && self.step > 0.0) {
             return Err(RunError::new(format!("step = {}: must be finite and > 0", self.step)));

@@ -12,7 +12,9 @@ pub struct RunError {
 
 impl RunError {
     pub fn new(message: impl Into<String>) -> RunError {
-        RunError { message: message.into() }
+        RunError {
+            message: message.into(),
+        }
     }
 
     /// An FMI call that returned an error status, with the warnings and errors the FMU logged meanwhile.

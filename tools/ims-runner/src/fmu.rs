@@ -47,7 +47,9 @@ pub struct Fmu {
 }
 
 fn instantiate(import: &Fmi2Import, model: &str, name: &str) -> Result<InstanceCS, RunError> {
-    import.instantiate_cs(name, false, false).map_err(|e| RunError::new(format!("{model}: fmi2Instantiate failed: {e}")))
+    import
+        .instantiate_cs(name, false, false)
+        .map_err(|e| RunError::new(format!("{model}: fmi2Instantiate failed: {e}")))
 }
 
 impl Fmu {
@@ -73,17 +75,33 @@ impl Fmu {
                     ScalarVariableElement::Boolean(_) => Kind::Boolean,
                     _ => Kind::Other,
                 };
-                (v.name.clone(), Var { vr: v.value_reference, kind, parameter: v.causality == Causality::Parameter })
+                (
+                    v.name.clone(),
+                    Var {
+                        vr: v.value_reference,
+                        kind,
+                        parameter: v.causality == Causality::Parameter,
+                    },
+                )
             })
             .collect();
         let model = md.model_name.clone();
         let inst = instantiate(&import, &model, instance_name)?;
-        Ok(Fmu { model, import, instance_name: instance_name.to_owned(), inst, vars })
+        Ok(Fmu {
+            model,
+            import,
+            instance_name: instance_name.to_owned(),
+            inst,
+            vars,
+        })
     }
 
     /// The variable `name`, or an error naming the model.
     pub fn var(&self, name: &str) -> Result<Var, RunError> {
-        self.vars.get(name).copied().ok_or_else(|| RunError::new(format!("{} has no variable '{name}'", self.model)))
+        self.vars
+            .get(name)
+            .copied()
+            .ok_or_else(|| RunError::new(format!("{} has no variable '{name}'", self.model)))
     }
 
     pub fn has(&self, name: &str) -> bool {

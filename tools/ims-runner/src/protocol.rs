@@ -56,7 +56,14 @@ impl Response {
 }
 
 fn failed(error: String, seconds: f64) -> RunResult {
-    RunResult { status: "error", error: Some(error), seconds, signals: Vec::new(), data: Vec::new(), messages: take_log() }
+    RunResult {
+        status: "error",
+        error: Some(error),
+        seconds,
+        signals: Vec::new(),
+        data: Vec::new(),
+        messages: take_log(),
+    }
 }
 
 /// Runs one config (JSON) on the runner; never fails, never panics out.
@@ -73,7 +80,12 @@ pub fn run_one(runner: &mut Runner, config: serde_json::Value) -> RunResult {
             status: "ok",
             error: None,
             seconds,
-            signals: trace.names.iter().zip(&trace.data).map(|(n, d)| (n.clone(), d.len())).collect(),
+            signals: trace
+                .names
+                .iter()
+                .zip(&trace.data)
+                .map(|(n, d)| (n.clone(), d.len()))
+                .collect(),
             data: trace.data,
             messages: take_log(),
         },
@@ -92,5 +104,7 @@ pub fn run_one(runner: &mut Runner, config: serde_json::Value) -> RunResult {
 /// Handles one request line.
 pub fn handle(runner: &mut Runner, line: &str) -> Result<Response, String> {
     let req: Request = serde_json::from_str(line).map_err(|e| format!("request: {e}"))?;
-    Ok(Response { results: req.runs.into_iter().map(|c| run_one(runner, c)).collect() })
+    Ok(Response {
+        results: req.runs.into_iter().map(|c| run_one(runner, c)).collect(),
+    })
 }

@@ -54,7 +54,16 @@ impl Runner {
         let offer_plant = plant.names(Causality::Output, Kind::Real);
         let offer_ctrl = ctrl.names(Causality::Output, Kind::Real);
         let offer_ctrl_int = ctrl.names(Causality::Output, Kind::Integer);
-        Ok(Runner { scen, ctrl, plant, dirty: false, offer_scen, offer_plant, offer_ctrl, offer_ctrl_int })
+        Ok(Runner {
+            scen,
+            ctrl,
+            plant,
+            dirty: false,
+            offer_scen,
+            offer_plant,
+            offer_ctrl,
+            offer_ctrl_int,
+        })
     }
 
     /// Whether the controller has a variable `name` (e.g. a parameter of a newer controller version).
@@ -80,7 +89,10 @@ impl Runner {
         let mut c_names: Vec<String> = CTRL_OUT.iter().map(|s| s.to_string()).collect();
         let mut ci_names: Vec<String> = vec!["fault".to_owned()];
         let sources = resolve(record, &offer, &mut p_names, &mut c_names, &mut ci_names)?;
-        let c_int = ci_names.iter().map(|n| self.ctrl.var(n).map(|v| v.vr)).collect::<Result<Vec<_>, _>>()?;
+        let c_int = ci_names
+            .iter()
+            .map(|n| self.ctrl.var(n).map(|v| v.vr))
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Wiring {
             s_vr: self.scen.real_vrs(&SCEN_OUT)?,
             p_in: self.plant.real_vrs(&PLANT_IN)?,
@@ -197,7 +209,10 @@ impl Runner {
         self.scen.terminate()?;
         self.ctrl.terminate()?;
         self.plant.terminate()?;
-        Ok(Trace { names: cfg.record.clone(), data })
+        Ok(Trace {
+            names: cfg.record.clone(),
+            data,
+        })
     }
 }
 
@@ -212,7 +227,15 @@ fn measure(sensor: &mut Option<Sensor>, y: &[f64], h: f64, t: f64) -> Result<[f6
         None => Ok(truth),
         Some(s) => {
             let r = s
-                .sample(Signals { x: y[0], x_dot: y[1], p1: y[2], p2: y[3] }, h)
+                .sample(
+                    Signals {
+                        x: y[0],
+                        x_dot: y[1],
+                        p1: y[2],
+                        p2: y[3],
+                    },
+                    h,
+                )
                 .map_err(|e| RunError::new(format!("sensor at t = {t}: {e}")))?;
             Ok([r.x, r.x_dot, r.p1, r.p2])
         }

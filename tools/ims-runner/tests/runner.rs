@@ -52,7 +52,11 @@ fn masters_differ_by_the_exchange_delay() {
     let mut r = runner();
     let gs = r.run(&config(1, Master::GaussSeidel, &["x"])).unwrap();
     let j = r.run(&config(1, Master::Jacobi, &["x"])).unwrap();
-    let d = gs.data[0].iter().zip(&j.data[0]).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let d = gs.data[0]
+        .iter()
+        .zip(&j.data[0])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     assert!(d > 1e-7 && d < 5e-3, "max |x_GS - x_J| = {d}");
 }
 
@@ -60,9 +64,18 @@ fn masters_differ_by_the_exchange_delay() {
 fn sensor_delay_and_quantization_reach_the_controller() {
     let mut r = runner();
     let mut cfg = config(1, Master::GaussSeidel, &["x", "x_meas", "x_dot_meas"]);
-    cfg.sensor = Some(SensorConfig { x_quant: 1e-6, delay: 2.0, velocity: Some("difference".into()), ..Default::default() });
+    cfg.sensor = Some(SensorConfig {
+        x_quant: 1e-6,
+        delay: 2.0,
+        velocity: Some("difference".into()),
+        ..Default::default()
+    });
     let tr = r.run(&cfg).unwrap();
-    let (x, xm, vm) = (tr.get("x").unwrap(), tr.get("x_meas").unwrap(), tr.get("x_dot_meas").unwrap());
+    let (x, xm, vm) = (
+        tr.get("x").unwrap(),
+        tr.get("x_meas").unwrap(),
+        tr.get("x_dot_meas").unwrap(),
+    );
     for k in 0..x.len() {
         let q = ims_sensor::quantize(x[k.saturating_sub(2)], 1e-6);
         assert_eq!(xm[k], q, "sample {k}");
@@ -108,7 +121,10 @@ fn the_protocol_answers_every_run_in_order() {
     assert_eq!(payload.len(), 2 * 101 * 8);
     let t_last = f64::from_le_bytes(payload[100 * 8..101 * 8].try_into().unwrap());
     assert!((t_last - 0.5).abs() < 1e-12);
-    assert_eq!(f64::from_le_bytes(payload[101 * 8..102 * 8].try_into().unwrap()), resp.results[0].data[1][0]);
+    assert_eq!(
+        f64::from_le_bytes(payload[101 * 8..102 * 8].try_into().unwrap()),
+        resp.results[0].data[1][0]
+    );
     assert!(resp.results[1].error.as_ref().unwrap().contains("run config"));
     assert!(resp.results[2].error.as_ref().unwrap().contains("case"));
     assert!(resp.results[3].error.as_ref().unwrap().contains("sensor.velocity"));

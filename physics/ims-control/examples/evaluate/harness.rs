@@ -54,15 +54,39 @@ pub struct Run {
 /// Sensing cases of the robustness targets.
 pub fn sensing(name: &str) -> SensorParams {
     match name {
-        "S1" => SensorParams { x_quant: 1e-6, x_noise: 5e-6, p_noise: 0.05e6, delay: 1, velocity: Velocity::Unused, ..SensorParams::default() },
-        "S2" => SensorParams { v_noise: 2e-3, delay: 2, velocity: Velocity::Measured, ..SensorParams::default() },
-        "S3" => SensorParams { x_quant: 1e-6, delay: 1, velocity: Velocity::Difference, ..SensorParams::default() },
+        "S1" => SensorParams {
+            x_quant: 1e-6,
+            x_noise: 5e-6,
+            p_noise: 0.05e6,
+            delay: 1,
+            velocity: Velocity::Unused,
+            ..SensorParams::default()
+        },
+        "S2" => SensorParams {
+            v_noise: 2e-3,
+            delay: 2,
+            velocity: Velocity::Measured,
+            ..SensorParams::default()
+        },
+        "S3" => SensorParams {
+            x_quant: 1e-6,
+            delay: 1,
+            velocity: Velocity::Difference,
+            ..SensorParams::default()
+        },
         _ => SensorParams::default(),
     }
 }
 
 /// Runs `case` to its stop time with the controller's T_s as the master step.
-pub fn simulate(case: Case, cp: &ControllerParams, pp: &PlantParams, master: Master, sp: &SensorParams, seed: u64) -> Run {
+pub fn simulate(
+    case: Case,
+    cp: &ControllerParams,
+    pp: &PlantParams,
+    master: Master,
+    sp: &SensorParams,
+    seed: u64,
+) -> Run {
     simulate_with(case, &|t| case.reference(t), cp, pp, master, sp, seed)
 }
 
@@ -82,8 +106,19 @@ pub fn simulate_with(
     let mut plant = Plant::new(PlantState::initial(pp, r0.f_ext).expect("plant initial state"));
     let tol = Tolerance::scaled(DEFAULT_TOLERANCE, pp);
     let mut sensor = Sensor::new(*sp, seed).expect("sensor");
-    let truth = |st: &PlantState| Signals { x: st.x, x_dot: st.v, p1: st.P1, p2: st.P2 };
-    let meas = |s: Signals, x_d: f64| Measurements { x: s.x, x_dot: s.x_dot, p1: s.p1, p2: s.p2, x_d };
+    let truth = |st: &PlantState| Signals {
+        x: st.x,
+        x_dot: st.v,
+        p1: st.P1,
+        p2: st.P2,
+    };
+    let meas = |s: Signals, x_d: f64| Measurements {
+        x: s.x,
+        x_dot: s.x_dot,
+        p1: s.p1,
+        p2: s.p2,
+        x_d,
+    };
     let m0 = meas(sensor.sample(truth(&plant.state), t_s).expect("sensor"), r0.x_d);
     let mut cs = ControllerState::new(cp, &m0);
     let n = (case.stop_time() / t_s).round() as usize;
@@ -93,7 +128,11 @@ pub fn simulate_with(
     for k in 0..=n {
         let t = k as f64 * t_s;
         let r = reference(t);
-        let now = if k == 0 { m0 } else { meas(sensor.sample(truth(&plant.state), t_s).expect("sensor"), r.x_d) };
+        let now = if k == 0 {
+            m0
+        } else {
+            meas(sensor.sample(truth(&plant.state), t_s).expect("sensor"), r.x_d)
+        };
         let used = match master {
             Master::GaussSeidel => now,
             Master::Jacobi => prev,
@@ -103,17 +142,35 @@ pub fn simulate_with(
         cs = ns;
         prev = now;
         let st = plant.state;
-        samples.push(Sample { t, x_d: r.x_d, f_ext: r.f_ext, x: st.x, v: st.v, p1: st.P1, p2: st.P2, out });
+        samples.push(Sample {
+            t,
+            x_d: r.x_d,
+            f_ext: r.f_ext,
+            x: st.x,
+            v: st.v,
+            p1: st.P1,
+            p2: st.P2,
+            out,
+        });
         if k == n {
             break;
         }
-        let u = PlantInputs { u_v1: out.u_v1, u_v2: out.u_v2, F_ext: r.f_ext };
+        let u = PlantInputs {
+            u_v1: out.u_v1,
+            u_v2: out.u_v2,
+            F_ext: r.f_ext,
+        };
         if plant.advance(pp, &u, t_s, &tol).is_err() {
             plant_error = true;
             break;
         }
     }
-    Run { case, samples, faults, plant_error }
+    Run {
+        case,
+        samples,
+        faults,
+        plant_error,
+    }
 }
 
 const EPS_T: f64 = 1e-9;
@@ -121,7 +178,9 @@ pub const F_LOAD: f64 = 32e3;
 
 impl Run {
     pub fn window(&self, t0: f64, t1: f64) -> impl Iterator<Item = &Sample> {
-        self.samples.iter().filter(move |s| s.t >= t0 - EPS_T && s.t <= t1 + EPS_T)
+        self.samples
+            .iter()
+            .filter(move |s| s.t >= t0 - EPS_T && s.t <= t1 + EPS_T)
     }
 
     /// RMS of `f` over [t0, t1].
@@ -145,12 +204,12 @@ impl Run {
         v.windows(2).map(|w| (w[1] - w[0]).abs()).sum()
     }
 
-    /// RMS(x - x_d) with the plant's true x [m].
+    /// RMS(x - x_d) with the plant's true x \[m\].
     pub fn rms_e(&self, t0: f64, t1: f64) -> f64 {
         self.rms(t0, t1, |s| s.x - s.x_d)
     }
 
-    /// RMS(x - x_r) with the plant's true x [m].
+    /// RMS(x - x_r) with the plant's true x \[m\].
     pub fn rms_z1(&self, t0: f64, t1: f64) -> f64 {
         self.rms(t0, t1, |s| s.x - s.out.x_r)
     }
@@ -163,10 +222,12 @@ impl Run {
         }
     }
 
-    /// Peak-to-peak of the plant's x in the final hold [m].
+    /// Peak-to-peak of the plant's x in the final hold \[m\].
     pub fn hold_p2p(&self) -> f64 {
         let (t0, t1) = self.hold_window();
-        let (lo, hi) = self.window(t0, t1).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| (a.min(s.x), b.max(s.x)));
+        let (lo, hi) = self
+            .window(t0, t1)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| (a.min(s.x), b.max(s.x)));
         hi - lo
     }
 
@@ -180,12 +241,16 @@ impl Run {
         self.hold_p2p() < 20e-6 && self.hold_tv_u1() < 0.2
     }
 
-    /// (min, max) of both chamber pressures over the run [Pa].
+    /// (min, max) of both chamber pressures over the run \[Pa\].
     pub fn pressure_range(&self) -> (f64, f64) {
-        self.samples.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| (a.min(s.p1.min(s.p2)), b.max(s.p1.max(s.p2))))
+        self.samples
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), s| {
+                (a.min(s.p1.min(s.p2)), b.max(s.p1.max(s.p2)))
+            })
     }
 
-    /// Time after the 2 s load step at which F_hat first is within 5 % of 32 kN of F_ext [s] (inf: never).
+    /// Time after the 2 s load step at which F_hat first is within 5 % of 32 kN of F_ext \[s\] (inf: never).
     pub fn load_entry(&self) -> f64 {
         self.samples
             .iter()
@@ -195,10 +260,12 @@ impl Run {
 
     /// |F_hat - F_ext| / 32 kN at the last sample.
     pub fn load_final_err(&self) -> f64 {
-        self.samples.last().map_or(f64::INFINITY, |s| (s.out.f_hat - s.f_ext).abs() / F_LOAD)
+        self.samples
+            .last()
+            .map_or(f64::INFINITY, |s| (s.out.f_hat - s.f_ext).abs() / F_LOAD)
     }
 
-    /// First time after which |x - 0.5| <= 0.5 mm for every later sample (Case 3) [s].
+    /// First time after which |x - 0.5| <= 0.5 mm for every later sample (Case 3) \[s\].
     pub fn settle(&self) -> f64 {
         match self.samples.iter().rposition(|s| (s.x - 0.5).abs() > 0.5e-3) {
             None => 0.0,
@@ -209,7 +276,11 @@ impl Run {
 
     /// Ran to the end without a plant error, with finite signals.
     pub fn complete(&self) -> bool {
-        !self.plant_error && self.samples.iter().all(|s| s.x.is_finite() && s.p1.is_finite() && s.p2.is_finite())
+        !self.plant_error
+            && self
+                .samples
+                .iter()
+                .all(|s| s.x.is_finite() && s.p1.is_finite() && s.p2.is_finite())
     }
 }
 

@@ -26,7 +26,13 @@ impl Report {
         if !ok {
             self.failed += 1;
         }
-        println!("{:<64} {:>12.4e}  {:<14} {}", label, value, target, if ok { "PASS" } else { "FAIL" });
+        println!(
+            "{:<64} {:>12.4e}  {:<14} {}",
+            label,
+            value,
+            target,
+            if ok { "PASS" } else { "FAIL" }
+        );
     }
 }
 
@@ -74,10 +80,30 @@ fn nominal(cp: &ControllerParams, rep: &mut Report) {
     for m in MASTERS {
         let r = simulate(Case::One, cp, &PlantParams::default(), m, &SensorParams::default(), 1);
         let lim = if m == Master::GaussSeidel { 0.13e-3 } else { 0.20e-3 };
-        rep.check(&format!("nominal {} case 1 RMS(x - x_d) [2,7] s [m]", m.name()), r.rms_e(2.0, 7.0), r.rms_e(2.0, 7.0) <= lim, &format!("<= {lim:e}"));
-        rep.check(&format!("nominal {} F_hat in 5 % band after step [s]", m.name()), r.load_entry(), r.load_entry() <= 0.75, "<= 0.75");
-        rep.check(&format!("nominal {} hold p2p [m]", m.name()), r.hold_p2p(), r.hold_p2p() < 20e-6, "< 2e-5");
-        rep.check(&format!("nominal {} faults", m.name()), r.faults as f64, r.faults == 0 && r.complete(), "0");
+        rep.check(
+            &format!("nominal {} case 1 RMS(x - x_d) [2,7] s [m]", m.name()),
+            r.rms_e(2.0, 7.0),
+            r.rms_e(2.0, 7.0) <= lim,
+            &format!("<= {lim:e}"),
+        );
+        rep.check(
+            &format!("nominal {} F_hat in 5 % band after step [s]", m.name()),
+            r.load_entry(),
+            r.load_entry() <= 0.75,
+            "<= 0.75",
+        );
+        rep.check(
+            &format!("nominal {} hold p2p [m]", m.name()),
+            r.hold_p2p(),
+            r.hold_p2p() < 20e-6,
+            "< 2e-5",
+        );
+        rep.check(
+            &format!("nominal {} faults", m.name()),
+            r.faults as f64,
+            r.faults == 0 && r.complete(),
+            "0",
+        );
     }
 }
 
@@ -87,25 +113,63 @@ fn sensing_cases(cp: &ControllerParams, rep: &mut Report) {
         for m in MASTERS {
             let r = simulate(Case::One, &c, &PlantParams::default(), m, &sensing(s), 7);
             let l = format!("{s} {}", m.name());
-            rep.check(&format!("{l} hold p2p x [m]"), r.hold_p2p(), r.hold_p2p() < 20e-6, "< 2e-5");
-            rep.check(&format!("{l} hold TV(u_v1) [1/s]"), r.hold_tv_u1(), r.hold_tv_u1() < 0.2, "< 0.2");
+            rep.check(
+                &format!("{l} hold p2p x [m]"),
+                r.hold_p2p(),
+                r.hold_p2p() < 20e-6,
+                "< 2e-5",
+            );
+            rep.check(
+                &format!("{l} hold TV(u_v1) [1/s]"),
+                r.hold_tv_u1(),
+                r.hold_tv_u1() < 0.2,
+                "< 0.2",
+            );
             // The true z1 is x - x_d (the planner equals the feasible reference); x - x_r with the
             // recorded x_r carries v*T under Jacobi, where x_r belongs to the previous instant's x_d.
-            rep.check(&format!("{l} RMS z1 = x - x_d [2,7] s [m]"), r.rms_e(2.0, 7.0), r.rms_e(2.0, 7.0) <= 0.5e-3, "<= 5e-4");
-            println!("{:<64} {:>12.4e}  (reported)", format!("{l} RMS x - x_r (recorded x_r) [2,7] s [m]"), r.rms_z1(2.0, 7.0));
+            rep.check(
+                &format!("{l} RMS z1 = x - x_d [2,7] s [m]"),
+                r.rms_e(2.0, 7.0),
+                r.rms_e(2.0, 7.0) <= 0.5e-3,
+                "<= 5e-4",
+            );
+            println!(
+                "{:<64} {:>12.4e}  (reported)",
+                format!("{l} RMS x - x_r (recorded x_r) [2,7] s [m]"),
+                r.rms_z1(2.0, 7.0)
+            );
             // The controller's own z1 (its measured x against the plan of the same instant); under
             // Jacobi the recorded x_r belongs to the reference of the previous instant (reported only).
-            let z1c = (r.window(2.0, 7.0).map(|s| s.out.z1 * s.out.z1).sum::<f64>() / r.window(2.0, 7.0).count() as f64).sqrt();
-            println!("{:<64} {:>12.4e}  (reported)", format!("{l} RMS of the controller's z1 output [2,7] s [m]"), z1c);
-            rep.check(&format!("{l} F_hat in 5 % band after step [s]"), r.load_entry(), r.load_entry() <= 1.5, "<= 1.5");
-            rep.check(&format!("{l} faults"), r.faults as f64, r.faults == 0 && r.complete(), "0");
+            let z1c = (r.window(2.0, 7.0).map(|s| s.out.z1 * s.out.z1).sum::<f64>()
+                / r.window(2.0, 7.0).count() as f64)
+                .sqrt();
+            println!(
+                "{:<64} {:>12.4e}  (reported)",
+                format!("{l} RMS of the controller's z1 output [2,7] s [m]"),
+                z1c
+            );
+            rep.check(
+                &format!("{l} F_hat in 5 % band after step [s]"),
+                r.load_entry(),
+                r.load_entry() <= 1.5,
+                "<= 1.5",
+            );
+            rep.check(
+                &format!("{l} faults"),
+                r.faults as f64,
+                r.faults == 0 && r.complete(),
+                "0",
+            );
         }
     }
 }
 
 fn spool(cp: &ControllerParams, rep: &mut Report) {
     for tau in [0.01, 0.02] {
-        let pp = PlantParams { tau_spool: tau, ..PlantParams::default() };
+        let pp = PlantParams {
+            tau_spool: tau,
+            ..PlantParams::default()
+        };
         for m in MASTERS {
             for case in [Case::One, Case::Two, Case::Three] {
                 let r = simulate(case, cp, &pp, m, &SensorParams::default(), 1);
@@ -113,8 +177,18 @@ fn spool(cp: &ControllerParams, rep: &mut Report) {
                 let l = format!("tau_spool {tau} {} case {}", m.name(), case.number());
                 rep.check(&format!("{l} min pressure [Pa]"), lo, lo >= 0.5e6, ">= 5e5");
                 rep.check(&format!("{l} max pressure [Pa]"), hi, hi <= 18e6, "<= 1.8e7");
-                rep.check(&format!("{l} hold p2p x [m]"), r.hold_p2p(), r.hold_p2p() < 20e-6, "< 2e-5");
-                rep.check(&format!("{l} hold TV(u_v1) [1/s]"), r.hold_tv_u1(), r.hold_tv_u1() < 0.2, "< 0.2");
+                rep.check(
+                    &format!("{l} hold p2p x [m]"),
+                    r.hold_p2p(),
+                    r.hold_p2p() < 20e-6,
+                    "< 2e-5",
+                );
+                rep.check(
+                    &format!("{l} hold TV(u_v1) [1/s]"),
+                    r.hold_tv_u1(),
+                    r.hold_tv_u1() < 0.2,
+                    "< 0.2",
+                );
             }
         }
     }
@@ -124,7 +198,11 @@ fn percentile(v: &mut [f64], q: f64) -> f64 {
     v.sort_by(|a, b| a.total_cmp(b));
     let pos = q * (v.len() - 1) as f64;
     let (i, f) = (pos.floor() as usize, pos - pos.floor());
-    if i + 1 < v.len() { v[i] * (1.0 - f) + v[i + 1] * f } else { v[i] }
+    if i + 1 < v.len() {
+        v[i] * (1.0 - f) + v[i + 1] * f
+    } else {
+        v[i]
+    }
 }
 
 fn monte_carlo(cp: &ControllerParams, rep: &mut Report, n: u64) {
@@ -160,26 +238,75 @@ fn monte_carlo(cp: &ControllerParams, rep: &mut Report, n: u64) {
     let p95 = percentile(&mut rms, 0.95);
     let median = percentile(&mut rms, 0.5);
     println!("MC case 1 RMS median {median:.4e} m; worst plant {}", worst_plant.1);
-    rep.check(&format!("MC ({n} plants) case 1 RMS p95 [m]"), p95, p95 <= 1e-3, "<= 1e-3");
+    rep.check(
+        &format!("MC ({n} plants) case 1 RMS p95 [m]"),
+        p95,
+        p95 <= 1e-3,
+        "<= 1e-3",
+    );
     rep.check("MC case 1 RMS worst [m]", worst, worst <= 2e-3, "<= 2e-3");
-    rep.check("MC peak chamber pressure, cases 1 and 3 [Pa]", worst_p, worst_p <= 18e6, "<= 1.8e7");
-    rep.check("MC case 3 within 0.5 mm by 2.5 s [plants]", settled as f64, settled >= share, &format!(">= {share}"));
+    rep.check(
+        "MC peak chamber pressure, cases 1 and 3 [Pa]",
+        worst_p,
+        worst_p <= 18e6,
+        "<= 1.8e7",
+    );
+    rep.check(
+        "MC case 3 within 0.5 mm by 2.5 s [plants]",
+        settled as f64,
+        settled >= share,
+        &format!(">= {share}"),
+    );
     rep.check("MC plants with a fault or a limit cycle", bad as f64, bad == 0, "0");
-    rep.check("MC plants where C1 beats mode 4 [plants]", better as f64, better >= share.min(nn), &format!(">= {share}"));
+    rep.check(
+        "MC plants where C1 beats mode 4 [plants]",
+        better as f64,
+        better >= share.min(nn),
+        &format!(">= {share}"),
+    );
 }
 
 fn margins(cp: &ControllerParams, rep: &mut Report) {
     let d = PlantParams::default();
     for (label, pp) in [
-        ("beta 0.25 GPa, 400 kg", PlantParams { beta_e: 0.25e9, m: 400.0, ..d }),
-        ("beta 0.4 GPa, 600 kg", PlantParams { beta_e: 0.4e9, m: 600.0, ..d }),
+        (
+            "beta 0.25 GPa, 400 kg",
+            PlantParams {
+                beta_e: 0.25e9,
+                m: 400.0,
+                ..d
+            },
+        ),
+        (
+            "beta 0.4 GPa, 600 kg",
+            PlantParams {
+                beta_e: 0.4e9,
+                m: 600.0,
+                ..d
+            },
+        ),
     ] {
         for case in [Case::One, Case::Three] {
             let r = simulate(case, cp, &pp, Master::GaussSeidel, &SensorParams::default(), 1);
             let l = format!("margin {label} case {}", case.number());
-            rep.check(&format!("{l} hold p2p [m]"), r.hold_p2p(), r.hold_p2p() < 20e-6, "< 2e-5");
-            rep.check(&format!("{l} hold TV(u_v1) [1/s]"), r.hold_tv_u1(), r.hold_tv_u1() < 0.2, "< 0.2");
-            rep.check(&format!("{l} faults"), r.faults as f64, r.faults == 0 && r.complete(), "0");
+            rep.check(
+                &format!("{l} hold p2p [m]"),
+                r.hold_p2p(),
+                r.hold_p2p() < 20e-6,
+                "< 2e-5",
+            );
+            rep.check(
+                &format!("{l} hold TV(u_v1) [1/s]"),
+                r.hold_tv_u1(),
+                r.hold_tv_u1() < 0.2,
+                "< 0.2",
+            );
+            rep.check(
+                &format!("{l} faults"),
+                r.faults as f64,
+                r.faults == 0 && r.complete(),
+                "0",
+            );
         }
     }
     for (label, pp) in [
@@ -189,9 +316,24 @@ fn margins(cp: &ControllerParams, rep: &mut Report) {
     ] {
         let r = simulate(Case::One, cp, &pp, Master::GaussSeidel, &SensorParams::default(), 1);
         let l = format!("margin {label} case 1");
-        rep.check(&format!("{l} RMS [m]"), r.rms_e(2.0, 7.0), r.complete() && r.rms_e(2.0, 7.0) <= 2e-3, "<= 2e-3");
-        rep.check(&format!("{l} max pressure [Pa]"), r.pressure_range().1, r.pressure_range().1 <= 20e6, "<= 2e7");
-        rep.check(&format!("{l} final F_hat error / 32 kN"), r.load_final_err(), r.load_final_err() <= 0.10, "<= 0.1");
+        rep.check(
+            &format!("{l} RMS [m]"),
+            r.rms_e(2.0, 7.0),
+            r.complete() && r.rms_e(2.0, 7.0) <= 2e-3,
+            "<= 2e-3",
+        );
+        rep.check(
+            &format!("{l} max pressure [Pa]"),
+            r.pressure_range().1,
+            r.pressure_range().1 <= 20e6,
+            "<= 2e7",
+        );
+        rep.check(
+            &format!("{l} final F_hat error / 32 kN"),
+            r.load_final_err(),
+            r.load_final_err() <= 0.10,
+            "<= 0.1",
+        );
     }
 }
 
@@ -242,7 +384,11 @@ fn main() {
     if what == "trace" {
         // Time trace of case 1 (every EVERY-th sample), for inspection.
         let every: usize = std::env::var("EVERY").ok().and_then(|s| s.parse().ok()).unwrap_or(10);
-        let master = if std::env::var("JACOBI").is_ok() { Master::Jacobi } else { Master::GaussSeidel };
+        let master = if std::env::var("JACOBI").is_ok() {
+            Master::Jacobi
+        } else {
+            Master::GaussSeidel
+        };
         let sens = std::env::var("SENSING").unwrap_or_default();
         let c = with_sensing(&cp, &sens);
         let beta = std::env::var("BETA").ok().and_then(|s| s.parse().ok()).unwrap_or(1e9);
@@ -251,7 +397,14 @@ fn main() {
         let kv1 = std::env::var("KV1").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
         let kv2 = std::env::var("KV2").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
         let d = PlantParams::default();
-        let pp = PlantParams { beta_e: beta, m: mass, tau_spool: tau, kv1: kv1 * d.kv1, kv2: kv2 * d.kv2, ..d };
+        let pp = PlantParams {
+            beta_e: beta,
+            m: mass,
+            tau_spool: tau,
+            kv1: kv1 * d.kv1,
+            kv2: kv2 * d.kv2,
+            ..d
+        };
         let case = match std::env::var("CASE").as_deref() {
             Ok("2") => Case::Two,
             Ok("3") => Case::Three,

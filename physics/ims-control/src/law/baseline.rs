@@ -5,8 +5,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::common::{volumes, Sample};
 use super::Law;
+use crate::common::{volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
 use crate::{valve, Outputs};
@@ -18,13 +18,17 @@ pub struct BaselineGains {
     pub kx: f64,
     /// Rod-pressure loop gain [1/s]; valve 2 adds kp2*V2/beta*(P2 - p2) outflow (FMU `base_kp2`).
     pub kp2: f64,
-    /// Fixed rod-pressure reference [Pa] (FMU `base_p2`).
+    /// Fixed rod-pressure reference \[Pa\] (FMU `base_p2`).
     pub p2: f64,
 }
 
 impl Default for BaselineGains {
     fn default() -> Self {
-        BaselineGains { kx: 16.0, kp2: 50.0, p2: 3.1e6 }
+        BaselineGains {
+            kx: 16.0,
+            kp2: 50.0,
+            p2: 3.1e6,
+        }
     }
 }
 
@@ -33,7 +37,12 @@ impl BaselineGains {
     pub fn validate(&self, p: &ControllerParams) -> Result<(), ParamError> {
         check(self.kx >= 0.0, "base_kx", self.kx, "must be >= 0")?;
         check(self.kp2 >= 0.0, "base_kp2", self.kp2, "must be >= 0")?;
-        check(self.p2 > p.Pt && self.p2 < p.Ps, "base_p2", self.p2, "must be in (Pt, Ps)")?;
+        check(
+            self.p2 > p.Pt && self.p2 < p.Ps,
+            "base_p2",
+            self.p2,
+            "must be in (Pt, Ps)",
+        )?;
         Ok(())
     }
 }
@@ -46,9 +55,11 @@ pub struct BaselineState {
 }
 
 impl BaselineState {
-    /// Before the first sample: the initial estimate theta_hat_0[2].
+    /// Before the first sample: the initial estimate theta_hat_0\[2\].
     pub fn new(p: &ControllerParams) -> Self {
-        BaselineState { theta3_hat: p.theta_hat_0[2] }
+        BaselineState {
+            theta3_hat: p.theta_hat_0[2],
+        }
     }
 }
 
@@ -56,7 +67,9 @@ impl Law for BaselineState {
     fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
         match self.theta3_hat {
             t if !t.is_finite() => Err("the control-law state holds a non-finite value"),
-            t if t < p.theta_min[2] || t > p.theta_max[2] => Err("an estimate lies outside its bounds [theta_min, theta_max]"),
+            t if t < p.theta_min[2] || t > p.theta_max[2] => {
+                Err("an estimate lies outside its bounds [theta_min, theta_max]")
+            }
             _ => Ok(()),
         }
     }
@@ -83,7 +96,9 @@ impl Law for BaselineState {
         let theta3_hat = (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]);
         let f_hat = theta3_hat / th1;
         let z2 = m.x_dot - (r.xr_dot - p.flow.kx * z1);
-        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2].iter().all(|v| v.is_finite());
+        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2]
+            .iter()
+            .all(|v| v.is_finite());
         if !ok {
             return None;
         }

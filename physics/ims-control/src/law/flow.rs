@@ -11,8 +11,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::common::{volumes, Sample};
 use super::Law;
+use crate::common::{volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
 use crate::{valve, Outputs};
@@ -30,7 +30,7 @@ pub struct FlowGains {
     pub kf: f64,
     /// rod-pressure loop gain [1/s]; valve 2 adds kp_p2*V2/beta*(P2 - P2d) outflow.
     pub kp_p2: f64,
-    /// rod pressure held by valve 2 [Pa], raised when chamber 1 would fall below P_eps.
+    /// rod pressure held by valve 2 \[Pa\], raised when chamber 1 would fall below P_eps.
     pub p2_hold: f64,
     /// adaptation rate of valve 1's flow-gain correction [1/m^2]
     /// (d psi1/dt = -gamma_kv1*z1*v_ff).
@@ -54,7 +54,7 @@ pub struct FlowGains {
     /// lead of the force-error term in samples [-]: it acts on
     /// z3 + kf_lead*(F_L(k) - F_L(k-1)), offsetting part of the sampling delay at the hydraulic mode.
     pub kf_lead: f64,
-    /// pressure error at which the rod-pressure gain has doubled [Pa]; the gain is
+    /// pressure error at which the rod-pressure gain has doubled \[Pa\]; the gain is
     /// kp_p2*(1 + |P2 - P2d|/p2_band): small (noise-level) errors see a soft loop, large ones (a chamber
     /// near cavitation or supply) a stiff one.
     pub p2_band: f64,
@@ -63,7 +63,7 @@ pub struct FlowGains {
     /// corner of a first-order low-pass on the position error fed back [rad/s]
     /// (0 = none); it lowers the position loop's gain at the hydraulic mode.
     pub z1_lp: f64,
-    /// Pressure margin of the meter-out chamber [Pa] above what its valve needs fully open to pass the
+    /// Pressure margin of the meter-out chamber \[Pa\] above what its valve needs fully open to pass the
     /// planned flow to tank: the rod-pressure reference is raised until chamber 1 (retracting) or chamber
     /// 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so the meter-out valve keeps authority
     /// whatever the load's sign.
@@ -105,10 +105,20 @@ impl FlowGains {
         check(g.lead_ff >= 0.0, "lead_ff", g.lead_ff, "must be >= 0")?;
         check(g.kf >= 0.0, "kf", g.kf, "must be >= 0")?;
         check(g.kp_p2 >= 0.0, "kp_p2", g.kp_p2, "must be >= 0")?;
-        check(g.p2_hold > p.Pt && g.p2_hold < p.Ps, "p2_hold", g.p2_hold, "must be in (Pt, Ps)")?;
+        check(
+            g.p2_hold > p.Pt && g.p2_hold < p.Ps,
+            "p2_hold",
+            g.p2_hold,
+            "must be in (Pt, Ps)",
+        )?;
         check(g.gamma_kv1 >= 0.0, "gamma_kv1", g.gamma_kv1, "must be >= 0")?;
         check(g.gamma_kv2 >= 0.0, "gamma_kv2", g.gamma_kv2, "must be >= 0")?;
-        check(g.psi_min > 0.0 && g.psi_min <= 1.0, "psi_min", g.psi_min, "must be in (0, 1]")?;
+        check(
+            g.psi_min > 0.0 && g.psi_min <= 1.0,
+            "psi_min",
+            g.psi_min,
+            "must be in (0, 1]",
+        )?;
         check(g.psi_max >= 1.0, "psi_max", g.psi_max, "must be >= 1")?;
         check(g.kx_hold >= 0.0, "kx_hold", g.kx_hold, "must be >= 0")?;
         check(g.v_sched > 0.0, "v_sched", g.v_sched, "must be > 0")?;
@@ -123,7 +133,7 @@ impl FlowGains {
     }
 }
 
-/// Pressure a meter-out chamber needs [Pa] to pass `q` [m^3/s] to tank through its fully open valve (true
+/// Pressure a meter-out chamber needs \[Pa\] to pass `q` [m^3/s] to tank through its fully open valve (true
 /// gain kv/psi), plus the margin `dp_meter_out`.
 fn meter_out(q: f64, psi: f64, kv: f64, pt: f64, g: &FlowGains) -> f64 {
     let r = q * psi / kv;
@@ -137,19 +147,23 @@ pub struct FlowState {
     pub theta3_hat: f64,
     /// Flow-gain corrections psi = kv_assumed/kv_true of valve 1 and valve 2 [-].
     pub psi: [f64; 2],
-    /// Low-passed position error [m].
+    /// Low-passed position error \[m\].
     pub z1_f: f64,
-    /// Rod-pressure reference of the previous sample [Pa] (its fall is rate-limited); None before the
+    /// Rod-pressure reference of the previous sample \[Pa\] (its fall is rate-limited); None before the
     /// first sample.
     pub p2_d: Option<f64>,
 }
 
 impl FlowState {
-    /// The initial estimate theta_hat_0[2], no flow-gain correction.
+    /// The initial estimate theta_hat_0\[2\], no flow-gain correction.
     pub fn new(p: &ControllerParams) -> Self {
-        FlowState { theta3_hat: p.theta_hat_0[2], psi: [1.0, 1.0], z1_f: 0.0, p2_d: None }
+        FlowState {
+            theta3_hat: p.theta_hat_0[2],
+            psi: [1.0, 1.0],
+            z1_f: 0.0,
+            p2_d: None,
+        }
     }
-
 }
 
 impl Law for FlowState {
@@ -160,7 +174,11 @@ impl Law for FlowState {
         let (m, r) = (&c.m, &c.traj);
         let t = p.T_s;
         let th1 = p.theta_hat_0[0];
-        let theta3_hat = if estimate { (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]) } else { self.theta3_hat };
+        let theta3_hat = if estimate {
+            (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2])
+        } else {
+            self.theta3_hat
+        };
         let f_hat = theta3_hat / th1;
         let f_hat_prev = self.theta3_hat / th1;
 
@@ -190,15 +208,27 @@ impl Law for FlowState {
         // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps or, when
         // retracting, below what valve 1 needs to meter the head-side oil out to tank. Extending, chamber 2
         // is the meter-out side and needs the same for valve 2.
-        let p1_min = if v_ff < 0.0 { p.P_eps.max(meter_out(p.A1 * v_ff, self.psi[0], p.kv1, p.Pt, g)) } else { p.P_eps };
+        let p1_min = if v_ff < 0.0 {
+            p.P_eps.max(meter_out(p.A1 * v_ff, self.psi[0], p.kv1, p.Pt, g))
+        } else {
+            p.P_eps
+        };
         let p2_need = (p1_min * p.A1 - f_ld) / p.A2;
-        let p2_out = if v_ff > 0.0 { meter_out(p.A2 * v_ff, self.psi[1], p.kv2, p.Pt, g) } else { 0.0 };
+        let p2_out = if v_ff > 0.0 {
+            meter_out(p.A2 * v_ff, self.psi[1], p.kv2, p.Pt, g)
+        } else {
+            0.0
+        };
         let p2_d = g.p2_hold.max(p2_need).max(p2_out).min(p.Ps - p.dP_min);
         // A falling reference lets the rod chamber bleed no faster than p2_fall: a sudden drop (the first
         // sample after a start at a high pressure, a load that lets go) would accelerate the piston faster
         // than valve 1 can refill chamber 1. The first sample starts from the measured P2.
         let p2_prev = self.p2_d.unwrap_or(m.p2);
-        let p2_d = if g.p2_fall > 0.0 { p2_d.max(p2_prev - g.p2_fall * t) } else { p2_d };
+        let p2_d = if g.p2_fall > 0.0 {
+            p2_d.max(p2_prev - g.p2_fall * t)
+        } else {
+            p2_d
+        };
         let e_p2 = m.p2 - p2_d;
         let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2;
@@ -214,7 +244,9 @@ impl Law for FlowState {
             self.psi
         };
         let z2 = m.x_dot - (r.xr_dot - g.kx * z1);
-        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2, psi[0], psi[1], z1_f].iter().all(|v| v.is_finite());
+        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2, psi[0], psi[1], z1_f]
+            .iter()
+            .all(|v| v.is_finite());
         if !ok {
             return None;
         }
@@ -237,7 +269,15 @@ impl Law for FlowState {
             theta_p_hat: p.arc.theta_p_hat_0.into(),
             fault: None,
         };
-        Some((FlowState { theta3_hat, psi, z1_f, p2_d: Some(p2_d) }, out))
+        Some((
+            FlowState {
+                theta3_hat,
+                psi,
+                z1_f,
+                p2_d: Some(p2_d),
+            },
+            out,
+        ))
     }
 
     /// Finite, the estimate inside its bounds, psi inside its bounds.

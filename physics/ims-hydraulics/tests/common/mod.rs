@@ -19,7 +19,11 @@ pub fn run_const(p: &PlantParams, plant: &mut Plant, u: PlantInputs, n: usize) -
 
 /// Runs a profile from equilibrium; returns (t, inputs, state, aux) after each step.
 pub fn run_profile(prof: &Profile, tau: f64) -> (PlantParams, Vec<(f64, PlantInputs, PlantState, Aux)>) {
-    let p = PlantParams { x0: prof.x0, tau_spool: tau, ..PlantParams::default() };
+    let p = PlantParams {
+        x0: prof.x0,
+        tau_spool: tau,
+        ..PlantParams::default()
+    };
     let mut plant = Plant::new(PlantState::initial(&p, (prof.inputs)(0.0).F_ext).unwrap());
     let t = tol(&p);
     let n = (prof.duration / COMM_STEP).round() as usize;

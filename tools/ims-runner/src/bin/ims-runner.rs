@@ -43,7 +43,9 @@ fn main() -> ExitCode {
             Err(e) => (serde_json::to_string(&serde_json::json!({ "error": e })), Vec::new()),
         };
         let written = match reply {
-            Ok(text) => writeln!(out, "{text}").and_then(|_| out.write_all(&payload)).and_then(|_| out.flush()),
+            Ok(text) => writeln!(out, "{text}")
+                .and_then(|_| out.write_all(&payload))
+                .and_then(|_| out.flush()),
             Err(e) => writeln!(out, "{{\"error\": \"encoding the response: {e}\"}}").and_then(|_| out.flush()),
         };
         if written.is_err() {

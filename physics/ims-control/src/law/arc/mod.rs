@@ -10,8 +10,8 @@ pub mod pressure;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use crate::common::Sample;
 use super::Law;
+use crate::common::Sample;
 use crate::params::{check, check_vec, ControllerParams, ParamError, Structure};
 use crate::{projection, valve, Outputs};
 
@@ -119,7 +119,12 @@ impl ArcGains {
         check(g.kp2 > 0.0, "kp2", g.kp2, "must be > 0")?;
         check(g.ksp2 >= 0.0, "ksp2", g.ksp2, "must be >= 0")?;
         check(g.w3 >= 0.0, "w3", g.w3, "must be >= 0")?;
-        check((0.0..=1.0).contains(&g.blend_x2), "blend_x2", g.blend_x2, "must be in [0, 1]")?;
+        check(
+            (0.0..=1.0).contains(&g.blend_x2),
+            "blend_x2",
+            g.blend_x2,
+            "must be in [0, 1]",
+        )?;
         check(g.kz1_comp >= 0.0, "kz1_comp", g.kz1_comp, "must be >= 0")?;
         check(g.lead >= 0.0, "lead", g.lead, "must be >= 0")?;
         check_vec("gamma", &g.gamma, |_, x| x >= 0.0, "must be >= 0")?;
@@ -130,8 +135,18 @@ impl ArcGains {
     /// The pressure-loop bounds and initial estimate; checked after `theta_p_min` of the model bounds.
     pub fn validate_theta_p(&self) -> Result<(), ParamError> {
         let g = self;
-        check_vec("theta_p_max", &g.theta_p_max, |i, x| x >= g.theta_p_min[i], "must be >= theta_p_min")?;
-        check_vec("theta_p_min", &g.theta_p_min, |i, x| i != 0 || x > 0.0, "theta_beta bound must be > 0")?;
+        check_vec(
+            "theta_p_max",
+            &g.theta_p_max,
+            |i, x| x >= g.theta_p_min[i],
+            "must be >= theta_p_min",
+        )?;
+        check_vec(
+            "theta_p_min",
+            &g.theta_p_min,
+            |i, x| i != 0 || x > 0.0,
+            "theta_beta bound must be > 0",
+        )?;
         Ok(())
     }
 
@@ -154,7 +169,7 @@ pub struct ArcState {
     pub theta_hat: SVector<f64, 6>,
     /// Estimates theta_p_hat [Pa, Pa*m^3/s], eq. (19) with (35).
     pub theta_p_hat: SVector<f64, 2>,
-    /// Previous desired rod pressure P2d(k-1) [Pa] (its rate is differenced).
+    /// Previous desired rod pressure P2d(k-1) \[Pa\] (its rate is differenced).
     pub p2d_prev: f64,
 }
 
@@ -165,11 +180,21 @@ fn all_finite<const N: usize>(v: &SVector<f64, N>) -> bool {
 impl ArcState {
     /// The initial estimates.
     pub fn new(p: &ControllerParams) -> Self {
-        ArcState { theta_hat: p.theta_hat_0, theta_p_hat: p.arc.theta_p_hat_0, p2d_prev: 0.0 }
+        ArcState {
+            theta_hat: p.theta_hat_0,
+            theta_p_hat: p.arc.theta_p_hat_0,
+            p2d_prev: 0.0,
+        }
     }
 
     /// One sample. `adapt` is false in C2 (the estimates stay where they are).
-    pub fn step_with(&self, p: &ControllerParams, variant: Variant, adapt: bool, c: &Sample) -> Option<(Self, Outputs)> {
+    pub fn step_with(
+        &self,
+        p: &ControllerParams,
+        variant: Variant,
+        adapt: bool,
+        c: &Sample,
+    ) -> Option<(Self, Outputs)> {
         let t = p.T_s;
         let g = &p.arc;
         let (m, traj) = (&c.m, &c.traj);
@@ -212,8 +237,14 @@ impl ArcState {
         let tau2 = s1.phi2 * s1.z2;
         // phi3 entries 0..2 only (for the rate used inside dF_Ld/dt).
         let z3_pre = s1.f_l - s1.f_ld;
-        let phi3_head =
-            SVector::<f64, 6>::from([s1.z2 - s1.df_dx2 * s1.f_l, s1.df_dx2 * m.x_dot, -s1.df_dx2, 0.0, 0.0, 0.0]);
+        let phi3_head = SVector::<f64, 6>::from([
+            s1.z2 - s1.df_dx2 * s1.f_l,
+            s1.df_dx2 * m.x_dot,
+            -s1.df_dx2,
+            0.0,
+            0.0,
+            0.0,
+        ]);
         let tau_head = tau2 + phi3_head * (w3 * z3_pre);
         let th_head = projection::project(&th, &gamma, &tau_head, t, &p.theta_min, &p.theta_max);
         let mut th_dot = (th_head - th) / t;
@@ -229,7 +260,14 @@ impl ArcState {
             &th,
             traj,
             &s1,
-            &motion::Step2Inputs { x2: m.x_dot, x1: m.x, q_v2d: q_v2_real, df_adapt, df_ref, variant },
+            &motion::Step2Inputs {
+                x2: m.x_dot,
+                x1: m.x,
+                q_v2d: q_v2_real,
+                df_adapt,
+                df_ref,
+                variant,
+            },
         );
         let u_v1 = valve::u_v1(s2.q_v1d, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min);
 
@@ -241,7 +279,9 @@ impl ArcState {
         let thp_new = projection::project(&thp, &gamma_p, &tau_p, t, &g.theta_p_min, &g.theta_p_max);
 
         let f_hat = th_new[2] / th_new[0];
-        let ok = [u_v1, u_v2, f_hat, s1.z1, s1.z2, s2.z3, s1.f_ld, p2_d, pl.e_p2].iter().all(|v| v.is_finite())
+        let ok = [u_v1, u_v2, f_hat, s1.z1, s1.z2, s2.z3, s1.f_ld, p2_d, pl.e_p2]
+            .iter()
+            .all(|v| v.is_finite())
             && all_finite(&th_new)
             && all_finite(&thp_new);
         if !ok {
@@ -264,14 +304,24 @@ impl ArcState {
             theta_p_hat: thp_new.into(),
             fault: None,
         };
-        Some((ArcState { theta_hat: th_new, theta_p_hat: thp_new, p2d_prev: p2_d }, out))
+        Some((
+            ArcState {
+                theta_hat: th_new,
+                theta_p_hat: thp_new,
+                p2d_prev: p2_d,
+            },
+            out,
+        ))
     }
-
 }
 
 impl Law for ArcState {
     fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
-        let variant = if p.structure == Structure::Printed { Variant::Printed } else { Variant::DelayRobust };
+        let variant = if p.structure == Structure::Printed {
+            Variant::Printed
+        } else {
+            Variant::DelayRobust
+        };
         self.step_with(p, variant, p.mode.adapts(), c)
     }
 

@@ -12,19 +12,19 @@ use nalgebra::SVector;
 /// Results of Step 1 (motion tracking), eqs. (20)-(25).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Step1 {
-    /// z1 = x1 - x_r [m], eq. (20).
+    /// z1 = x1 - x_r \[m\], eq. (20).
     pub z1: f64,
     /// x_2eq = xr_dot - k1*z1 [m/s], eq. (20).
     pub x_2eq: f64,
     /// z2 = x2 - x_2eq [m/s], eq. (20).
     pub z2: f64,
-    /// F_L = x3*A1 - x4*A2 [N], eq. (21).
+    /// F_L = x3*A1 - x4*A2 \[N\], eq. (21).
     pub f_l: f64,
-    /// Model compensation F_Lda [N], eq. (23).
+    /// Model compensation F_Lda \[N\], eq. (23).
     pub f_lda: f64,
-    /// Feedback F_Lds = F_Lds1 + F_Lds2 [N], eqs. (23)-(24).
+    /// Feedback F_Lds = F_Lds1 + F_Lds2 \[N\], eqs. (23)-(24).
     pub f_lds: f64,
-    /// F_Ld = F_Lda + F_Lds [N], eq. (23).
+    /// F_Ld = F_Lda + F_Lds \[N\], eq. (23).
     pub f_ld: f64,
     /// Regressor phi2 = [F_Lda, -x2, 1, 0, 0, 0], eq. (25).
     pub phi2: SVector<f64, 6>,
@@ -35,15 +35,7 @@ pub struct Step1 {
 }
 
 /// Step 1, eqs. (20)-(25). `x1`, `x2`, `p1`, `p2` are the measured position, velocity, pressures.
-pub fn step1(
-    p: &ControllerParams,
-    th: &SVector<f64, 6>,
-    r: &Trajectory,
-    x1: f64,
-    x2: f64,
-    p1: f64,
-    p2: f64,
-) -> Step1 {
+pub fn step1(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, x1: f64, x2: f64, p1: f64, p2: f64) -> Step1 {
     let z1 = x1 - r.x_r;
     let x_2eq = r.xr_dot - p.arc.k1 * z1;
     let z2 = x2 - x_2eq;
@@ -86,7 +78,7 @@ pub fn df_ld_dt_adaptation(s1: &Step1, th: &SVector<f64, 6>, th_dot: &SVector<f6
 /// Results of Step 2 (force tracking), eqs. (26)-(30).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Step2 {
-    /// z3 = F_L - F_Ld [N], Step 2.
+    /// z3 = F_L - F_Ld \[N\], Step 2.
     pub z3: f64,
     /// Calculable part of dF_Ld/dt [N/s], eq. (26).
     pub df_ldc: f64,
@@ -103,7 +95,7 @@ pub struct Step2 {
 pub struct Step2Inputs {
     /// Measured velocity x2 [m/s].
     pub x2: f64,
-    /// Measured position x1 [m].
+    /// Measured position x1 \[m\].
     pub x1: f64,
     /// Flow out of chamber 2 expected from the pressure loop, Q_v2d [m^3/s], eq. (33).
     pub q_v2d: f64,
@@ -126,7 +118,8 @@ pub fn step2(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, s1: &St
     let (v_comp, predicted) = match i.variant {
         Variant::Printed => (x2, s1.df_dx2 * (th[0] * s1.f_l - th[1] * x2 + th[2])),
         Variant::DelayRobust => (
-            p.arc.blend_x2 * x2 + (1.0 - p.arc.blend_x2) * r.xr_dot - p.arc.kz1_comp * s1.z1 + p.arc.lead * p.T_s * r.xr_ddot,
+            p.arc.blend_x2 * x2 + (1.0 - p.arc.blend_x2) * r.xr_dot - p.arc.kz1_comp * s1.z1
+                + p.arc.lead * p.T_s * r.xr_ddot,
             // The predicted-acceleration term is wrong by F/m until F_hat converges; dropped.
             0.0,
         ),
@@ -135,8 +128,8 @@ pub fn step2(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, s1: &St
     let c1 = p.A1 / v1;
     let c2 = p.A2 / v2;
     let k_xx = (p.A1 * c1 + p.A2 * c2) * th[3];
-    let q_v1da = (k_xx * v_comp - c2 * th[3] * i.q_v2d - c1 * th[4] - c2 * th[5] + df_ldc - th[0] * s1.z2)
-        / (c1 * th[3]);
+    let q_v1da =
+        (k_xx * v_comp - c2 * th[3] * i.q_v2d - c1 * th[4] - c2 * th[5] + df_ldc - th[0] * s1.z2) / (c1 * th[3]);
     let q_v1ds = -(v1_over_a1_beta_min(p, v1) * p.arc.k3 + p.arc.ks3) * z3;
     let q_v1d = q_v1da + q_v1ds;
     let phi3 = SVector::<f64, 6>::from([
@@ -147,7 +140,13 @@ pub fn step2(p: &ControllerParams, th: &SVector<f64, 6>, r: &Trajectory, s1: &St
         c1,
         c2,
     ]);
-    Step2 { z3, df_ldc, q_v1da, q_v1d, phi3 }
+    Step2 {
+        z3,
+        df_ldc,
+        q_v1da,
+        q_v1d,
+        phi3,
+    }
 }
 
 /// V1/(A1*theta4_min) [m^3/(s) per N/s], the scaling of k3 in Q_v1ds1, eq. (27).
