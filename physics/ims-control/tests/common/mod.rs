@@ -20,3 +20,17 @@ pub fn simulate(case: Case, cp: &ControllerParams, master: Master) -> Run {
     assert!(r.complete(), "{case:?} {master:?}: the plant's integrator failed");
     r
 }
+
+/// Runs `case`'s length with the reference and load of `reference(t)` on the plant `pp`.
+pub fn simulate_with(
+    case: Case,
+    reference: &dyn Fn(f64) -> ims_cases::Reference,
+    cp: &ControllerParams,
+    pp: &PlantParams,
+    master: Master,
+) -> Run {
+    cp.validate().expect("controller parameters");
+    let r = harness::simulate_with(case, reference, cp, pp, master, &SensorParams::default(), 0);
+    assert!(r.complete(), "{case:?} {master:?}: the plant's integrator failed");
+    r
+}
