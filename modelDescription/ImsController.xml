@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{dd2b7e5a-30b5-6068-1f59-004394ef3f96}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{1b09a461-c228-374a-3e71-9a6c20ecb78e}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -453,7 +453,7 @@
     <ScalarVariable name="z1_lp" valueReference="120" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="dp_meter_out" valueReference="121" description="Structure 3: pressure margin of the meter-out chamber above what its fully open valve needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dp_meter_out" valueReference="121" description="Structure 3: pressure margin (a difference) of the meter-out chamber above what its fully open valve needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="500000"/>
     </ScalarVariable>
     <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="fixed" initial="exact">

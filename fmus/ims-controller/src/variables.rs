@@ -271,9 +271,9 @@ ims_fmu::variables! {
     /// Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the
     /// position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant
     parameter z1_lp => control.flow.z1_lp: Real = 100.0, unit "rad/s", range 0.0..=1e4;
-    /// Structure 3: pressure margin of the meter-out chamber above what its fully open valve needs to pass
-    /// the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt +
-    /// (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign
+    /// Structure 3: pressure margin (a difference) of the meter-out chamber above what its fully open valve
+    /// needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2
+    /// (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign
     parameter dp_meter_out => control.flow.dp_meter_out: Real = 0.5e6, unit "Pa", display "bar", range 0.0..=1e8;
     /// Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let
     /// the rod chamber bleed faster than valve 1 can refill chamber 1

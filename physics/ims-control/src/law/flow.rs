@@ -208,14 +208,17 @@ impl Law for FlowState {
         // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps or, when
         // retracting, below what valve 1 needs to meter the head-side oil out to tank. Extending, chamber 2
         // is the meter-out side and needs the same for valve 2.
-        let p1_min = if v_ff < 0.0 {
-            p.P_eps.max(meter_out(p.A1 * v_ff, self.psi[0], p.kv1, p.Pt, g))
+        // The flow to meter out is that of the velocity limits at most: without the planner (C3) a
+        // differenced reference jump would ask for pressures beyond supply.
+        let v_out = v_ff.clamp(p.v_min, p.v_max);
+        let p1_min = if v_out < 0.0 {
+            p.P_eps.max(meter_out(p.A1 * v_out, self.psi[0], p.kv1, p.Pt, g))
         } else {
             p.P_eps
         };
         let p2_need = (p1_min * p.A1 - f_ld) / p.A2;
-        let p2_out = if v_ff > 0.0 {
-            meter_out(p.A2 * v_ff, self.psi[1], p.kv2, p.Pt, g)
+        let p2_out = if v_out > 0.0 {
+            meter_out(p.A2 * v_out, self.psi[1], p.kv2, p.Pt, g)
         } else {
             0.0
         };
