@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::Law;
+use super::{Law, Report};
 use crate::common::{volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
@@ -96,20 +96,9 @@ impl Law for BaselineState {
         let theta3_hat = (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]);
         let f_hat = theta3_hat / th1;
         let z2 = m.x_dot - (r.xr_dot - p.flow.kx * z1);
-        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2]
-            .iter()
-            .all(|v| v.is_finite());
-        if !ok {
-            return None;
-        }
-        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
-        theta_hat[2] = theta3_hat;
-        let out = Outputs {
+        let out = Report {
             u_v1,
             u_v2,
-            x_r: r.x_r,
-            x_r_dot: r.xr_dot,
-            x_r_ddot: r.xr_ddot,
             f_hat,
             z1,
             z2,
@@ -117,10 +106,9 @@ impl Law for BaselineState {
             f_ld,
             p2_d,
             e_p2,
-            theta_hat,
-            theta_p_hat: p.arc.theta_p_hat_0.into(),
-            fault: None,
-        };
+            theta3_hat,
+        }
+        .outputs(p, r)?;
         Some((BaselineState { theta3_hat }, out))
     }
 }

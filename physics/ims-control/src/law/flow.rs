@@ -11,7 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::Law;
+use super::{Law, Report};
 use crate::common::{volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
@@ -247,20 +247,12 @@ impl Law for FlowState {
             self.psi
         };
         let z2 = m.x_dot - (r.xr_dot - g.kx * z1);
-        let ok = [u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2, psi[0], psi[1], z1_f]
-            .iter()
-            .all(|v| v.is_finite());
-        if !ok {
+        if !(psi.iter().all(|x| x.is_finite()) && z1_f.is_finite()) {
             return None;
         }
-        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
-        theta_hat[2] = theta3_hat;
-        let out = Outputs {
+        let out = Report {
             u_v1,
             u_v2,
-            x_r: r.x_r,
-            x_r_dot: r.xr_dot,
-            x_r_ddot: r.xr_ddot,
             f_hat,
             z1,
             z2,
@@ -268,10 +260,9 @@ impl Law for FlowState {
             f_ld,
             p2_d,
             e_p2,
-            theta_hat,
-            theta_p_hat: p.arc.theta_p_hat_0.into(),
-            fault: None,
-        };
+            theta3_hat,
+        }
+        .outputs(p, r)?;
         Some((
             FlowState {
                 theta3_hat,

@@ -13,7 +13,7 @@ pub mod flow;
 
 use serde::{Deserialize, Serialize};
 
-use crate::common::Sample;
+use crate::common::{Sample, Trajectory};
 use crate::params::{ControllerParams, Mode, Structure};
 use crate::Outputs;
 
@@ -104,5 +104,63 @@ impl LawState {
                 (theta_hat, theta_p_hat)
             }
         }
+    }
+}
+
+/// What the flow law and the baseline report at a sample; both keep only theta3 of the estimates.
+#[derive(Clone, Copy)]
+pub(crate) struct Report {
+    pub u_v1: f64,
+    pub u_v2: f64,
+    pub f_hat: f64,
+    pub z1: f64,
+    pub z2: f64,
+    pub z3: f64,
+    pub f_ld: f64,
+    pub p2_d: f64,
+    pub e_p2: f64,
+    pub theta3_hat: f64,
+}
+
+impl Report {
+    /// The outputs along the plan `r`; `None` if a value is not finite.
+    pub(crate) fn outputs(&self, p: &ControllerParams, r: &Trajectory) -> Option<Outputs> {
+        let Report {
+            u_v1,
+            u_v2,
+            f_hat,
+            z1,
+            z2,
+            z3,
+            f_ld,
+            p2_d,
+            e_p2,
+            theta3_hat,
+        } = *self;
+        if ![u_v1, u_v2, f_hat, z1, z2, z3, f_ld, p2_d, e_p2, theta3_hat]
+            .iter()
+            .all(|v| v.is_finite())
+        {
+            return None;
+        }
+        let mut theta_hat: [f64; 6] = p.theta_hat_0.into();
+        theta_hat[2] = theta3_hat;
+        Some(Outputs {
+            u_v1,
+            u_v2,
+            x_r: r.x_r,
+            x_r_dot: r.xr_dot,
+            x_r_ddot: r.xr_ddot,
+            f_hat,
+            z1,
+            z2,
+            z3,
+            f_ld,
+            p2_d,
+            e_p2,
+            theta_hat,
+            theta_p_hat: p.arc.theta_p_hat_0.into(),
+            fault: None,
+        })
     }
 }
