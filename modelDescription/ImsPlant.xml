@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{49f6a343-44df-50e7-5101-c6bee56592d2}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{5b372087-db7b-3067-5171-a83fa21344ab}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -44,6 +44,9 @@
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="m3/(s.Pa)">
+      <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -168,6 +171,18 @@
     </ScalarVariable>
     <ScalarVariable name="F_ext_max" valueReference="37" description="Plausibility bound of the external force: an F_ext with |F_ext| &gt; F_ext_max is refused (fmi2Discard, the previous value is kept), as are NaN and infinite inputs" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N" min="1" max="1000000000" start="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_c" valueReference="38" description="Coulomb friction force of the piston and rod seals, smooth: -F_c*tanh(x_dot/v_c) in eq. (1); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" max="10000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_c" valueReference="39" description="Velocity over which the Coulomb friction builds up (the tanh scale of F_c)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.0000001" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="overlap" valueReference="40" description="Spool overlap of both valves as a fraction of the spool stroke: no flow while |u| &lt;= overlap; the full stroke still gives the rated flow" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.49" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="C_leak" valueReference="41" description="Internal leakage across the piston from chamber 1 to chamber 2, C_leak*(P1 - P2); 0 = none" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/(s.Pa)" min="0" max="0.000000001" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -107,4 +107,13 @@ ims_fmu::variables! {
     /// Plausibility bound of the external force: an F_ext with |F_ext| > F_ext_max is refused
     /// (fmi2Discard, the previous value is kept), as are NaN and infinite inputs
     parameter F_ext_max: Real = F_EXT_MAX_DEFAULT, unit "N", range 1.0..=1e9;
+    /// Coulomb friction force of the piston and rod seals, smooth: -F_c*tanh(x_dot/v_c) in eq. (1); 0 = none
+    parameter F_c => plant.F_c: Real = 0.0, unit "N", range 0.0..=1e7;
+    /// Velocity over which the Coulomb friction builds up (the tanh scale of F_c)
+    parameter v_c => plant.v_c: Real = 1e-3, unit "m/s", range 1e-7..=1.0;
+    /// Spool overlap of both valves as a fraction of the spool stroke: no flow while |u| <= overlap; the
+    /// full stroke still gives the rated flow
+    parameter overlap => plant.overlap: Real = 0.0, unit "1", range 0.0..=0.49;
+    /// Internal leakage across the piston from chamber 1 to chamber 2, C_leak*(P1 - P2); 0 = none
+    parameter C_leak => plant.C_leak: Real = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-9;
 }

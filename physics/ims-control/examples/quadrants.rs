@@ -33,6 +33,10 @@ fn main() {
         Mode::C1
     };
     let cp = ControllerParams::default().with_mode(mode);
+    if args.iter().any(|a| a == "--realism") {
+        realism(&cp);
+        return;
+    }
     for master in [Master::GaussSeidel, Master::Jacobi] {
         for f in [-32e3, -16e3, -8e3, 0.0, 8e3, 16e3, 32e3] {
             let pp = PlantParams {
@@ -112,6 +116,71 @@ fn main() {
                 0.0,
                 4.0,
             );
+        }
+    }
+}
+
+/// What a real cylinder and its valves add (the controller not told), on Cases 1 and 3 with their own loads.
+#[allow(dead_code)]
+pub fn realism(cp: &ControllerParams) {
+    let sets: [(&str, PlantParams); 6] = [
+        (
+            "friction 300 N",
+            PlantParams {
+                F_c: 300.0,
+                ..PlantParams::default()
+            },
+        ),
+        (
+            "friction 1000 N",
+            PlantParams {
+                F_c: 1000.0,
+                ..PlantParams::default()
+            },
+        ),
+        (
+            "overlap 5 %",
+            PlantParams {
+                overlap: 0.05,
+                ..PlantParams::default()
+            },
+        ),
+        (
+            "leakage 1e-13",
+            PlantParams {
+                C_leak: 1e-13,
+                ..PlantParams::default()
+            },
+        ),
+        (
+            "all together",
+            PlantParams {
+                F_c: 1000.0,
+                overlap: 0.05,
+                C_leak: 1e-13,
+                ..PlantParams::default()
+            },
+        ),
+        ("none", PlantParams::default()),
+    ];
+    for master in [Master::GaussSeidel, Master::Jacobi] {
+        for (name, pp) in &sets {
+            for case in [Case::One, Case::Three] {
+                let run = simulate(case, cp, pp, master, &sensing("ideal"), 1);
+                let last = run
+                    .samples
+                    .last()
+                    .map(|s| (s.x - s.x_d).abs() * 1e6)
+                    .unwrap_or(f64::NAN);
+                println!(
+                    "{} {name:<16} {case:?}: rms[2,7] {:.3} mm  hold p2p {:.2} um  TV(u1) {:.3} /s  end {:.1} um",
+                    master.name(),
+                    run.rms(2.0, 7.0, |s| s.x - s.x_d) * 1e3,
+                    run.hold_p2p() * 1e6,
+                    run.hold_tv_u1(),
+                    last
+                );
+            }
         }
     }
 }

@@ -117,3 +117,51 @@ fn a_load_that_changes_sign_mid_stroke() {
         assert_eq!(r.faults, 0);
     }
 }
+
+/// Coulomb friction and internal leakage the controller is not told about, Cases 1 and 3 with their own
+/// loads: tracking, and a final hold without hunting or a steady offset.
+#[test]
+fn friction_and_leakage_it_is_not_told_about() {
+    let plants = [
+        PlantParams {
+            F_c: 300.0,
+            ..PlantParams::default()
+        },
+        PlantParams {
+            F_c: 1000.0,
+            ..PlantParams::default()
+        },
+        PlantParams {
+            C_leak: 1e-13,
+            ..PlantParams::default()
+        },
+        PlantParams {
+            F_c: 1000.0,
+            C_leak: 1e-13,
+            ..PlantParams::default()
+        },
+    ];
+    for master in [Master::GaussSeidel, Master::Jacobi] {
+        for pp in &plants {
+            for case in [Case::One, Case::Three] {
+                let reference = |t: f64| case.reference(t);
+                let r = simulate_with(case, &reference, &ControllerParams::default(), pp, master);
+                let label = format!("{master:?} {case:?} F_c = {} N, C_leak = {:e}", pp.F_c, pp.C_leak);
+                if case == Case::One {
+                    let rms = r.rms(2.0, 7.0, |s| s.x - s.x_d);
+                    assert!(rms <= 0.3e-3, "{label}: RMS {:.3} mm", rms * 1e3);
+                }
+                assert!(r.hold_p2p() < 20e-6, "{label}: hold p2p {:.2} um", r.hold_p2p() * 1e6);
+                assert!(r.hold_tv_u1() < 0.2, "{label}: TV(u_v1) {:.3} /s", r.hold_tv_u1());
+                let last = r.samples.last().expect("samples");
+                assert!(
+                    (last.x - last.x_d).abs() <= 50e-6,
+                    "{label}: end {:.1} um",
+                    (last.x - last.x_d) * 1e6
+                );
+                assert!(pressures(&r).0 >= P_FLOOR, "{label}");
+                assert_eq!(r.faults, 0, "{label}");
+            }
+        }
+    }
+}

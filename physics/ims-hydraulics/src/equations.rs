@@ -42,6 +42,17 @@ pub fn cavitation_barrier(p: &PlantParams, pressure: f64, rate: f64) -> f64 {
     rate * (xi * xi * (3.0 - 2.0 * xi))
 }
 
+/// The valve's effective opening for spool position `s` with an overlap (dead band) of `overlap` of the
+/// stroke: 0 inside the band, then linear up to 1 at full stroke.
+#[inline]
+pub fn opening(overlap: f64, s: f64) -> f64 {
+    if overlap > 0.0 {
+        s.signum() * ((s.abs() - overlap).max(0.0) / (1.0 - overlap))
+    } else {
+        s
+    }
+}
+
 /// Plant ODE on the integrator's array y = [x, v, P1, P2, s1, s2] with inputs already saturated.
 #[inline]
 pub(crate) fn rhs(p: &PlantParams, y: &[f64; N_STATES], u: &PlantInputs) -> ([f64; N_STATES], Aux) {
@@ -53,18 +64,28 @@ pub(crate) fn rhs(p: &PlantParams, y: &[f64; N_STATES], u: &PlantInputs) -> ([f6
         (u.u_v1, u.u_v2, 0.0, 0.0)
     };
 
-    // eq. (1) with the end stops.
-    let force = p1 * p.A1 - p2 * p.A2 - p.b * v + u.F_ext + end_stop_force(p, x, v);
+    // eq. (1) with the end stops and, when given, smooth Coulomb friction.
+    let mut force = p1 * p.A1 - p2 * p.A2 - p.b * v + u.F_ext + end_stop_force(p, x, v);
+    if p.F_c > 0.0 {
+        force -= p.F_c * (v / p.v_c).tanh();
+    }
     let acc = force / p.m;
 
     // eqs (3)-(4): signed flows into the chambers.
-    let q1 = valve_flow_in(p.kv1, s1, p1, p.Ps, p.Pt, p.p_cr);
-    let q2 = valve_flow_in(p.kv2, s2, p2, p.Ps, p.Pt, p.p_cr);
+    let q1 = valve_flow_in(p.kv1, opening(p.overlap, s1), p1, p.Ps, p.Pt, p.p_cr);
+    let q2 = valve_flow_in(p.kv2, opening(p.overlap, s2), p2, p.Ps, p.Pt, p.p_cr);
+    // Leakage across the piston, from chamber 1 into chamber 2.
+    let q_leak = if p.C_leak > 0.0 { p.C_leak * (p1 - p2) } else { 0.0 };
 
     // eq. (2), chamber 2 written with flow INTO the chamber (one sign convention for both valves, see README.md).
     let (v1, v2) = volumes(p, x);
-    let dp1 = cavitation_barrier(p, p1, p.beta_e / v1 * (-p.A1 * v + q1));
-    let dp2 = cavitation_barrier(p, p2, p.beta_e / v2 * (p.A2 * v + q2));
+    let (q1_net, q2_net) = if p.C_leak > 0.0 {
+        (q1 - q_leak, q2 + q_leak)
+    } else {
+        (q1, q2)
+    };
+    let dp1 = cavitation_barrier(p, p1, p.beta_e / v1 * (-p.A1 * v + q1_net));
+    let dp2 = cavitation_barrier(p, p2, p.beta_e / v2 * (p.A2 * v + q2_net));
 
     (
         [v, acc, dp1, dp2, ds1, ds2],

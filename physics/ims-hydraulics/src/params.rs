@@ -56,6 +56,15 @@ pub struct PlantParams {
     pub P2_0: f64,
     /// Start at static equilibrium with the initial load (P1 from P2_0), else P1 = P2_0.
     pub init_equilibrium: bool,
+    /// Coulomb friction force \[N\], smooth: -F_c*tanh(v/v_c) in eq. (1); 0 = none.
+    pub F_c: f64,
+    /// Velocity over which the Coulomb friction builds up (tanh scale) [m/s].
+    pub v_c: f64,
+    /// Spool overlap of both valves, a fraction of the spool stroke [-]: no flow while |u| <= overlap,
+    /// the full stroke still gives the rated flow (opening (|u| - overlap)/(1 - overlap)); 0 = none.
+    pub overlap: f64,
+    /// Internal leakage across the piston, from chamber 1 to chamber 2: C_leak*(P1 - P2) [m^3/(s*Pa)].
+    pub C_leak: f64,
 }
 
 impl Default for PlantParams {
@@ -92,6 +101,10 @@ impl Default for PlantParams {
             x0: 0.1,
             P2_0: 2e6,
             init_equilibrium: true,
+            F_c: 0.0,
+            v_c: 1e-3,
+            overlap: 0.0,
+            C_leak: 0.0,
         }
     }
 }
@@ -161,6 +174,15 @@ impl PlantParams {
         check(p.k_stop > 0.0, "k_stop", p.k_stop, "must be > 0")?;
         check(p.c_stop >= 0.0, "c_stop", p.c_stop, "must be >= 0")?;
         check(p.d_stop > 0.0, "d_stop", p.d_stop, "must be > 0")?;
+        check(p.F_c >= 0.0, "F_c", p.F_c, "must be >= 0")?;
+        check(p.v_c > 0.0, "v_c", p.v_c, "must be > 0")?;
+        check(
+            (0.0..0.5).contains(&p.overlap),
+            "overlap",
+            p.overlap,
+            "must be in [0, 0.5)",
+        )?;
+        check(p.C_leak >= 0.0, "C_leak", p.C_leak, "must be >= 0")?;
         check((0.0..=p.x_max).contains(&p.x0), "x0", p.x0, "must lie in [0, x_max]")?;
         check(p.P2_0 >= p.p_min, "P2_0", p.P2_0, "must be >= p_min")?;
         check(

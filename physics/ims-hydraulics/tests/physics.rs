@@ -246,3 +246,82 @@ fn orifice_law_is_regularized_and_signed() {
     let d = 1.0;
     assert!((regularized_sqrt(d, pcr) / d * pcr.sqrt() - 1.0).abs() < 1e-9);
 }
+
+#[test]
+fn coulomb_friction_leakage_and_overlap_enter_as_stated() {
+    let base = PlantParams::default();
+    let state = PlantState {
+        v: 0.2,
+        ..PlantState::initial(&base, 0.0).unwrap()
+    };
+    let u = PlantInputs {
+        u_v1: 0.3,
+        u_v2: -0.3,
+        F_ext: 0.0,
+    };
+    let (d0, aux0) = derivatives(&base, &state, &u);
+
+    // Friction: the acceleration drops by F_c*tanh(v/v_c)/m, opposing the motion.
+    let fr = PlantParams { F_c: 500.0, ..base };
+    let (d, _) = derivatives(&fr, &state, &u);
+    let expected = -500.0 * (0.2_f64 / fr.v_c).tanh() / fr.m;
+    assert!(
+        (d.dv - d0.dv - expected).abs() < 1e-9 * expected.abs(),
+        "{} vs {expected}",
+        d.dv - d0.dv
+    );
+
+    // Leakage: C_leak*(P1 - P2) leaves chamber 1 and enters chamber 2.
+    let lk = PlantParams { C_leak: 1e-12, ..base };
+    let (d, _) = derivatives(&lk, &state, &u);
+    let q = 1e-12 * (state.P1 - state.P2);
+    let (v1, v2) = ims_hydraulics::equations::volumes(&base, state.x);
+    assert!((d.dP1 - (d0.dP1 - base.beta_e / v1 * q)).abs() < 1e-6 * d0.dP1.abs().max(1.0));
+    assert!((d.dP2 - (d0.dP2 + base.beta_e / v2 * q)).abs() < 1e-6 * d0.dP2.abs().max(1.0));
+
+    // Overlap: no flow inside the band; the full stroke still gives the rated flow.
+    let ov = PlantParams { overlap: 0.05, ..base };
+    let (_, aux) = derivatives(
+        &ov,
+        &state,
+        &PlantInputs {
+            u_v1: 0.049,
+            u_v2: -0.049,
+            F_ext: 0.0,
+        },
+    );
+    assert_eq!((aux.Q1, aux.Q2), (0.0, 0.0));
+    let full = PlantInputs {
+        u_v1: 1.0,
+        u_v2: -1.0,
+        F_ext: 0.0,
+    };
+    let (_, a_ov) = derivatives(&ov, &state, &full);
+    let (_, a_0) = derivatives(&base, &state, &full);
+    assert_eq!((a_ov.Q1, a_ov.Q2), (a_0.Q1, a_0.Q2));
+    let (_, half) = derivatives(
+        &ov,
+        &state,
+        &PlantInputs {
+            u_v1: 0.525,
+            u_v2: 0.0,
+            F_ext: 0.0,
+        },
+    );
+    let (_, lin) = derivatives(
+        &base,
+        &state,
+        &PlantInputs {
+            u_v1: 0.5,
+            u_v2: 0.0,
+            F_ext: 0.0,
+        },
+    );
+    assert!(
+        (half.Q1 - lin.Q1).abs() < 1e-12 * lin.Q1.abs(),
+        "{} vs {}",
+        half.Q1,
+        lin.Q1
+    );
+    assert!(aux0.Q1.is_finite());
+}
