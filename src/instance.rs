@@ -44,11 +44,12 @@ fn category_index<M: Model>(category: &str) -> Option<usize> {
 
 impl ModelLog<'_> {
     fn emit<M: Model>(&mut self, status: Status, category: &str, message: &str) {
-        // Errors always reach the importer. With debug logging on, every other message goes out only in
-        // an enabled category (FMI 2.0, fmi2SetDebugLogging: "only debug messages according to the
-        // categories argument shall be output"); with it off, warnings still do, debug messages do not.
+        // Refusals (discard, error, fatal) always reach the importer: the master must learn why a call
+        // failed. With debug logging on, every other message goes out only in an enabled category (FMI
+        // 2.0, fmi2SetDebugLogging: "only debug messages according to the categories argument shall be
+        // output"); with it off, warnings still do, debug messages do not.
         let enabled = category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true));
-        let wanted = status >= Status::Error
+        let wanted = status >= Status::Discard
             || if self.logging_on {
                 enabled
             } else {
