@@ -212,7 +212,11 @@ impl<M: Model> Instance<M> {
             return self.invalid_argument(F, &format!("startTime {} is not a finite number", G(start)));
         }
         if let Some(stop) = stop {
-            if stop.is_nan() || stop < start {
+            // One rule for set-up and restored states: a defined stop time is a finite time.
+            if !stop.is_finite() {
+                return self.invalid_argument(F, &format!("stopTime {} is not a finite number", G(stop)));
+            }
+            if stop < start {
                 return self.invalid_argument(F, &format!("stopTime {} lies before startTime {}", G(stop), G(start)));
             }
         }
@@ -457,6 +461,9 @@ impl<M: Model> Instance<M> {
                 return self.invalid_argument(F, &format!("a step to {} would pass stopTime {}", G(t + h), G(stop)));
             }
         }
+        // A communication point within the tolerance of the FMU's time but before the start time is the
+        // start time: the FMU's time never lies before its start (the same rule a restored state obeys).
+        let t = t.max(self.core.start_time);
         let (mut log, core) = self.split_log();
         let mut ctx = Context {
             time: t,

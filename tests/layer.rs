@@ -870,3 +870,28 @@ fn description_of_the_test_model_is_consistent() {
         "count is the 5th variable"
     );
 }
+
+#[test]
+fn an_infinite_stop_time_is_refused_at_set_up_as_on_restore() {
+    let fmu = Fmu::new(false);
+    let st = unsafe { f::setup_experiment::<M>(fmu.c, 0, 0.0, 0.0, 1, f64::INFINITY) };
+    assert_eq!(st, FMI2_ERROR);
+    assert!(
+        fmu.last_error().contains("stopTime inf is not a finite number"),
+        "{}",
+        fmu.last_error()
+    );
+}
+
+#[test]
+fn a_step_from_within_the_tolerance_before_the_start_starts_at_the_start() {
+    let fmu = Fmu::new(false);
+    fmu.init();
+    assert_eq!(fmu.step(-5e-10, 1e-10), FMI2_OK, "{}", fmu.last_error());
+    // The FMU's time is start + h, never before the start, so its own state is accepted again.
+    let s = fmu.get_state();
+    let core = unsafe { &*(s as *const ims_fmu::Core<M>) };
+    assert_eq!(core.time, 1e-10);
+    assert_eq!(fmu.deserialize(&fmu.serialize(s)).0, FMI2_OK, "{}", fmu.last_error());
+    assert_eq!(fmu.step(1e-10, 0.1), FMI2_OK, "{}", fmu.last_error());
+}

@@ -139,11 +139,58 @@ impl Model for Scenario {
         Ok(Status::Ok)
     }
 
+    fn validate_restored(&self, v: &Values, _time: f64, initialized: bool) -> Result<(), String> {
+        match (initialized, self.run) {
+            (false, None) => Ok(()),
+            (false, Some(_)) => Err("the scenario holds a case before its initialization ended".into()),
+            (true, None) => Err("the scenario holds no case after its initialization".into()),
+            // The case the state follows must be the one its parameters name, as after initialization.
+            (true, Some(run)) => match Self::run_of(v) {
+                Ok(expected) if expected == run => Ok(()),
+                Ok(expected) => Err(format!(
+                    "the scenario's case ({run:?}) differs from what its parameters name ({expected:?})"
+                )),
+                Err(e) => Err(e),
+            },
+        }
+    }
+
     fn do_step(&mut self, v: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError> {
         let run = self
             .run
             .ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
         Self::write_outputs(run, ctx.time + h, v);
         Ok(Status::Ok)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ims_fmu::ffi::types::{FMI2_ERROR, FMI2_OK};
+    use ims_fmu::testing::Fmu;
+
+    #[test]
+    fn a_restored_case_must_be_the_one_the_parameters_name() {
+        let fmu = Fmu::<Scenario>::new(false);
+        fmu.init();
+        assert_eq!(fmu.step(0.0, 0.005), FMI2_OK);
+        let s = fmu.get_state();
+        assert_eq!(
+            fmu.deserialize(&fmu.serialize(s)).0,
+            FMI2_OK,
+            "the unspoiled state is accepted"
+        );
+        // SAFETY: `s` is a live state of this instance, a boxed Core.
+        let core = unsafe { &mut *(s as *mut ims_fmu::Core<Scenario>) };
+        core.model.run = Some(Run::Paper(2));
+        let (st, _) = fmu.deserialize(&fmu.serialize(s));
+        assert_eq!(st, FMI2_ERROR);
+        assert!(
+            fmu.last_error().contains("differs from what its parameters name"),
+            "{}",
+            fmu.last_error()
+        );
+        assert_eq!(unsafe { ims_fmu::ffi::set_fmu_state::<Scenario>(fmu.c, s) }, FMI2_ERROR);
     }
 }
