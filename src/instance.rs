@@ -3,15 +3,11 @@
 
 use crate::core::Core;
 use crate::fmt::G;
+use crate::log::{category_index, Filter, Log, LogSink, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
 use crate::machine::{Call, Phase};
-use crate::model::{Context, Log, Model, ModelError, Status, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
+use crate::model::{Context, Model, ModelError, Status};
 use crate::values::{check_parameter_ranges, Incoming, Values};
 use crate::variables::{Causality, VarType, Variability, Variable};
-
-/// Receives every message of an instance; the C glue forwards to the importer's logger callback.
-pub trait LogSink: Send {
-    fn emit(&mut self, status: Status, category: &str, message: &str);
-}
 
 /// Relative tolerance on currentCommunicationPoint: masters that accumulate `t += h` or convert through
 /// integer nanoseconds land a few ulps away from the FMU's own time.
@@ -25,51 +21,6 @@ pub struct Instance<M: Model> {
     /// Debug categories enabled, parallel to [`Instance::categories`].
     enabled: Vec<bool>,
     pub(crate) core: Core<M>,
-}
-
-/// Adapter handing the model a [`Log`] that respects the instance's debug-logging settings.
-struct ModelLog<'a> {
-    sink: &'a mut dyn LogSink,
-    logging_on: bool,
-    enabled: &'a [bool],
-}
-
-fn category_index<M: Model>(category: &str) -> Option<usize> {
-    COMMON_LOG_CATEGORIES
-        .iter()
-        .map(|c| c.0)
-        .chain(M::log_categories().iter().map(|c| c.0))
-        .position(|c| c == category)
-}
-
-impl ModelLog<'_> {
-    fn emit<M: Model>(&mut self, status: Status, category: &str, message: &str) {
-        // Refusals (discard, error, fatal) always reach the importer: the master must learn why a call
-        // failed. With debug logging on, every other message goes out only in an enabled category (FMI
-        // 2.0, fmi2SetDebugLogging: "only debug messages according to the categories argument shall be
-        // output"); with it off, warnings still do, debug messages do not.
-        let enabled = category_index::<M>(category).is_some_and(|i| self.enabled.get(i) == Some(&true));
-        let wanted = status >= Status::Discard
-            || if self.logging_on {
-                enabled
-            } else {
-                status >= Status::Warning
-            };
-        if wanted {
-            self.sink.emit(status, category, message);
-        }
-    }
-}
-
-struct TypedLog<'a, M> {
-    inner: ModelLog<'a>,
-    _m: std::marker::PhantomData<M>,
-}
-
-impl<M: Model> Log for TypedLog<'_, M> {
-    fn log(&mut self, status: Status, category: &'static str, message: &str) {
-        self.inner.emit::<M>(status, category, message);
-    }
 }
 
 impl<M: Model> Instance<M> {
@@ -105,14 +56,12 @@ impl<M: Model> Instance<M> {
             .collect()
     }
 
-    fn split_log(&mut self) -> (TypedLog<'_, M>, &mut Core<M>) {
-        let log = TypedLog {
-            inner: ModelLog {
-                sink: self.sink.as_mut(),
-                logging_on: self.logging_on,
-                enabled: &self.enabled,
-            },
-            _m: std::marker::PhantomData,
+    fn split_log(&mut self) -> (Filter<'_>, &mut Core<M>) {
+        let log = Filter {
+            sink: self.sink.as_mut(),
+            logging_on: self.logging_on,
+            enabled: &self.enabled,
+            model_categories: M::log_categories(),
         };
         (log, &mut self.core)
     }
@@ -174,7 +123,7 @@ impl<M: Model> Instance<M> {
         }
         let mut idx = Vec::with_capacity(categories.len());
         for c in categories {
-            match category_index::<M>(c) {
+            match category_index(M::log_categories(), c) {
                 Some(i) => idx.push(i),
                 None => {
                     let known = Self::categories().join(", ");

@@ -10,9 +10,11 @@ pub mod description;
 pub mod ffi;
 pub mod fmt;
 pub mod instance;
+pub mod log;
 pub mod machine;
 pub mod model;
 pub mod state;
+pub mod status;
 /// The test harness and call-sequence fuzzer, for tests only (feature `testing`). Its logger relies on a
 /// variadic argument arriving like a sixth fixed one, which holds for x86_64 (System V and Windows) and
 /// for aarch64 outside Apple's ABI.
@@ -31,9 +33,11 @@ pub use crate::core::Core;
 pub use fmt::G;
 /// Declares an FMU's variables once: value references, the table and typed views (see ims-fmu-macros).
 pub use ims_fmu_macros::variables;
-pub use instance::{Instance, LogSink};
+pub use instance::Instance;
+pub use log::{Log, LogSink};
 pub use machine::Phase;
-pub use model::{Context, Log, Model, ModelError, ModelInfo, Status};
+pub use model::{Context, Model, ModelError, ModelInfo};
+pub use status::Status;
 pub use values::Incoming;
 pub use values::Values;
 pub use variables::{check_table, Variable};

@@ -1,20 +1,12 @@
 //! What a model provides to the generic FMI layer: its table, its equations and its state.
 //! No C types here: the glue in `ffi` translates.
 
-use serde::{de::DeserializeOwned, Deserialize, Serialize};
+use serde::{de::DeserializeOwned, Serialize};
 
+use crate::log::Log;
+pub use crate::status::Status;
 use crate::values::{Incoming, Values};
 use crate::variables::Variable;
-
-/// Severity of a model message or error, mapped 1:1 onto fmi2Status by the glue.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
-pub enum Status {
-    Ok,
-    Warning,
-    Discard,
-    Error,
-    Fatal,
-}
 
 /// A failure reported by a model: its severity and a message for the importer's log.
 #[derive(Clone, Debug, PartialEq)]
@@ -38,38 +30,6 @@ impl ModelError {
         }
     }
 }
-
-/// Where models write messages. `category` must be one of the FMU's declared log categories.
-pub trait Log {
-    fn log(&mut self, status: Status, category: &'static str, message: &str);
-}
-
-/// Log categories every FMU of the project declares.
-pub const LOG_WARNING: &str = "logStatusWarning";
-pub const LOG_ERROR: &str = "logStatusError";
-pub const LOG_FATAL: &str = "logStatusFatal";
-/// Trace of every FMI call (debug).
-pub const LOG_CALLS: &str = "logCalls";
-/// Model events: samples, solver statistics, parameter summaries (debug).
-pub const LOG_EVENTS: &str = "logEvents";
-
-/// The common categories with their descriptions, in the order they are declared.
-pub const COMMON_LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        LOG_WARNING,
-        "Warnings: the simulation continues, but something needs attention",
-    ),
-    (LOG_ERROR, "Errors: a call failed and says why"),
-    (
-        LOG_FATAL,
-        "Fatal errors: an internal failure; the instance cannot be used any more",
-    ),
-    (LOG_CALLS, "Debug trace of every FMI function call"),
-    (
-        LOG_EVENTS,
-        "Debug messages of the model: samples, solver statistics, parameter summaries",
-    ),
-];
 
 /// Static facts about one FMU.
 #[derive(Debug)]

@@ -73,7 +73,7 @@ impl Model for Integrator {
         }
         ctx.log.log(
             Status::Ok,
-            ims_fmu::model::LOG_EVENTS,
+            ims_fmu::log::LOG_EVENTS,
             "initialized with 100% of the % signs",
         );
         self.calculate(v, ctx)?;
@@ -386,7 +386,7 @@ fn log_messages_go_through_a_percent_s_format_with_declared_categories() {
     let fmu = Fmu::new(true);
     fmu.init();
     let log = fmu.log();
-    let declared: Vec<&str> = ims_fmu::model::COMMON_LOG_CATEGORIES.iter().map(|c| c.0).collect();
+    let declared: Vec<&str> = ims_fmu::log::COMMON_LOG_CATEGORIES.iter().map(|c| c.0).collect();
     assert!(!log.is_empty());
     for e in &log {
         assert_eq!(e.format, "%s");

@@ -2,7 +2,8 @@
 //! `documentation/index.html` and the parameter reference of the README.
 
 use super::legal;
-use crate::model::{Model, COMMON_LOG_CATEGORIES};
+use crate::log::COMMON_LOG_CATEGORIES;
+use crate::model::Model;
 use crate::variables::{Causality, Start, Variable};
 
 fn esc(s: &str) -> String {

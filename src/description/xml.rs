@@ -4,7 +4,8 @@ use serde::Serialize;
 use sha2::{Digest, Sha256};
 
 use super::{legal, BuildStamp};
-use crate::model::{Model, COMMON_LOG_CATEGORIES};
+use crate::log::COMMON_LOG_CATEGORIES;
+use crate::model::Model;
 use crate::units;
 use crate::variables::{Causality, Dependencies, Start, Variable};
 

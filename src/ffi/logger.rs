@@ -3,8 +3,8 @@
 use std::ffi::CString;
 
 use super::types::{fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status};
-use crate::instance::LogSink;
-use crate::model::Status;
+use crate::log::LogSink;
+use crate::status::Status;
 
 pub fn status_code(s: Status) -> fmi2Status {
     match s {

@@ -20,8 +20,10 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use crate::core::Core;
 use crate::instance::Instance;
+use crate::log::{LOG_ERROR, LOG_FATAL};
 use crate::machine::{Call, Phase};
-use crate::model::{Model, Status, LOG_ERROR, LOG_FATAL};
+use crate::model::Model;
+use crate::status::Status;
 use crate::values::Incoming;
 use crate::variables::VarType;
 use logger::{c_string, status_code, CLogger};
@@ -224,7 +226,7 @@ pub unsafe fn instantiate<M: Model>(
         }
         if !name_ok {
             let msg = format!("fmi2Instantiate: instanceName is not valid UTF-8; messages show it as '{name}'");
-            clog.call(Status::Warning, crate::model::LOG_WARNING, &msg);
+            clog.call(Status::Warning, crate::log::LOG_WARNING, &msg);
         }
         let inst = Instance::<M>::new(&name, Box::new(clog), logging_on != 0);
         let slot = Box::new(Slot {

@@ -14,7 +14,7 @@
 use ims_control::plausibility::{self, Monitor, Plausibility};
 use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs, VelocitySource};
 use ims_fmu::instance::TIME_TOLERANCE;
-use ims_fmu::model::{LOG_EVENTS, LOG_WARNING};
+use ims_fmu::log::{LOG_EVENTS, LOG_WARNING};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
 use serde::{Deserialize, Serialize};
 
