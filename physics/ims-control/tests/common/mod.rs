@@ -15,10 +15,7 @@ use ims_sensor::SensorParams;
 /// Runs `case` to its stop time at the controller's T_s. Panics (a test failure) on invalid controller
 /// parameters or a plant solver error.
 pub fn simulate(case: Case, cp: &ControllerParams, master: Master) -> Run {
-    cp.validate().expect("controller parameters");
-    let r = harness::simulate(case, cp, &PlantParams::default(), master, &SensorParams::default(), 0);
-    assert!(r.complete(), "{case:?} {master:?}: the plant's integrator failed");
-    r
+    simulate_with(case, &|t| case.reference(t), cp, &PlantParams::default(), master)
 }
 
 /// Runs `case`'s length with the reference and load of `reference(t)` on the plant `pp`.
