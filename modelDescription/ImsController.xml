@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{1b09a461-c228-374a-3e71-9a6c20ecb78e}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{be2d50a7-b967-a45a-770f-c36bc3ad89b2}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -80,6 +80,9 @@
     <Unit name="Pa/s">
       <BaseUnit kg="1" m="-1" s="-3"/>
     </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: the simulation continues, but something needs attention"/>
@@ -102,7 +105,7 @@
     <ScalarVariable name="P2" valueReference="3" description="Measured rod-side chamber pressure x4, absolute" causality="input" variability="continuous">
       <Real unit="Pa" displayUnit="bar" start="2000000"/>
     </ScalarVariable>
-    <ScalarVariable name="x_d" valueReference="4" description="Operator reference position x_d; its derivatives are estimated by backward differences" causality="input" variability="continuous">
+    <ScalarVariable name="x_d" valueReference="4" description="Operator reference: a position (reference_mode = 1; held, quantized or noisy values are handled, see ref_w) or a velocity command in m/s (reference_mode = 2)" causality="input" variability="continuous">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="u_v1" valueReference="5" description="Valve 1 (head side) spool command in [-1, 1]; &gt; 0 connects chamber 1 to supply; eq. (36)" causality="output" variability="discrete" initial="calculated">
@@ -458,6 +461,15 @@
     </ScalarVariable>
     <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/s" min="0" max="1000000000000" start="20000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="reference_mode" valueReference="123" description="What the x_d input is: 1 = a position reference (m); 2 = a velocity command (m/s, e.g. a joystick) that the planner integrates within v_min..v_max, a_min..a_max and the usable stroke, braking in time for the stroke's ends" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ref_w" valueReference="124" description="Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own differences cannot be trusted (held, quantized, noisy references or missed updates)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="1" max="1000" start="35"/>
+    </ScalarVariable>
+    <ScalarVariable name="ref_jerk" valueReference="125" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s3" min="0" max="1000000" start="50"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -12,7 +12,9 @@
 //! fmi2Discard before anything is computed.
 
 use ims_control::plausibility::{self, Monitor, Plausibility};
-use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs, VelocitySource};
+use ims_control::{
+    update_aged, ControllerParams, ControllerState, Measurements, Outputs, ReferenceMode, VelocitySource,
+};
 use ims_fmu::instance::TIME_TOLERANCE;
 use ims_fmu::log::{LOG_EVENTS, LOG_WARNING};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
@@ -148,9 +150,9 @@ impl ControllerModel {
         (t - self.instant(self.next)).abs() <= self.eps(t)
     }
 
-    /// The control law at the next sample with measurements `m`: new state, monitor and outputs (with
-    /// the fault, if any), without committing anything.
-    fn compute(&self, m: &Measurements) -> (ControllerState, Monitor, Outputs) {
+    /// The control law at the next sample with measurements `m` set `age` \[s\] before its instant: new
+    /// state, monitor and outputs (with the fault, if any), without committing anything.
+    fn compute(&self, m: &Measurements, age: f64) -> (ControllerState, Monitor, Outputs) {
         // velocity_source = 2 ignores the x_dot input entirely: whatever it holds (NaN included) is not used.
         let ignored;
         let m = if self.params.velocity_source == VelocitySource::Estimated {
@@ -167,18 +169,21 @@ impl ControllerModel {
                 // Safe state: both valves closed, the control law's state left as it was.
                 return (base, monitor, Outputs::safe(&self.params, &base, f));
             }
-            let (next, out) = update(&self.params, &base, m);
+            let (next, out) = update_aged(&self.params, &base, m, age);
             return (if out.fault.is_some() { base } else { next }, monitor, out);
         }
-        let (_, out) = update(&self.params, &base, m);
+        let (_, out) = update_aged(&self.params, &base, m, age);
         (base, self.monitor, out)
     }
 
-    /// Commits the sample at `next` with the held inputs; returns Warning while in a fault or when a
-    /// warning was logged.
-    fn commit(&mut self, v: &mut Values, ctx: &mut Context) -> Status {
+    /// Commits the sample at `next` with the inputs held since `set_at` \[s\] (the step's start); returns
+    /// Warning while in a fault or when a warning was logged.
+    fn commit(&mut self, v: &mut Values, ctx: &mut Context, set_at: f64) -> Status {
         let m = measurements(v);
-        let (state, monitor, out) = self.compute(&m);
+        // How old the inputs are at this instant: a known delay of the reference and the measurements.
+        let at = self.instant(self.next);
+        let age = if at - set_at > self.eps(at) { at - set_at } else { 0.0 };
+        let (state, monitor, out) = self.compute(&m, age);
         self.state = Some(state);
         self.monitor = monitor;
         self.next += 1;
@@ -186,7 +191,8 @@ impl ControllerModel {
         report(v, &out, self.committed);
         let mut status = Status::Ok;
         let stroke = self.params.stroke();
-        let outside = m.x_d.is_finite() && !stroke.contains(m.x_d);
+        let position = self.params.reference_mode == ReferenceMode::Position;
+        let outside = position && m.x_d.is_finite() && !stroke.contains(m.x_d);
         if outside && !self.clamping {
             let msg = format!(
                 "input 'x_d' = {} m lies outside the usable stroke [{}, {}] m: the plan follows {} m instead (logged once until x_d is inside again)",
@@ -244,7 +250,7 @@ impl Model for ControllerModel {
         }
         if self.is_sample_instant(ctx.time) {
             let m = measurements(v);
-            let (_, _, out) = self.compute(&m);
+            let (_, _, out) = self.compute(&m, 0.0);
             report(v, &out, self.committed);
         }
         Ok(())
@@ -269,7 +275,7 @@ impl Model for ControllerModel {
             ..ControllerModel::from_params(params, plausibility, ctx.time)
         };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
-        let (_, _, out) = self.compute(&measurements(v));
+        let (_, _, out) = self.compute(&measurements(v), 0.0);
         report(v, &out, 0);
         Ok(Status::Ok)
     }
@@ -357,24 +363,26 @@ impl Model for ControllerModel {
             if at > t + start_eps && interior.is_none() {
                 interior = Some(at);
             }
-            status = status.max(self.commit(v, ctx));
+            status = status.max(self.commit(v, ctx, t));
             n += 1;
         }
         if n > 1 && !self.warned_long_step {
             self.warned_long_step = true;
             status = status.max(Status::Warning);
             let msg = format!(
-                "the communication step from t = {} s with h = {} s is longer than T_s = {} s: it ran {n} control updates on the inputs held from its start (logged once)",
+                "the communication step from t = {} s with h = {} s is longer than T_s = {} s: it ran {n} control updates on the inputs held from its start, compensating their age as a known delay, but the plant receives only the last one's output, so the loop runs at the master's rate ({} Hz instead of {} Hz): expect less damping and accuracy; use h = T_s or set T_s = h (logged once)",
                 G(t),
                 G(h),
-                G(t_s)
+                G(t_s),
+                G(1.0 / h),
+                G(1.0 / t_s)
             );
             ctx.log.log(Status::Warning, LOG_WARNING, &msg);
         } else if let (1, Some(at), false) = (n, interior, self.warned_misaligned) {
             self.warned_misaligned = true;
             status = status.max(Status::Warning);
             let msg = format!(
-                "the communication step h = {} s is not a multiple of T_s = {} s: the update at t = {} s ran on the inputs held from t = {} s (logged once)",
+                "the communication step h = {} s is not a multiple of T_s = {} s: the update at t = {} s ran on the inputs held from t = {} s; their age is compensated as a known delay, and the plant sees each update only at the next communication point (logged once)",
                 G(h),
                 G(t_s),
                 G(at),

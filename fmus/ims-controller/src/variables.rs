@@ -47,7 +47,8 @@ ims_fmu::variables! {
     input P1 => p1: Real = 2e6, unit "Pa", display "bar";
     /// Measured rod-side chamber pressure x4, absolute
     input P2 => p2: Real = 2e6, unit "Pa", display "bar";
-    /// Operator reference position x_d; its derivatives are estimated by backward differences
+    /// Operator reference: a position (reference_mode = 1; held, quantized or noisy values are
+    /// handled, see ref_w) or a velocity command in m/s (reference_mode = 2)
     input x_d: Real = 0.1, unit "m";
     // Every output depends directly on every input: a sample's outputs are computed from the inputs set
     // at that instant.
@@ -278,4 +279,14 @@ ims_fmu::variables! {
     /// Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let
     /// the rod chamber bleed faster than valve 1 can refill chamber 1
     parameter p2_fall => control.flow.p2_fall: Real = 20e6, unit "Pa/s", range 0.0..=1e12;
+    /// What the x_d input is: 1 = a position reference (m); 2 = a velocity command (m/s, e.g. a joystick)
+    /// that the planner integrates within v_min..v_max, a_min..a_max and the usable stroke, braking in time
+    /// for the stroke's ends
+    parameter reference_mode => control.reference_mode: Integer = 1, range 1..=2;
+    /// Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own
+    /// differences cannot be trusted (held, quantized, noisy references or missed updates)
+    parameter ref_w => control.ref_w: Real = 35.0, unit "rad/s", range 1.0..=1e3;
+    /// Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate
+    /// replaces the differences
+    parameter ref_jerk => control.ref_jerk: Real = 50.0, unit "m/s3", range 0.0..=1e6;
 }

@@ -5,7 +5,8 @@ use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
 use crate::observer::Observer;
-use crate::params::{ControllerParams, Mode, VelocitySource, MAX_MEAS_DELAY};
+use crate::params::{ControllerParams, Mode, ReferenceMode, VelocitySource, MAX_MEAS_DELAY};
+use crate::reference::{RefParams, RefState};
 use crate::{planner, Measurements};
 
 /// Planned trajectory at one sample.
@@ -32,6 +33,8 @@ pub struct Common {
     pub xd_prev: f64,
     /// Previous differenced reference velocity xd_dot(k-1) [m/s].
     pub xd_dot_prev: f64,
+    /// The reference estimate the planner follows ([`crate::reference`]).
+    pub reference: RefState,
     /// Number of completed samples.
     pub k: u64,
     /// Load/velocity observer ([`crate::observer`]).
@@ -76,6 +79,19 @@ fn limits(p: &ControllerParams) -> planner::Limits {
     }
 }
 
+/// The planned position `d` samples before the newest entry of `hist` (newest first), interpolated
+/// between samples and limited to the history's length \[m\].
+fn planned_at(hist: &[f64; MAX_MEAS_DELAY + 1], d: f64) -> f64 {
+    let d = d.clamp(0.0, MAX_MEAS_DELAY as f64);
+    let i = libm::floor(d) as usize;
+    let f = d - i as f64;
+    if f == 0.0 || i >= MAX_MEAS_DELAY {
+        hist[i.min(MAX_MEAS_DELAY)]
+    } else {
+        hist[i] + f * (hist[i + 1] - hist[i])
+    }
+}
+
 impl Common {
     /// At the first sample: the planner starts at the measured position and (clipped) velocity, and the
     /// difference memories at the first x_d, so neither creates a jump.
@@ -95,25 +111,40 @@ impl Common {
             xr_ddot_prev: 0.0,
             xd_prev: fin(first.x_d),
             xd_dot_prev: 0.0,
+            reference: RefState::new(fin(first.x_d)),
             k: 0,
             obs: Observer::new(p, fin(first.x), v0, f_l),
             x_r_hist: [x_r[0]; MAX_MEAS_DELAY + 1],
         }
     }
 
-    /// The shared part of one sample with finite measurements `m` (x_d inside the usable stroke): the
-    /// next shared state and what the law reads. `None` if a value is not finite.
-    pub fn step(&self, p: &ControllerParams, m: &Measurements) -> Option<(Common, Sample)> {
+    /// The shared part of one sample with finite measurements `m` (x_d inside the usable stroke in
+    /// position mode) whose inputs are `age` \[s\] old (set at a communication point that long before the
+    /// sample instant): the next shared state and what the law reads. `None` if a value is not finite.
+    pub fn step(&self, p: &ControllerParams, m: &Measurements, age: f64) -> Option<(Common, Sample)> {
         let t = p.T_s;
-        // Reference derivatives by backward differences (the only reference input is x_d).
+        let age = if age.is_finite() { age.max(0.0) } else { 0.0 };
+        // Backward differences of x_d (C3 follows them as the paper's comparison requires).
         let first = self.k == 0;
         let xd_dot = if first { 0.0 } else { (m.x_d - self.xd_prev) / t };
         let xd_ddot = if first { 0.0 } else { (xd_dot - self.xd_dot_prev) / t };
+        // The reference the planner follows: differences where they can be trusted, else an estimate.
+        let rp = RefParams {
+            t_s: t,
+            w: p.ref_w,
+            jerk: p.ref_jerk,
+        };
+        let (reference, r) = self.reference.step(&rp, self.k as f64 * t, age, m.x_d);
 
-        // Planned trajectory (C1, C2, mode 4) or the raw reference (C3).
-        let (x_r, xr_dot, xr_ddot, x_r_next) = if p.mode.plans() {
+        // Planned trajectory (C1, C2, mode 4), the raw reference (C3) or the integrated velocity command.
+        let (x_r, xr_dot, xr_ddot, x_r_next) = if p.reference_mode == ReferenceMode::Velocity {
             let xr = planner::into_stroke(&p.stroke(), self.x_r);
-            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, m.x_d, xd_dot, xd_ddot)?;
+            let st = planner::step_velocity(&limits(p), &p.stroke(), xr, m.x_d)?;
+            (xr[0], xr[1], st.xr_ddot, st.next)
+        } else if p.mode.plans() {
+            let xr = planner::into_stroke(&p.stroke(), self.x_r);
+            let x_ref = p.stroke().clamp(r.x);
+            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, x_ref, r.v, r.a)?;
             (xr[0], xr[1], st.xr_ddot, st.next)
         } else {
             (m.x_d, xd_dot, xd_ddot, Vector2::new(m.x_d, xd_dot))
@@ -159,11 +190,12 @@ impl Common {
             xr_ddot_prev: xr_ddot,
             xd_prev: m.x_d,
             xd_dot_prev: xd_dot,
+            reference,
             k: self.k.saturating_add(1),
             obs,
             x_r_hist,
         };
-        let x_r_meas = x_r_hist[(p.meas_delay as usize).min(MAX_MEAS_DELAY)];
+        let x_r_meas = planned_at(&x_r_hist, p.meas_delay as f64 + age / t);
         let sample = Sample {
             first,
             traj,
@@ -188,7 +220,8 @@ impl Common {
                 self.obs.f_l_prev,
             ]
             .iter()
-            .all(|x| x.is_finite());
+            .all(|x| x.is_finite())
+            && self.reference.is_finite();
         if finite {
             Ok(())
         } else {

@@ -26,11 +26,14 @@ pub mod params;
 pub mod planner;
 pub mod plausibility;
 pub mod projection;
+pub mod reference;
 pub mod state;
 pub mod valve;
 
 pub use fault::Fault;
-pub use params::{ArcGains, BaselineGains, ControllerParams, FlowGains, Mode, ParamError, Structure, VelocitySource};
+pub use params::{
+    ArcGains, BaselineGains, ControllerParams, FlowGains, Mode, ParamError, ReferenceMode, Structure, VelocitySource,
+};
 pub use state::ControllerState;
 
 use serde::{Deserialize, Serialize};
@@ -46,7 +49,8 @@ pub struct Measurements {
     pub p1: f64,
     /// Rod-side pressure x4 = P2 \[Pa\].
     pub p2: f64,
-    /// Reference position x_d \[m\] (its derivatives are estimated by backward differences).
+    /// Reference x_d: a position \[m\] (`reference_mode` 1; its derivatives are estimated, see
+    /// [`reference`]) or a velocity command [m/s] (`reference_mode` 2).
     pub x_d: f64,
 }
 
@@ -129,15 +133,31 @@ impl Outputs {
 /// `params` should have passed [`ControllerParams::validate`]; if anything non-finite appears the
 /// safe output (u = 0) with `fault` set is returned together with an unchanged state.
 pub fn update(p: &ControllerParams, s: &ControllerState, m: &Measurements) -> (ControllerState, Outputs) {
+    update_aged(p, s, m, 0.0)
+}
+
+/// [`update`] with inputs `age` \[s\] old: they were set at a communication point that long before the
+/// sample instant (a master step that is not T_s). The reference's value is then taken as of that
+/// time and carried forward, and the measured position is compared with the plan of that time (like
+/// `meas_delay`, added to it).
+pub fn update_aged(
+    p: &ControllerParams,
+    s: &ControllerState,
+    m: &Measurements,
+    age: f64,
+) -> (ControllerState, Outputs) {
     if !m.is_finite() {
         return (*s, Outputs::safe(p, s, Fault::NonFiniteInput(*m)));
     }
-    // The reference is followed only inside the usable stroke.
+    // A position reference is followed only inside the usable stroke.
     let m = &Measurements {
-        x_d: p.stroke().clamp(m.x_d),
+        x_d: match p.reference_mode {
+            ReferenceMode::Position => p.stroke().clamp(m.x_d),
+            ReferenceMode::Velocity => m.x_d,
+        },
         ..*m
     };
-    let stepped = s.common.step(p, m).and_then(|(common, sample)| {
+    let stepped = s.common.step(p, m, age).and_then(|(common, sample)| {
         let (law, out) = s.law.step(p, &sample)?;
         Some((ControllerState { common, law }, out))
     });

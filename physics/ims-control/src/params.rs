@@ -65,6 +65,16 @@ pub enum Structure {
     Flow,
 }
 
+/// What the `x_d` input is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ReferenceMode {
+    /// A position reference \[m\] (held, quantized, noisy or on another grid: see [`crate::reference`]).
+    Position,
+    /// A velocity command [m/s] (a joystick): the planner integrates it within the velocity and
+    /// acceleration limits and the usable stroke, braking in time for the stroke's ends.
+    Velocity,
+}
+
 /// The integer codes of the enums, as the FMU's `mode`, `structure` and `velocity_source` carry them.
 macro_rules! integer_codes {
     ($ty:ident { $($code:literal => $variant:ident),* $(,)? }) => {
@@ -91,6 +101,7 @@ macro_rules! integer_codes {
 integer_codes!(Mode { 1 => C1, 2 => C2, 3 => C3, 4 => Baseline });
 integer_codes!(Structure { 1 => DelayRobust, 2 => Printed, 3 => Flow });
 integer_codes!(VelocitySource { 1 => Input, 2 => Estimated });
+integer_codes!(ReferenceMode { 1 => Position, 2 => Velocity });
 
 /// Everything the control law needs that is not a measurement.
 ///
@@ -160,6 +171,14 @@ pub struct ControllerParams {
     /// Known measurement delay \[samples\] (0..=MAX_MEAS_DELAY): the position feedback of the flow law
     /// and of mode 4 compares the measured x with the plan of that many samples earlier.
     pub meas_delay: u32,
+    /// What the `x_d` input is: a position (default) or a velocity command.
+    pub reference_mode: ReferenceMode,
+    /// Bandwidth of the reference's tracking filter [rad/s] (poles at exp(-ref_w*dt)): used where the
+    /// reference's own differences cannot be trusted (held, quantized, noisy references).
+    pub ref_w: f64,
+    /// Largest jerk of the differenced reference that is still trusted [m/s^3]; beyond it the tracking
+    /// filter's estimate is used.
+    pub ref_jerk: f64,
     /// Gains of the adaptive robust backstepping law (structures 1 and 2).
     pub arc: ArcGains,
     /// Gains of the observer-based flow law (structure 3, the default).
@@ -207,12 +226,20 @@ impl Default for ControllerParams {
             velocity_source: VelocitySource::Input,
             obs_w: 100.0,
             meas_delay: 0,
+            reference_mode: ReferenceMode::Position,
+            ref_w: REF_W_DEFAULT,
+            ref_jerk: REF_JERK_DEFAULT,
             arc: ArcGains::default(),
             flow: FlowGains::default(),
             baseline: BaselineGains::default(),
         }
     }
 }
+
+/// Default bandwidth of the reference's tracking filter [rad/s].
+pub const REF_W_DEFAULT: f64 = 35.0;
+/// Default largest trusted jerk of the differenced reference [m/s^3].
+pub const REF_JERK_DEFAULT: f64 = 50.0;
 
 /// Default distance of the usable stroke from each end stop \[m\].
 pub const STROKE_MARGIN_DEFAULT: f64 = 0.005;
@@ -379,6 +406,13 @@ impl ControllerParams {
             "must be in 0..=8",
         )?;
         p.arc.validate_theta_p_hat_0()?;
+        check(
+            p.ref_w > 0.0 && p.ref_w * p.T_s <= 5.0,
+            "ref_w",
+            p.ref_w,
+            "must be > 0 and <= 5/T_s",
+        )?;
+        check(p.ref_jerk >= 0.0, "ref_jerk", p.ref_jerk, "must be >= 0")?;
         check(
             p.stroke_margin_lo >= 0.0,
             "stroke_margin_lo",

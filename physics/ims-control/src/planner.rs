@@ -209,3 +209,22 @@ fn finite(s: PlanStep) -> Option<PlanStep> {
         None
     }
 }
+
+/// One step of the velocity-command mode from `xr = [x_r(j), xr_dot(j)]`: the planned velocity moves
+/// towards the command `v_cmd` [m/s] as fast as the acceleration bounds allow, within the velocity
+/// bounds and within what full braking can still stop before each end of `stroke` (the same bound as
+/// [`step_in_stroke`]), so a command into an end brakes in time and stops at the end, never past it.
+pub fn step_velocity(lim: &Limits, stroke: &Stroke, xr: Vector2<f64>, v_cmd: f64) -> Option<PlanStep> {
+    let t = lim.t_s;
+    let up = v_stop(stroke.hi - xr[0], xr[1], -lim.a_min, t);
+    let down = v_stop(xr[0] - stroke.lo, -xr[1], lim.a_max, t);
+    let v_target = v_cmd.clamp(lim.v_min, lim.v_max).clamp(-down, up);
+    let xr_ddot = ((v_target - xr[1]) / t).clamp(lim.a_min, lim.a_max);
+    let mut next = a_c(t) * xr + b_c(t) * xr_ddot;
+    next[0] = stroke.clamp(next[0]);
+    if next[0] == stroke.hi && next[1] > 0.0 || next[0] == stroke.lo && next[1] < 0.0 {
+        // At an end: no further motion into it.
+        next[1] = 0.0;
+    }
+    finite(PlanStep { xr_ddot, v: 0.0, next })
+}

@@ -1,0 +1,265 @@
+//! What the planner is given as the reference: x_d and its velocity and acceleration at the sample
+//! instant, estimated from the samples the controller actually receives.
+//!
+//! Real references are held (a PLC or HMI writing at its own rate), quantized (a set-point in whole
+//! millimetres), noisy (an analogue command) or refreshed by the master on another grid than T_s. Their
+//! backward differences are then bursts of huge velocity and acceleration. So each sample is judged:
+//!
+//! * *Timestamps.* A sample carries the time its value was taken: the sample instant minus the known age
+//!   of the inputs (the time since the communication point they were set at). A sample with the same
+//!   timestamp as the previous one (an update inside a long communication step) brings no new value: the
+//!   estimate is only carried forward to the sample instant.
+//! * *Trusted differences.* Over the last four new samples the divided differences give the velocity,
+//!   the acceleration and the jerk. When the jerk is within `ref_jerk` (a smooth reference, sampled
+//!   exactly) the differences are used as before (bit for bit, on T_s's grid): the paper's backward
+//!   differences.
+//! * *Estimate.* Otherwise a tracking filter on the samples takes over: a discrete current estimator of a
+//!   triple integrator (position, velocity, acceleration of the reference), every pole at
+//!   exp(-ref_w*dt) for the time dt between new samples, so it is exact for references of constant
+//!   acceleration and lags only with their jerk. While the differences are trusted its state is set from
+//!   them, so switching between the two creates no jump.
+//! * *Holds.* When the value changes every n new samples three times in a row (n >= 2), the reference is
+//!   held by its writer: the filter is fed the mean of the last n samples (which removes the staircase's
+//!   sawtooth exactly) and its output is carried (n - 2)/2 samples forward, so the plan follows the
+//!   reference half a hold late, the mean age of a value held over n samples written at an unknown
+//!   instant between two of them.
+//! * *Missing updates.* A single repetition of a value outside a hold is taken as a missed update and not
+//!   fed to the filter; a value repeated twice or more is a constant reference and fed as such.
+//! * *Set-points.* A reference at rest is constant: its differences are zero and trusted, so the planner
+//!   stops on it exactly and never passes it.
+
+use serde::{Deserialize, Serialize};
+
+/// Longest hold the moving mean removes [new samples] (80 ms at T_s = 5 ms).
+pub const HOLD_MAX: usize = 16;
+
+/// New samples in a row whose differences must look smooth before they are trusted again.
+const CALM: u32 = 3;
+
+/// Two timestamps closer than this fraction of T_s are the same communication point.
+const SAME_TIME: f64 = 1e-6;
+
+/// Reference velocity and acceleration as the planner uses them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefSample {
+    /// x_d at the sample instant \[m\].
+    pub x: f64,
+    /// xd_dot [m/s].
+    pub v: f64,
+    /// xd_ddot [m/s^2].
+    pub a: f64,
+    /// Whether the reference's own differences were used (false: the tracking filter's estimate).
+    pub trusted: bool,
+}
+
+/// Parameters of the reference estimate.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RefParams {
+    /// Controller sample time T_s \[s\].
+    pub t_s: f64,
+    /// Bandwidth of the tracking filter [rad/s].
+    pub w: f64,
+    /// Largest jerk of the differenced reference that is still trusted [m/s^3].
+    pub jerk: f64,
+}
+
+/// What the estimate remembers: plain data.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RefState {
+    /// The last four new samples, newest first \[m\].
+    pub z: [f64; 4],
+    /// Their timestamps, newest first \[s\] (time since the first sample).
+    pub tz: [f64; 4],
+    /// New samples seen (saturating at 4).
+    pub n: u32,
+    /// Previous differenced velocity on T_s's grid [m/s] (the paper's backward difference).
+    pub v_prev: f64,
+    /// Filter state [position, velocity, acceleration] at `t_est` [m, m/s, m/s^2].
+    pub est: [f64; 3],
+    /// Timestamp of the filter state \[s\].
+    pub t_est: f64,
+    /// Length of the current run of equal values [new samples].
+    pub run: u32,
+    /// Lengths of the last three completed runs, newest first.
+    pub runs: [u32; 3],
+    /// The last HOLD_MAX new samples, newest first \[m\] (moving mean over a hold).
+    pub recent: [f64; HOLD_MAX],
+    /// Whether the last sample used the reference's own differences.
+    pub trusted: bool,
+    /// Consecutive new samples whose differenced jerk was within `ref_jerk`.
+    pub calm: u32,
+}
+
+/// Gains [k1, k2, k3] of the current estimator with every pole at l = exp(-w*d): from
+/// det(zI - (I - K H) F) = (z - l)^3 with F the triple integrator over d.
+fn gains(w: f64, d: f64) -> [f64; 3] {
+    let l = libm::exp(-w * d);
+    let m = 1.0 - l;
+    [1.0 - l * l * l, 1.5 * m * m * (1.0 + l) / d, m * m * m / (d * d)]
+}
+
+fn carry(s: [f64; 3], d: f64) -> [f64; 3] {
+    [s[0] + s[1] * d + 0.5 * s[2] * d * d, s[1] + s[2] * d, s[2]]
+}
+
+impl RefState {
+    /// At the first sample `x_d`, at rest.
+    pub fn new(x_d: f64) -> Self {
+        RefState {
+            z: [x_d; 4],
+            tz: [0.0; 4],
+            n: 1,
+            v_prev: 0.0,
+            est: [x_d, 0.0, 0.0],
+            t_est: 0.0,
+            run: 1,
+            runs: [0; 3],
+            recent: [x_d; HOLD_MAX],
+            trusted: true,
+            calm: 0,
+        }
+    }
+
+    /// Samples per hold of a held reference (1 when it is not held).
+    pub fn hold(&self) -> u32 {
+        let r = self.runs;
+        if r[0] >= 2 && r[0] == r[1] && r[1] == r[2] {
+            r[0].min(HOLD_MAX as u32)
+        } else {
+            1
+        }
+    }
+
+    /// The sample at instant `t` \[s\] (time since the first sample) whose value x_d was taken at
+    /// `t - age`: the next state and the reference the planner follows.
+    pub fn step(&self, p: &RefParams, t: f64, age: f64, x_d: f64) -> (RefState, RefSample) {
+        let tau = t - age;
+        let mut s = *self;
+        let fresh = tau - self.tz[0] > SAME_TIME * p.t_s;
+        if fresh {
+            s.push(p, tau, x_d);
+        }
+        let out = s.reference(p, t, age, fresh);
+        s.trusted = out.trusted;
+        (s, out)
+    }
+
+    fn push(&mut self, p: &RefParams, tau: f64, x_d: f64) {
+        let repeat = x_d == self.z[0];
+        if repeat {
+            self.run = self.run.saturating_add(1);
+        } else {
+            self.runs = [self.run, self.runs[0], self.runs[1]];
+            self.run = 1;
+        }
+        self.z = [x_d, self.z[0], self.z[1], self.z[2]];
+        self.tz = [tau, self.tz[0], self.tz[1], self.tz[2]];
+        self.n = (self.n + 1).min(4);
+        self.recent.rotate_right(1);
+        self.recent[0] = x_d;
+        let n_hold = self.hold();
+        // A single repetition outside a hold is a missed update: no information.
+        let missed = repeat && self.run == 2 && n_hold == 1;
+        if !missed {
+            let n = n_hold as usize;
+            let mean = self.recent[..n].iter().sum::<f64>() / n as f64;
+            let d = tau - self.t_est;
+            let pred = carry(self.est, d);
+            let k = gains(p.w, d);
+            let r = mean - pred[0];
+            self.est = [pred[0] + k[0] * r, pred[1] + k[1] * r, pred[2] + k[2] * r];
+            self.t_est = tau;
+        }
+    }
+
+    /// The reference at instant `t`; `fresh`: whether this sample brought a new value.
+    fn reference(&mut self, p: &RefParams, t: f64, age: f64, fresh: bool) -> RefSample {
+        let (z, tz) = (self.z, self.tz);
+        let on_grid = |a: f64, b: f64| libm::fabs(a - b - p.t_s) <= SAME_TIME * p.t_s;
+        if self.n < 4 {
+            // Too few samples to judge: a reference at rest so far (as the first difference is taken as 0).
+            let still = z[0] == z[1] && (self.n < 3 || z[1] == z[2]);
+            if still || self.n == 1 {
+                self.v_prev = 0.0;
+                self.est = [z[0], 0.0, 0.0];
+                self.t_est = tz[0];
+                return RefSample {
+                    x: z[0],
+                    v: 0.0,
+                    a: 0.0,
+                    trusted: true,
+                };
+            }
+        }
+        // Divided differences over the last four new samples.
+        let v01 = (z[0] - z[1]) / (tz[0] - tz[1]);
+        let (a0, trusted) = if self.n >= 4 {
+            let v12 = (z[1] - z[2]) / (tz[1] - tz[2]);
+            let v23 = (z[2] - z[3]) / (tz[2] - tz[3]);
+            let a0 = 2.0 * (v01 - v12) / (tz[0] - tz[2]);
+            let a1 = 2.0 * (v12 - v23) / (tz[1] - tz[3]);
+            let jerk = (a0 - a1) / (0.5 * (tz[0] + tz[1] - tz[2] - tz[3]));
+            let smooth = jerk.is_finite() && libm::fabs(jerk) <= p.jerk;
+            if fresh {
+                self.calm = if smooth { self.calm.saturating_add(1) } else { 0 };
+            }
+            // A value constant for no longer than the previous run may be a hold, not a stop.
+            let resting = z[0] != z[1] || self.run > self.runs[0].min(HOLD_MAX as u32);
+            (a0, smooth && self.calm >= CALM && resting && self.hold() == 1)
+        } else {
+            (0.0, false)
+        };
+        let regular = age == 0.0 && on_grid(tz[0], tz[1]) && on_grid(tz[1], tz[2]);
+        if trusted {
+            // The paper's backward differences where they are exact: on T_s's grid with fresh inputs.
+            let (v, a) = if regular && fresh {
+                let v = (z[0] - z[1]) / p.t_s;
+                (v, (v - self.v_prev) / p.t_s)
+            } else {
+                (v01, a0)
+            };
+            if fresh {
+                self.v_prev = v;
+                let d01 = tz[0] - tz[1];
+                self.est = [z[0], v01 + 0.5 * a0 * d01, a0];
+                self.t_est = tz[0];
+            }
+            let d = t - tz[0];
+            return RefSample {
+                x: z[0] + v * d + 0.5 * a * d * d,
+                v: v + a * d,
+                a,
+                trusted: true,
+            };
+        }
+        if fresh {
+            self.v_prev = v01;
+        }
+        // The filter's estimate, carried to the instant (and half a hold late for a held reference).
+        let n_hold = self.hold();
+        let lead = if n_hold >= 2 {
+            0.5 * (n_hold as f64 - 2.0) * (tz[0] - tz[1]).max(0.0)
+        } else {
+            0.0
+        };
+        let e = carry(self.est, t - self.t_est + lead);
+        RefSample {
+            x: e[0],
+            v: e[1],
+            a: e[2],
+            trusted: false,
+        }
+    }
+
+    /// Whether every value is finite.
+    pub fn is_finite(&self) -> bool {
+        self.z
+            .iter()
+            .chain(self.tz.iter())
+            .chain(self.est.iter())
+            .chain(self.recent.iter())
+            .all(|x| x.is_finite())
+            && self.v_prev.is_finite()
+            && self.t_est.is_finite()
+    }
+}
