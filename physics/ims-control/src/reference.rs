@@ -30,14 +30,21 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Longest hold the moving mean removes [new samples] (80 ms at T_s = 5 ms).
+/// Longest hold the moving mean removes, and the window of the rest test [new samples] (80 ms at
+/// T_s = 5 ms).
 pub const HOLD_MAX: usize = 16;
 
-/// New samples in a row whose differences must look smooth before they are trusted again.
-const CALM: u32 = 3;
+/// Most rough samples (differenced jerk beyond `ref_jerk`) among the last HOLD_MAX for the reference to
+/// still count as exact: one kink of a piecewise-smooth reference makes three, one jump four.
+const ROUGH_MAX: u32 = 4;
 
 /// Two timestamps closer than this fraction of T_s are the same communication point.
 const SAME_TIME: f64 = 1e-6;
+
+/// Rest test: a slope within this many standard errors of zero is no motion ...
+const REST_IN: f64 = 3.0;
+/// ... and one beyond this many is motion again.
+const REST_OUT: f64 = 4.0;
 
 /// Reference velocity and acceleration as the planner uses them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,12 +89,20 @@ pub struct RefState {
     pub run: u32,
     /// Lengths of the last three completed runs, newest first.
     pub runs: [u32; 3],
-    /// The last HOLD_MAX new samples, newest first \[m\] (moving mean over a hold).
+    /// The last two changes of value, newest first \[m\].
+    pub changes: [f64; 2],
+    /// The last HOLD_MAX new samples and their timestamps, newest first [m, s].
     pub recent: [f64; HOLD_MAX],
+    /// Timestamps of `recent` \[s\].
+    pub recent_t: [f64; HOLD_MAX],
     /// Whether the last sample used the reference's own differences.
     pub trusted: bool,
-    /// Consecutive new samples whose differenced jerk was within `ref_jerk`.
-    pub calm: u32,
+    /// Which of the last HOLD_MAX new samples were rough (bit i: i samples ago).
+    pub rough: u32,
+    /// Which of the last four new samples were a single repetition while moving (a missed update).
+    pub missed: u32,
+    /// A noisy reference at rest: the position it rests at \[m\] (None while it moves).
+    pub rest: Option<f64>,
 }
 
 /// Gains [k1, k2, k3] of the current estimator with every pole at l = exp(-w*d): from
@@ -102,6 +117,30 @@ fn carry(s: [f64; 3], d: f64) -> [f64; 3] {
     [s[0] + s[1] * d + 0.5 * s[2] * d * d, s[1] + s[2] * d, s[2]]
 }
 
+/// Least-squares line through the samples `x` at times `t`: (mean, slope, standard error of the
+/// slope, standard error of the mean) [m, m/s, m/s, m].
+fn line(x: &[f64; HOLD_MAX], t: &[f64; HOLD_MAX]) -> (f64, f64, f64, f64) {
+    let n = HOLD_MAX as f64;
+    let tm = t.iter().sum::<f64>() / n;
+    let xm = x.iter().sum::<f64>() / n;
+    let (mut stt, mut stx) = (0.0, 0.0);
+    for i in 0..HOLD_MAX {
+        stt += (t[i] - tm) * (t[i] - tm);
+        stx += (t[i] - tm) * (x[i] - xm);
+    }
+    if stt <= 0.0 {
+        return (xm, 0.0, f64::INFINITY, f64::INFINITY);
+    }
+    let slope = stx / stt;
+    let mut ss = 0.0;
+    for i in 0..HOLD_MAX {
+        let r = x[i] - xm - slope * (t[i] - tm);
+        ss += r * r;
+    }
+    let var = ss / (n - 2.0);
+    (xm, slope, libm::sqrt(var / stt), libm::sqrt(var / n))
+}
+
 impl RefState {
     /// At the first sample `x_d`, at rest.
     pub fn new(x_d: f64) -> Self {
@@ -114,17 +153,29 @@ impl RefState {
             t_est: 0.0,
             run: 1,
             runs: [0; 3],
+            changes: [0.0; 2],
             recent: [x_d; HOLD_MAX],
+            recent_t: [0.0; HOLD_MAX],
             trusted: true,
-            calm: 0,
+            rough: 0,
+            missed: 0,
+            rest: None,
         }
     }
 
-    /// Samples per hold of a held reference (1 when it is not held).
+    /// Whether the last two changes of value had the same size: a quantized reference, not a held one.
+    fn quantized(&self) -> bool {
+        let [c0, c1] = self.changes;
+        c0 != 0.0 && libm::fabs(libm::fabs(c0) - libm::fabs(c1)) <= 1e-9 * libm::fabs(c0)
+    }
+
+    /// Samples per hold of a held reference (1 when it is not held): the last two runs between changes
+    /// had the same length n >= 2 (or the last one followed a rest), and the changes differ in size.
     pub fn hold(&self) -> u32 {
         let r = self.runs;
-        if r[0] >= 2 && r[0] == r[1] && r[1] == r[2] {
-            r[0].min(HOLD_MAX as u32)
+        let periodic = r[0] == r[1] || r[1] as usize > HOLD_MAX;
+        if r[0] >= 2 && r[0] as usize <= HOLD_MAX && periodic && !self.quantized() {
+            r[0]
         } else {
             1
         }
@@ -151,15 +202,20 @@ impl RefState {
         } else {
             self.runs = [self.run, self.runs[0], self.runs[1]];
             self.run = 1;
+            self.changes = [x_d - self.z[0], self.changes[0]];
         }
         self.z = [x_d, self.z[0], self.z[1], self.z[2]];
         self.tz = [tau, self.tz[0], self.tz[1], self.tz[2]];
         self.n = (self.n + 1).min(4);
         self.recent.rotate_right(1);
         self.recent[0] = x_d;
+        self.recent_t.rotate_right(1);
+        self.recent_t[0] = tau;
         let n_hold = self.hold();
-        // A single repetition outside a hold is a missed update: no information.
-        let missed = repeat && self.run == 2 && n_hold == 1;
+        // The first repetition of a value that changed at every sample before, outside a hold, is taken
+        // as a missed update: no information.
+        let missed = repeat && self.run == 2 && self.runs[0] == 1 && n_hold == 1;
+        self.missed = ((self.missed << 1) | u32::from(missed)) & 0xf;
         if !missed {
             let n = n_hold as usize;
             let mean = self.recent[..n].iter().sum::<f64>() / n as f64;
@@ -170,6 +226,17 @@ impl RefState {
             self.est = [pred[0] + k[0] * r, pred[1] + k[1] * r, pred[2] + k[2] * r];
             self.t_est = tau;
         }
+        // Rest test on the last HOLD_MAX samples: no significant slope. At rest the plan holds one
+        // position, moved only when the samples' mean leaves it by more than its own uncertainty.
+        let (mean, slope, se, se_mean) = line(&self.recent, &self.recent_t);
+        let s = libm::fabs(slope);
+        self.rest = match self.rest {
+            Some(_) if !(s <= REST_OUT * se) => None,
+            Some(x) if libm::fabs(mean - x) > REST_IN * se_mean => Some(mean),
+            Some(x) => Some(x),
+            None if s <= REST_IN * se && self.n >= 4 => Some(mean),
+            None => None,
+        };
     }
 
     /// The reference at instant `t`; `fresh`: whether this sample brought a new value.
@@ -193,7 +260,7 @@ impl RefState {
         }
         // Divided differences over the last four new samples.
         let v01 = (z[0] - z[1]) / (tz[0] - tz[1]);
-        let (a0, trusted) = if self.n >= 4 {
+        let (a0, trusted, smooth) = if self.n >= 4 {
             let v12 = (z[1] - z[2]) / (tz[1] - tz[2]);
             let v23 = (z[2] - z[3]) / (tz[2] - tz[3]);
             let a0 = 2.0 * (v01 - v12) / (tz[0] - tz[2]);
@@ -201,13 +268,18 @@ impl RefState {
             let jerk = (a0 - a1) / (0.5 * (tz[0] + tz[1] - tz[2] - tz[3]));
             let smooth = jerk.is_finite() && libm::fabs(jerk) <= p.jerk;
             if fresh {
-                self.calm = if smooth { self.calm.saturating_add(1) } else { 0 };
+                self.rough = ((self.rough << 1) | u32::from(!smooth)) & ((1 << HOLD_MAX) - 1);
             }
-            // A value constant for no longer than the previous run may be a hold, not a stop.
-            let resting = z[0] != z[1] || self.run > self.runs[0].min(HOLD_MAX as u32);
-            (a0, smooth && self.calm >= CALM && resting && self.hold() == 1)
+            // Exact but for an isolated kink or jump (the differences then carry it, as the paper's do),
+            // not a repeated value inside the stencil, and not a value constant for no longer than the
+            // previous run (which may be a hold, not a stop) unless that run was itself a rest (a set-point
+            // step).
+            let exact = self.rough.count_ones() <= ROUGH_MAX && self.missed == 0;
+            let r0 = self.runs[0];
+            let resting = z[0] != z[1] || r0 as usize > HOLD_MAX || self.run > (2 * r0).min(HOLD_MAX as u32);
+            (a0, exact && resting && self.hold() == 1, smooth)
         } else {
-            (0.0, false)
+            (0.0, false, false)
         };
         let regular = age == 0.0 && on_grid(tz[0], tz[1]) && on_grid(tz[1], tz[2]);
         if trusted {
@@ -220,6 +292,9 @@ impl RefState {
             };
             if fresh {
                 self.v_prev = v;
+            }
+            // The filter follows the differences while they are smooth (not across a kink).
+            if fresh && smooth {
                 let d01 = tz[0] - tz[1];
                 self.est = [z[0], v01 + 0.5 * a0 * d01, a0];
                 self.t_est = tz[0];
@@ -235,6 +310,14 @@ impl RefState {
         if fresh {
             self.v_prev = v01;
         }
+        if let Some(x) = self.rest {
+            return RefSample {
+                x,
+                v: 0.0,
+                a: 0.0,
+                trusted: false,
+            };
+        }
         // The filter's estimate, carried to the instant (and half a hold late for a held reference).
         let n_hold = self.hold();
         let lead = if n_hold >= 2 {
@@ -243,6 +326,20 @@ impl RefState {
             0.0
         };
         let e = carry(self.est, t - self.t_est + lead);
+        // A value that outlasts the run before it shows a reference slowing down or stopping: the plan
+        // does not pass it (a quantized or held set-point is approached, never overshot).
+        if z[0] == z[1]
+            && self.run > 2 * self.runs[0]
+            && (e[0] - z[0]) * e[1] > 0.0
+            && (e[0] - z[0]) * self.changes[0] > 0.0
+        {
+            return RefSample {
+                x: z[0],
+                v: 0.0,
+                a: 0.0,
+                trusted: false,
+            };
+        }
         RefSample {
             x: e[0],
             v: e[1],
@@ -258,8 +355,11 @@ impl RefState {
             .chain(self.tz.iter())
             .chain(self.est.iter())
             .chain(self.recent.iter())
+            .chain(self.recent_t.iter())
+            .chain(self.changes.iter())
             .all(|x| x.is_finite())
             && self.v_prev.is_finite()
             && self.t_est.is_finite()
+            && self.rest.is_none_or(|x| x.is_finite())
     }
 }

@@ -1,0 +1,52 @@
+//! Traces the reference estimate ([`ims_control::reference`]) on Case 1's x_d as an integrator may
+//! deliver it: `cargo run -p ims-control --example reference_trace -- <exact|q<mm>|hold<ms>> [from] [to]`.
+//! Prints per sample: t, the smooth x_d, the sample, the estimate, its error, trusted, hold, rest.
+
+use ims_cases::Case;
+use ims_control::reference::{RefParams, RefState};
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let kind = args.get(1).map_or("exact", String::as_str);
+    let from: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(2.0);
+    let to: f64 = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(2.2);
+    let t_s = 0.005;
+    let p = RefParams {
+        t_s,
+        w: 35.0,
+        jerk: 50.0,
+    };
+    let x = |t: f64| Case::One.reference(t).x_d;
+    let seen = |k: usize| {
+        let t = k as f64 * t_s;
+        if let Some(q) = kind.strip_prefix('q') {
+            let q: f64 = q.parse::<f64>().unwrap_or(1.0) * 1e-3;
+            (x(t) / q).round() * q
+        } else if let Some(h) = kind.strip_prefix("hold") {
+            let h: f64 = h.parse::<f64>().unwrap_or(10.0) * 1e-3;
+            x((t / h + 1e-9).floor() * h)
+        } else {
+            x(t)
+        }
+    };
+    let mut s = RefState::new(seen(0));
+    for k in 0..1400 {
+        let t = k as f64 * t_s;
+        let (n, r) = s.step(&p, t, 0.0, seen(k));
+        if t >= from && t <= to {
+            println!(
+                "{t:.3} {:.6} {:.6} {:.6} {:+.4}mm v {:.4} a {:.3} trusted {} hold {} rest {:?}",
+                x(t),
+                seen(k),
+                r.x,
+                (r.x - x(t)) * 1e3,
+                r.v,
+                r.a,
+                r.trusted,
+                n.hold(),
+                n.rest.is_some()
+            );
+        }
+        s = n;
+    }
+}
