@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{be2d50a7-b967-a45a-770f-c36bc3ad89b2}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{cd5f16c1-f296-3d13-db3e-4e5b3d412986}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -466,7 +466,7 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ref_w" valueReference="124" description="Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own differences cannot be trusted (held, quantized, noisy references or missed updates)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="1" max="1000" start="35"/>
+      <Real unit="rad/s" min="1" max="1000" start="45"/>
     </ScalarVariable>
     <ScalarVariable name="ref_jerk" valueReference="125" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s3" min="0" max="1000000" start="50"/>

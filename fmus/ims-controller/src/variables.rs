@@ -285,7 +285,7 @@ ims_fmu::variables! {
     parameter reference_mode => control.reference_mode: Integer = 1, range 1..=2;
     /// Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own
     /// differences cannot be trusted (held, quantized, noisy references or missed updates)
-    parameter ref_w => control.ref_w: Real = 35.0, unit "rad/s", range 1.0..=1e3;
+    parameter ref_w => control.ref_w: Real = 45.0, unit "rad/s", range 1.0..=1e3;
     /// Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate
     /// replaces the differences
     parameter ref_jerk => control.ref_jerk: Real = 50.0, unit "m/s3", range 0.0..=1e6;

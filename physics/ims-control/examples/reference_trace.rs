@@ -3,7 +3,10 @@
 //! Prints per sample: t, the smooth x_d, the sample, the estimate, its error, trusted, hold, rest.
 
 use ims_cases::Case;
+use ims_control::planner::{step_in_stroke, Limits};
 use ims_control::reference::{RefParams, RefState};
+use ims_control::ControllerParams;
+use nalgebra::Vector2;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -30,12 +33,27 @@ fn main() {
         }
     };
     let mut s = RefState::new(seen(0));
+    let c = ControllerParams::default();
+    let lim = Limits {
+        t_s,
+        v_min: c.v_min,
+        v_max: c.v_max,
+        a_min: c.a_min,
+        a_max: c.a_max,
+        ff_guard: c.ff_guard,
+    };
+    let mut xr = Vector2::new(seen(0), 0.0);
     for k in 0..1400 {
         let t = k as f64 * t_s;
         let (n, r) = s.step(&p, t, 0.0, seen(k));
+        let a_ref = if r.trusted { r.a } else { r.a.clamp(-0.75, 0.75) };
+        let plan = xr;
+        if let Some(st) = step_in_stroke(&lim, &c.stroke(), xr, r.x, r.v, a_ref) {
+            xr = st.next;
+        }
         if t >= from && t <= to {
             println!(
-                "{t:.3} {:.6} {:.6} {:.6} {:+.4}mm v {:.4} a {:.3} trusted {} hold {} rest {:?}",
+                "{t:.3} {:.6} {:.6} {:.6} {:+.4}mm v {:.4} a {:.3} trusted {} hold {} rest {:?} x_r {:+.4}mm v_r {:.4}",
                 x(t),
                 seen(k),
                 r.x,
@@ -44,7 +62,9 @@ fn main() {
                 r.a,
                 r.trusted,
                 n.hold(),
-                n.rest.is_some()
+                n.rest.is_some(),
+                (plan[0] - x(t)) * 1e3,
+                plan[1]
             );
         }
         s = n;

@@ -237,7 +237,7 @@ impl Default for ControllerParams {
 }
 
 /// Default bandwidth of the reference's tracking filter [rad/s].
-pub const REF_W_DEFAULT: f64 = 35.0;
+pub const REF_W_DEFAULT: f64 = 45.0;
 /// Default largest trusted jerk of the differenced reference [m/s^3].
 pub const REF_JERK_DEFAULT: f64 = 50.0;
 

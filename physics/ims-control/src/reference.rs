@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 /// T_s = 5 ms).
 pub const HOLD_MAX: usize = 16;
 
-/// Most rough samples (differenced jerk beyond `ref_jerk`) among the last HOLD_MAX for the reference to
+/// Most rough samples (differenced jerk beyond `ref_jerk`) among the last 64 for the reference to
 /// still count as exact: one kink of a piecewise-smooth reference makes three, one jump four.
 const ROUGH_MAX: u32 = 4;
 
@@ -89,16 +89,17 @@ pub struct RefState {
     pub run: u32,
     /// Lengths of the last three completed runs, newest first.
     pub runs: [u32; 3],
-    /// The last two changes of value, newest first \[m\].
-    pub changes: [f64; 2],
+    /// The last three changes of value, newest first \[m\].
+    pub changes: [f64; 3],
     /// The last HOLD_MAX new samples and their timestamps, newest first [m, s].
     pub recent: [f64; HOLD_MAX],
     /// Timestamps of `recent` \[s\].
     pub recent_t: [f64; HOLD_MAX],
     /// Whether the last sample used the reference's own differences.
     pub trusted: bool,
-    /// Which of the last HOLD_MAX new samples were rough (bit i: i samples ago).
-    pub rough: u32,
+    /// Which of the last 64 new samples were rough (bit i: i samples ago). A quantized reference can
+    /// step evenly for a while (its differences then look smooth), but not for 64 samples.
+    pub rough: u64,
     /// Which of the last four new samples were a single repetition while moving (a missed update).
     pub missed: u32,
     /// A noisy reference at rest: the position it rests at \[m\] (None while it moves).
@@ -153,7 +154,7 @@ impl RefState {
             t_est: 0.0,
             run: 1,
             runs: [0; 3],
-            changes: [0.0; 2],
+            changes: [0.0; 3],
             recent: [x_d; HOLD_MAX],
             recent_t: [0.0; HOLD_MAX],
             trusted: true,
@@ -163,10 +164,12 @@ impl RefState {
         }
     }
 
-    /// Whether the last two changes of value had the same size: a quantized reference, not a held one.
+    /// Whether the last three changes of value had the same size: a quantized reference, not a held one
+    /// (two equal changes also occur around a held reference's inflection point).
     fn quantized(&self) -> bool {
-        let [c0, c1] = self.changes;
-        c0 != 0.0 && libm::fabs(libm::fabs(c0) - libm::fabs(c1)) <= 1e-9 * libm::fabs(c0)
+        let [c0, c1, c2] = self.changes.map(libm::fabs);
+        let eq = |a: f64, b: f64| libm::fabs(a - b) <= 1e-9 * c0;
+        c0 != 0.0 && eq(c0, c1) && eq(c0, c2)
     }
 
     /// Samples per hold of a held reference (1 when it is not held): the last two runs between changes
@@ -202,7 +205,7 @@ impl RefState {
         } else {
             self.runs = [self.run, self.runs[0], self.runs[1]];
             self.run = 1;
-            self.changes = [x_d - self.z[0], self.changes[0]];
+            self.changes = [x_d - self.z[0], self.changes[0], self.changes[1]];
         }
         self.z = [x_d, self.z[0], self.z[1], self.z[2]];
         self.tz = [tau, self.tz[0], self.tz[1], self.tz[2]];
@@ -231,7 +234,7 @@ impl RefState {
         let (mean, slope, se, se_mean) = line(&self.recent, &self.recent_t);
         let s = libm::fabs(slope);
         self.rest = match self.rest {
-            Some(_) if !(s <= REST_OUT * se) => None,
+            Some(_) if s > REST_OUT * se || s.is_nan() => None,
             Some(x) if libm::fabs(mean - x) > REST_IN * se_mean => Some(mean),
             Some(x) => Some(x),
             None if s <= REST_IN * se && self.n >= 4 => Some(mean),
@@ -268,7 +271,7 @@ impl RefState {
             let jerk = (a0 - a1) / (0.5 * (tz[0] + tz[1] - tz[2] - tz[3]));
             let smooth = jerk.is_finite() && libm::fabs(jerk) <= p.jerk;
             if fresh {
-                self.rough = ((self.rough << 1) | u32::from(!smooth)) & ((1 << HOLD_MAX) - 1);
+                self.rough = (self.rough << 1) | u64::from(!smooth);
             }
             // Exact but for an isolated kink or jump (the differences then carry it, as the paper's do),
             // not a repeated value inside the stencil, and not a value constant for no longer than the
