@@ -63,7 +63,23 @@ pub fn descriptions(root: &Path) -> Result<Vec<(PathBuf, String)>, String> {
         params.push_str(&(f.parameters)());
     }
     out.push((root.join("docs").join("parameters.md"), params));
+    out.push((root.join("tools").join("ims_cosim").join("cases.json"), cases_json()));
     Ok(out)
+}
+
+/// The cases' lengths for the Python tools (`ims_cosim.cases`), from `ims_cases`, their one source.
+fn cases_json() -> String {
+    let cases: serde_json::Map<String, serde_json::Value> = ims_cases::Case::ALL
+        .iter()
+        .map(|c| (c.number().to_string(), serde_json::json!({ "stop": c.stop_time() })))
+        .collect();
+    let doc = serde_json::json!({
+        "generated": "by `cargo run -p fmu-build -- --write-descriptions` from physics/ims-cases; do not edit by hand",
+        "cases": cases,
+    });
+    let mut text = serde_json::to_string_pretty(&doc).unwrap_or_default();
+    text.push('\n');
+    text
 }
 
 /// Writes `target/fmu/<id>.fmu` with the libraries of `platforms` (built beforehand), the stamped

@@ -4,6 +4,8 @@ The formulas are those of the project's docs/cases.md: piecewise definitions, ri
 breakpoints.
 """
 
+from ims_cosim.cases import STOP
+
 
 def _quintic(t, t0, dur, x0, x1):
     tau = min(max((t - t0) / dur, 0.0), 1.0)
@@ -63,4 +65,5 @@ def case3(t):
     return x, v, -10e3
 
 
-CASES = {1: (case1, 7.0), 2: (case2, 7.5), 3: (case3, 4.0)}
+# The formulas are the independent part; how long each case runs is the tools' (physics/ims-cases).
+CASES = {n: (f, STOP[n]) for n, f in ((1, case1), (2, case2), (3, case3))}

@@ -35,45 +35,34 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 import numpy as np
 
 from ims_cosim import robust_metrics as RM
-from ims_cosim.cosim import FMU_DIR, ROOT, STOP, run
+from ims_cosim.cases import STOP
+from ims_cosim.cosim import FMU_DIR, ROOT, run
+from ims_cosim.robust_sets import SETS
 from ims_cosim.sensor import Sensor, SensorSpec
 
 from . import backends, paths
 
-H = 0.005
-MASTERS = ("gauss-seidel", "jacobi")
-MODES = (1, 2, 4)
+# The sets: tools/ims_cosim/robustness.toml (ims_cosim.robust_sets), which the physics harness reads too.
+H = SETS["step"]
+MASTERS = tuple(SETS["masters"])
+MODES = tuple(SETS["modes"])
 
 # The controller's assumed plant (its defaults): the Monte Carlo plants are drawn around these values.
-ASSUMED = {"m": 400.0, "b": 2000.0, "beta_e": 0.8e9, "V01": 0.5e-3, "V02": 0.5e-3, "kv1": 1.78e-6, "kv2": 1.78e-6}
-MC_FACTORS = (
-    ("m", 0.5, 1.5),
-    ("b", 0.5, 1.5),
-    ("beta_e", 0.5, 1.5),
-    ("V01", 0.5, 1.5),
-    ("V02", 0.5, 1.5),
-    ("kv1", 0.7, 1.3),
-    ("kv2", 0.7, 1.3),
-)
-MC_TAU_MAX = 0.020
-MC_PLANTS, MC_PLANTS_QUICK = 100, 20
-
-SENSING = {
-    "S1": {
-        "sensor": {"x_quant": 1e-6, "x_noise": 5e-6, "p_noise": 0.05e6, "velocity": "unused", "delay": 1},
-        "controller": {"velocity_source": 2},
-    },
-    "S2": {"sensor": {"velocity": "measured", "v_noise": 2e-3, "delay": 2}, "controller": {}},
-    "S3": {"sensor": {"velocity": "difference", "x_quant": 1e-6, "delay": 1}, "controller": {}},
-}
-VALVE_TAUS = (0.010, 0.020)
-KV = ASSUMED["kv1"]
+ASSUMED = dict(SETS["assumed"])
+MC_FACTORS = tuple((f["name"], *f["range"]) for f in SETS["mc"]["factors"])
+MC_TAU_MAX = SETS["mc"]["tau_spool_max"]
+MC_PLANTS, MC_PLANTS_QUICK = SETS["mc"]["plants"], SETS["mc"]["plants_quick"]
+MC_CASES = tuple(SETS["mc"]["cases"])
+SENSING = SETS["sensing"]
+VALVE_TAUS = tuple(SETS["valve"]["tau_spool"])
+VALVE_CASES = tuple(SETS["valve"]["cases"])
+# Each margin: (plant values, cases); `scale` multiplies the assumed value.
 MARGINS = {
-    "soft400": ({"beta_e": 0.25e9}, (1, 3)),
-    "soft600": ({"beta_e": 0.4e9, "m": 600.0}, (1, 3)),
-    "kv2x0.5": ({"kv2": 0.5 * KV}, (1,)),
-    "kv1x0.7": ({"kv1": 0.7 * KV}, (1,)),
-    "kv1x1.3": ({"kv1": 1.3 * KV}, (1,)),
+    name: (
+        {**m.get("plant", {}), **{k: ASSUMED[k] * f for k, f in m.get("scale", {}).items()}},
+        tuple(m["cases"]),
+    )
+    for name, m in SETS["margins"].items()
 }
 
 
@@ -150,12 +139,12 @@ def campaign(quick=False, seed=1, n_plants=None):
                     )
                 )
     for tau in VALVE_TAUS:
-        for case in (1, 2, 3):
+        for case in VALVE_CASES:
             for master in MASTERS:
                 for mode in MODES:
                     out.append(config("valve", f"tau{tau * 1e3:g}ms", case, mode, master, plant={"tau_spool": tau}))
     for k, plant in enumerate(mc_plants(n_plants, seed)):
-        for case in (1, 3):
+        for case in MC_CASES:
             for mode in MODES:
                 out.append(
                     config("mc", f"plant{k}", case, mode, "gauss-seidel", plant=plant, keep=False, plant_index=k)

@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ims_cosim.cases import STOP
+
 from . import metrics as MET
 
 MASTERS = ("gauss-seidel", "jacobi")
@@ -184,7 +186,7 @@ def parse(text, fmu_dir, source="spec"):
     step = _number("experiment.step", exp.get("step", 0.005))
     if step <= 0:
         _err("experiment.step", f"must be > 0, not {step!r}")
-    stop = _number("experiment.stop", exp.get("stop", {1: 7.0, 2: 7.5, 3: 4.0}[case]))
+    stop = _number("experiment.stop", exp.get("stop", STOP[case]))
     if stop < step:
         _err("experiment.stop", f"must be >= the step ({step}), not {stop!r}")
     runs = _number("experiment.runs", exp.get("runs", 1), integer=True)

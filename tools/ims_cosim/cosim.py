@@ -32,6 +32,7 @@ from fmpy.fmi2 import FMU2Slave
 from ims_batch import paths
 
 from . import ssv
+from .cases import STOP
 
 MASTERS = ("gauss-seidel", "jacobi")
 ROOT = paths.project_root()
@@ -56,7 +57,6 @@ CTRL_OUT = [
     "theta_hat_3",
 ]
 COLUMNS = ["t"] + SCEN_OUT + PLANT_OUT + CTRL_OUT + ["fault"]
-STOP = {1: 7.0, 2: 7.5, 3: 4.0}
 
 # Raw FMI 2.0 entry points, every pointer as an address (int): the loop passes addresses into numpy arrays.
 _RW = CFUNCTYPE(c_int, c_void_p, c_void_p, c_size_t, c_void_p)  # fmi2Get/SetReal, fmi2GetInteger

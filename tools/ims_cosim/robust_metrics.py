@@ -14,14 +14,17 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import metrics as M
+from .cases import STOP
+from .robust_sets import SETS
 
 RECORDED = ("t", "x", "x_dot", "P1", "P2", "x_d", "x_r", "z1", "u_v1", "u_v2", "F_hat", "F_ext", "fault")
 
 PS = M.PS  # plant supply pressure (Pa)
 RMS_WINDOW = (2.0, 7.0)  # Case 1, from the load step on
-HOLD = {1: (6.5, 7.0), 2: (7.0, 7.5), 3: (3.5, 4.0)}  # final hold of each case (last 0.5 s, at rest)
-HOLD_P2P_MAX = 20e-6  # peak-to-peak of the plant's true x in the hold (m), strictly below
-HOLD_TV_MAX = 0.2  # TV(u_v1) / window length in the hold (1/s), strictly below
+HOLD_LENGTH = SETS["hold"]["length"]  # the final hold of each case: its last HOLD_LENGTH seconds, at rest
+HOLD = {case: (stop - HOLD_LENGTH, stop) for case, stop in STOP.items()}
+HOLD_P2P_MAX = SETS["hold"]["p2p_max"]  # peak-to-peak of the plant's true x in the hold (m), strictly below
+HOLD_TV_MAX = SETS["hold"]["tv_max"]  # TV(u_v1) / window length in the hold (1/s), strictly below
 LOAD_BAND = 0.05  # |F_hat - F_ext| <= 5 % of the 32 kN load ...
 NOMINAL_LOAD_ENTRY = 0.75  # ... entered no later than this after the step (s), nominal
 SENSING_LOAD_ENTRY = 1.5  # ... with realistic sensing (s)

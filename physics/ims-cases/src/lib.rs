@@ -36,6 +36,9 @@ pub struct Reference {
 }
 
 impl Case {
+    /// The paper's three cases, in order.
+    pub const ALL: [Case; 3] = [Case::One, Case::Two, Case::Three];
+
     /// The case with the paper's number (1, 2 or 3).
     pub fn from_number(n: i64) -> Option<Case> {
         match n {
@@ -55,7 +58,8 @@ impl Case {
         }
     }
 
-    /// Length of the case \[s\].
+    /// Length of the case \[s\]: the one source of every tool's stop time (the Python tools read it from
+    /// `tools/ims_cosim/cases.json`, which fmu-build generates from here).
     pub fn stop_time(self) -> f64 {
         match self {
             Case::One => 7.0,

@@ -175,3 +175,22 @@ fn plant_mismatch_subset() {
         );
     }
 }
+
+/// The sets' assumed plant (around which the Monte Carlo draws) is the one the controller starts from: its
+/// initial estimate theta_hat_0 = [1/m, b/m, 0, beta_e, 0, 0] (eq. 7), its volumes and valve gains.
+#[test]
+fn the_sets_assume_the_controllers_plant() {
+    let (a, cp) = (&sets().assumed, ControllerParams::default());
+    let th = cp.theta_hat_0;
+    assert_eq!(a.len(), 7, "assumed: {a:?}");
+    assert_eq!(1.0 / a["m"], th[0], "assumed.m");
+    assert_eq!(a["b"] / a["m"], th[1], "assumed.b");
+    assert_eq!(a["beta_e"], th[3], "assumed.beta_e");
+    for (name, value) in [("V01", cp.V01), ("V02", cp.V02), ("kv1", cp.kv1), ("kv2", cp.kv2)] {
+        assert_eq!(a[name], value, "assumed.{name}");
+    }
+    // Every factor names an assumed parameter, in a range around 1.
+    for f in &sets().mc.factors {
+        assert!(a.contains_key(&f.name) && f.range[0] < 1.0 && 1.0 < f.range[1], "{f:?}");
+    }
+}

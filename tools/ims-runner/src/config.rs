@@ -104,14 +104,9 @@ pub struct RunConfig {
     pub record: Vec<String>,
 }
 
-/// Each case's length \[s\], as in the paper.
+/// Each case's length \[s\] (crate `ims-cases`).
 pub fn case_stop(case: i32) -> Option<f64> {
-    match case {
-        1 => Some(7.0),
-        2 => Some(7.5),
-        3 => Some(4.0),
-        _ => None,
-    }
+    ims_cases::Case::from_number(case.into()).map(ims_cases::Case::stop_time)
 }
 
 impl RunConfig {

@@ -14,6 +14,9 @@ use ims_cases::Case;
 use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs};
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance, DEFAULT_TOLERANCE};
 use ims_sensor::{Sensor, SensorParams, Signals, Velocity};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::sync::OnceLock;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Master {
@@ -51,30 +54,85 @@ pub struct Run {
     pub plant_error: bool,
 }
 
-/// Sensing cases of the robustness targets.
+/// The robustness campaign's sets, the file the FMU campaign (tools/robustness.py) reads too.
+const SETS_TOML: &str = include_str!("../../../../tools/ims_cosim/robustness.toml");
+
+/// What the harness takes from the sets; the rest of the file is the FMU campaign's.
+#[derive(Debug, Deserialize)]
+pub struct Sets {
+    pub hold: Hold,
+    /// The controller's assumed plant, by parameter name.
+    pub assumed: BTreeMap<String, f64>,
+    pub sensing: BTreeMap<String, Sensing>,
+    pub mc: MonteCarlo,
+}
+
+/// The final hold of each case and the no-limit-cycle criterion.
+#[derive(Debug, Deserialize)]
+pub struct Hold {
+    /// The last `length` seconds of the case \[s\].
+    pub length: f64,
+    /// Peak-to-peak of x, strictly below \[m\].
+    pub p2p_max: f64,
+    /// TV(u_v1) per second, strictly below [1/s].
+    pub tv_max: f64,
+}
+
+/// One sensing case: the measurement chain and the controller parameters set for it.
+#[derive(Debug, Deserialize)]
+pub struct Sensing {
+    pub sensor: SensorSpec,
+    #[serde(default)]
+    pub controller: BTreeMap<String, f64>,
+}
+
+/// [`SensorParams`] as the sets write them (absent fields: the ideal sensor's).
+#[derive(Debug, Default, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SensorSpec {
+    x_quant: f64,
+    x_noise: f64,
+    p_noise: f64,
+    v_noise: f64,
+    delay: usize,
+    velocity: Option<String>,
+}
+
+/// The plant-mismatch Monte Carlo: factors on the assumed values, drawn in order, then tau_spool.
+#[derive(Debug, Deserialize)]
+pub struct MonteCarlo {
+    pub tau_spool_max: f64,
+    pub factors: Vec<Factor>,
+}
+
+#[derive(Debug, Deserialize)]
+pub struct Factor {
+    pub name: String,
+    pub range: [f64; 2],
+}
+
+/// The sets, parsed once (the file is part of the source: a broken one fails every test that uses it).
+pub fn sets() -> &'static Sets {
+    static SETS: OnceLock<Sets> = OnceLock::new();
+    SETS.get_or_init(|| toml::from_str(SETS_TOML).expect("tools/ims_cosim/robustness.toml"))
+}
+
+/// A sensing case of the sets by name (S1, S2, S3); any other name is the ideal sensor.
 pub fn sensing(name: &str) -> SensorParams {
-    match name {
-        "S1" => SensorParams {
-            x_quant: 1e-6,
-            x_noise: 5e-6,
-            p_noise: 0.05e6,
-            delay: 1,
-            velocity: Velocity::Unused,
-            ..SensorParams::default()
-        },
-        "S2" => SensorParams {
-            v_noise: 2e-3,
-            delay: 2,
-            velocity: Velocity::Measured,
-            ..SensorParams::default()
-        },
-        "S3" => SensorParams {
-            x_quant: 1e-6,
-            delay: 1,
-            velocity: Velocity::Difference,
-            ..SensorParams::default()
-        },
-        _ => SensorParams::default(),
+    let Some(s) = sets().sensing.get(name) else {
+        return SensorParams::default();
+    };
+    let s = &s.sensor;
+    let velocity = s.velocity.as_deref().map_or(Velocity::Measured, |v| {
+        Velocity::from_name(v).unwrap_or_else(|| panic!("sensing.{name}: velocity {v:?}"))
+    });
+    SensorParams {
+        x_quant: s.x_quant,
+        x_noise: s.x_noise,
+        p_noise: s.p_noise,
+        v_noise: s.v_noise,
+        delay: s.delay,
+        velocity,
     }
 }
 
@@ -214,12 +272,10 @@ impl Run {
         self.rms(t0, t1, |s| s.x - s.out.x_r)
     }
 
+    /// The final hold: the sets' last `hold.length` seconds of the case, at rest \[s\].
     pub fn hold_window(&self) -> (f64, f64) {
-        match self.case {
-            Case::One => (6.5, 7.0),
-            Case::Two => (7.0, 7.5),
-            Case::Three => (3.5, 4.0),
-        }
+        let t1 = self.case.stop_time();
+        (t1 - sets().hold.length, t1)
     }
 
     /// Peak-to-peak of the plant's x in the final hold \[m\].
@@ -238,7 +294,8 @@ impl Run {
     }
 
     pub fn holds(&self) -> bool {
-        self.hold_p2p() < 20e-6 && self.hold_tv_u1() < 0.2
+        let hold = &sets().hold;
+        self.hold_p2p() < hold.p2p_max && self.hold_tv_u1() < hold.tv_max
     }
 
     /// (min, max) of both chamber pressures over the run \[Pa\].
@@ -302,20 +359,26 @@ impl Rng {
     }
 }
 
-/// Plant `i` of the mismatch Monte Carlo: m, b, beta_e, V01, V02 x U(0.5, 1.5) around the controller's
-/// assumed values (400 kg, 2000 N s/m, 0.8 GPa, 0.5 L); kv1, kv2 x U(0.7, 1.3); tau_spool U(0, 20 ms).
+/// Plant `seed` of the mismatch Monte Carlo: each factor of the sets drawn uniformly in its range, in order,
+/// times the assumed value; then tau_spool uniformly in [0, tau_spool_max].
 pub fn mc_plant(seed: u64) -> PlantParams {
+    let sets = sets();
     let mut r = Rng::new(seed);
-    let d = PlantParams::default();
-    PlantParams {
-        m: 400.0 * r.uniform(0.5, 1.5),
-        b: 2000.0 * r.uniform(0.5, 1.5),
-        beta_e: 0.8e9 * r.uniform(0.5, 1.5),
-        V01: 5e-4 * r.uniform(0.5, 1.5),
-        V02: 5e-4 * r.uniform(0.5, 1.5),
-        kv1: 1.78e-6 * r.uniform(0.7, 1.3),
-        kv2: 1.78e-6 * r.uniform(0.7, 1.3),
-        tau_spool: r.uniform(0.0, 0.02),
-        ..d
+    let mut p = PlantParams::default();
+    for f in &sets.mc.factors {
+        let x = sets.assumed[&f.name] * r.uniform(f.range[0], f.range[1]);
+        let field = match f.name.as_str() {
+            "m" => &mut p.m,
+            "b" => &mut p.b,
+            "beta_e" => &mut p.beta_e,
+            "V01" => &mut p.V01,
+            "V02" => &mut p.V02,
+            "kv1" => &mut p.kv1,
+            "kv2" => &mut p.kv2,
+            other => panic!("mc.factors: no plant parameter {other}"),
+        };
+        *field = x;
     }
+    p.tau_spool = r.uniform(0.0, sets.mc.tau_spool_max);
+    p
 }

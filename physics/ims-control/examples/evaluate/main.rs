@@ -67,8 +67,13 @@ fn set(cp: &mut ControllerParams, kv: &str) {
 
 fn with_sensing(cp: &ControllerParams, name: &str) -> ControllerParams {
     let mut c = *cp;
-    if name == "S1" {
-        c.velocity_source = VelocitySource::Estimated;
+    for (k, &v) in sets().sensing.get(name).map(|s| &s.controller).into_iter().flatten() {
+        match k.as_str() {
+            "velocity_source" => {
+                c.velocity_source = VelocitySource::try_from(v as i32).expect("sensing: velocity_source code")
+            }
+            other => panic!("sensing.{name}.controller: the harness does not set {other}"),
+        }
     }
     if std::env::var("NO_DELAY_COMP").is_err() {
         c.meas_delay = sensing(name).delay as u32;
