@@ -1,14 +1,15 @@
 """Per-run metrics of a campaign, from the recorded signals (one definition for every runner).
 
 Each metric names the signals it needs; windowed metrics use the samples with t0 <= t <= t1 of the spec's
-`experiment.window` (default: the whole run). Units are in the names.
+`experiment.window` (default: the whole run). Units are in the names. The window and the reductions (RMS,
+max |.|, total variation) are ims_cosim.metrics', the one definition every metrics module of the tools uses.
 """
 
 from dataclasses import dataclass
 
 import numpy as np
 
-EPS_T = 1e-9  # slack on window edges: sample times come from an accumulated t += h
+from ims_cosim import metrics as M
 
 
 @dataclass(frozen=True)
@@ -24,26 +25,18 @@ def _e(d):
     return d["x"] - d["x_d"]
 
 
-def _rms(v):
-    return float(np.sqrt(np.mean(v * v))) if v.size else float("nan")
-
-
-def _max_abs(v):
-    return float(np.max(np.abs(v))) if v.size else float("nan")
-
-
 def _tv_rate(d):
     u, t = d["u_v1"], d["t"]
-    return float(np.sum(np.abs(np.diff(u))) / (t[-1] - t[0])) if u.size > 1 else float("nan")
+    return M.tv_of(u) / (t[-1] - t[0]) if u.size > 1 else float("nan")
 
 
 METRICS = {
-    "rms_e_mm": Metric(("x", "x_d"), "RMS of the tracking error x - x_d (mm)", lambda d: 1e3 * _rms(_e(d))),
-    "max_abs_e_mm": Metric(("x", "x_d"), "max |x - x_d| (mm)", lambda d: 1e3 * _max_abs(_e(d))),
+    "rms_e_mm": Metric(("x", "x_d"), "RMS of the tracking error x - x_d (mm)", lambda d: 1e3 * M.rms_of(_e(d))),
+    "max_abs_e_mm": Metric(("x", "x_d"), "max |x - x_d| (mm)", lambda d: 1e3 * M.max_abs_of(_e(d))),
     "final_abs_e_mm": Metric(
         ("x", "x_d"), "|x - x_d| at the end of the run (mm)", lambda d: 1e3 * abs(float(_e(d)[-1])), windowed=False
     ),
-    "rms_z1_mm": Metric(("z1",), "RMS of the controller's z1 = x - x_r (mm)", lambda d: 1e3 * _rms(d["z1"])),
+    "rms_z1_mm": Metric(("z1",), "RMS of the controller's z1 = x - x_r (mm)", lambda d: 1e3 * M.rms_of(d["z1"])),
     "P_max_MPa": Metric(
         ("P1", "P2"),
         "highest chamber pressure (MPa)",
@@ -83,8 +76,7 @@ METRICS = {
 
 def compute(names, signals, window):
     """{name: value} of the metrics `names` from `signals` ({name: array}, with `t`)."""
-    t = signals["t"]
-    mask = (t >= window[0] - EPS_T) & (t <= window[1] + EPS_T)
+    mask = M.window(signals, *window)
     inside = {k: v[mask] for k, v in signals.items()}
     out = {}
     for name in names:

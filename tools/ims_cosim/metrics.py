@@ -46,18 +46,33 @@ def window(d, t0, t1):
     return (t >= t0 - EPS_T) & (t <= t1 + EPS_T)
 
 
+# The one definition of each reduction, on a plain array: every metrics module of the tools (the paper's
+# claims here, the robustness campaign's, the campaign engine's) uses these. NaN for no samples.
+def rms_of(v):
+    """sqrt(mean(v^2))."""
+    return float(np.sqrt(np.mean(v * v))) if v.size else float("nan")
+
+
+def max_abs_of(v):
+    return float(np.max(np.abs(v))) if v.size else float("nan")
+
+
+def tv_of(v):
+    """Total variation: the sum of |differences| of consecutive samples."""
+    return float(np.sum(np.abs(np.diff(v))))
+
+
 def rms(d, col, t0, t1):
-    v = d[col][window(d, t0, t1)]
-    return float(np.sqrt(np.mean(v * v)))
+    return rms_of(d[col][window(d, t0, t1)])
 
 
 def max_abs(d, col, t0=-np.inf, t1=np.inf):
-    return float(np.max(np.abs(d[col][window(d, t0, t1)])))
+    return max_abs_of(d[col][window(d, t0, t1)])
 
 
 def total_variation(d, col, t0, t1):
     """Sum of |differences| of consecutive samples of `col` inside [t0, t1]."""
-    return float(np.sum(np.abs(np.diff(d[col][window(d, t0, t1)]))))
+    return tv_of(d[col][window(d, t0, t1)])
 
 
 # ---------------------------------------------------------------- Case 1

@@ -49,8 +49,7 @@ def window(d, t0, t1):
 def rms_error(d, t0, t1):
     """RMS(x - x_d) over [t0, t1], with the plant's true x."""
     w = window(d, t0, t1)
-    e = d["x"][w] - d["x_d"][w]
-    return float(np.sqrt(np.mean(e * e)))
+    return M.rms_of(d["x"][w] - d["x_d"][w])
 
 
 def rms_z1_ctrl(d, t0, t1):
@@ -108,7 +107,7 @@ def run_metrics(d, case):
         "fault_samples": fault_samples(d),
         "hold_p2p": peak_to_peak(d, "x", h0, h1),
         "hold_tv_u1": tv_rate(d, "u_v1", h0, h1),
-        "max_abs_e": M.max_abs(dict(d, e=d["x"] - d["x_d"]), "e"),
+        "max_abs_e": M.max_abs_of(d["x"] - d["x_d"]),
         "F_hat_final": float(d["F_hat"][-1]),
         "load_final_err": final_load_error(d),
     }
