@@ -56,3 +56,32 @@ def test_native_equals_fmpy_without_noise(controller_fmu, cfg):
             assert m_n[k] == pytest.approx(v, rel=1e-9, abs=1e-15), k
         else:
             assert m_n[k] == v or (isinstance(v, float) and math.isnan(v) and math.isnan(m_n[k])), k
+
+
+@pytest.mark.parametrize("name", ["S1", "S2"])
+def test_noisy_sensing_has_the_same_statistics_in_both_runners(controller_fmu, name):
+    """The noisy sensing cases: the Rust sensor (native runner) and its Python twin (fmpy) draw different
+    realizations, with the same statistics: the noise of each reading, and the tracking error it causes."""
+    (cfg,) = [
+        c
+        for c in R.campaign(quick=True)
+        if (c["set"], c["group"], c["mode"], c["master"]) == ("sensing", name, 1, "gauss-seidel")
+    ]
+    fmu_dir = controller_fmu.parent
+    runs = {r: R.simulate(cfg, fmu_dir, runner=r) for r in ("native", "fmpy")}
+    delay = cfg["sensor"]["delay"]
+    for signal, true, key in (
+        ("x_meas", "x", "x_noise"),
+        ("P1_meas", "P1", "p_noise"),
+        ("x_dot_meas", "x_dot", "v_noise"),
+    ):
+        sigma = cfg["sensor"].get(key, 0.0)
+        if sigma == 0.0:
+            continue
+        for runner, (_, s, _) in runs.items():
+            # Reading k reaches the controller at k + delay; the last point has no reading.
+            noise = s[signal][delay:-1] - s[true][: len(s[true]) - delay - 1]
+            assert np.std(noise) == pytest.approx(sigma, rel=0.1), (runner, signal)
+            assert abs(np.mean(noise)) < 0.1 * sigma, (runner, signal)
+    (m_n, _, _), (m_f, _, _) = runs["native"], runs["fmpy"]
+    assert m_n["rms_e"] == pytest.approx(m_f["rms_e"], rel=0.25)

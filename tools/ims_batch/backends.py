@@ -157,10 +157,13 @@ def _fmpy_one(cfg, fmu_dir):
     if unknown:
         raise KeyError(f"record: the fmpy runner has no signal {unknown} (it has {COLUMNS + MEASURED})")
     sensor = None
-    if cfg.get("sensor"):
+    measured = any(r in MEASURED for r in record)
+    if cfg.get("sensor") or measured:
         from ims_cosim.sensor import Sensor  # the Python twin of physics/ims-sensor
 
-        sensor = Sensor(dict(cfg["sensor"]), cfg["step"], cfg["seed"])
+        # Also the ideal one when the readings are recorded: its history is what was fed (NaN where nothing
+        # was, as at the last point), as the native runner records it.
+        sensor = Sensor(dict(cfg.get("sensor") or {}), cfg["step"], cfg["seed"])
     ctrl = dict(cfg.get("controller", {}))
     mode = int(ctrl.pop("mode", 1))
     d = run(
@@ -175,13 +178,10 @@ def _fmpy_one(cfg, fmu_dir):
         sensor=sensor,
     )
     signals = {k: d[k] for k in record if k in COLUMNS}
-    if any(r in MEASURED for r in record):
+    if measured:
         fed = np.full((len(d["t"]), 4), np.nan)
-        if sensor is not None:
-            hist = np.array(sensor.history)
-            fed[: len(hist)] = hist
-        else:
-            fed[:] = np.column_stack([d["x"], d["x_dot"], d["P1"], d["P2"]])
+        hist = np.array(sensor.history)
+        fed[: len(hist)] = hist
         for i, name in enumerate(MEASURED):
             if name in record:
                 signals[name] = fed[:, i]

@@ -6,6 +6,7 @@ keeps them for every batch it gets. All sampling is done before the first task (
 does not depend on the number of workers or on the order in which batches finish.
 """
 
+import functools
 import json
 import logging
 import math
@@ -105,11 +106,11 @@ class _Losses:
             return sum(len(e["tasks"]) for e in self.events)
 
 
-def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
-    """Submits the batches, collects every run's row exactly once; returns (rows, run seconds, losses)."""
+def _distribute(client, configs, reduce, runner, fmu_dir, batch, bar, log):
+    """Submits the batches, collects every run's record exactly once; returns (records, run seconds, losses)."""
     from dask.distributed import as_completed
 
-    n = len(runs)
+    n = len(configs)
     # The FMU bundle is a task of the graph rather than scattered data: the scheduler keeps its bytes, one
     # worker computes it, the others copy it from a peer, and if every worker holding it is lost the
     # scheduler computes it again (scattered data would be gone).
@@ -120,38 +121,99 @@ def _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log):
     futures, pending = [], {}
     for start in range(0, n, batch):
         idx = list(range(start, min(n, start + batch)))
-        futures.append(
-            client.submit(
-                worker.task, runner, idx, [runs[i][1] for i in idx], bundle, spec.metrics, spec.window, pure=False
-            )
-        )
+        futures.append(client.submit(worker.task, runner, idx, [configs[i] for i in idx], bundle, reduce, pure=False))
         pending[futures[-1].key] = idx
-    rows, run_seconds = [None] * n, []
+    records, run_seconds = [None] * n, []
     done = as_completed(futures)
     del futures
     for fut in done:
         idx = pending.pop(fut.key)
         try:
             part, secs = fut.result()
-        except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the batch's runs are failed rows
-            part = [
-                worker.row(i, worker.error_result(f"{type(e).__name__}: {e}"), spec.metrics, spec.window)[0]
-                for i in idx
-            ]
+        except Exception as e:  # noqa: BLE001 - e.g. KilledWorker: the batch's runs are failed records
+            part = [reduce(i, worker.error_result(f"{type(e).__name__}: {e}")) for i in idx]
             secs = []
         fut.release()  # the result is here: a worker lost from now on costs no recomputation
-        for r in part:
-            if rows[r["run"]] is not None:
-                raise RuntimeError(f"run {r['run']} came back twice")
-            rows[r["run"]] = r
+        for i, r in zip(idx, part):
+            if records[i] is not None:
+                raise RuntimeError(f"run {i} came back twice")
+            records[i] = r
         run_seconds += secs
         if bar:
             bar.update(len(part))
-    missing = [i for i, r in enumerate(rows) if r is None]
+    missing = [i for i, r in enumerate(records) if r is None]
     if missing:
         raise RuntimeError(f"{len(missing)} run(s) never came back, e.g. run {missing[0]}")
     client.unsubscribe_topic("all")
-    return rows, run_seconds, losses
+    return records, run_seconds, losses
+
+
+def distribute(
+    configs,
+    reduce,
+    runner="native",
+    workers=None,
+    scheduler=None,
+    fmu_dir=FMU_DIR,
+    batch_size=None,
+    progress=True,
+    log=print,
+    sec=None,
+):
+    """The engine: runs the runner configs `configs` (backends.py) on a Dask cluster, a LocalCluster of
+    `workers` processes unless `scheduler` names one, and returns (records, info). `reduce(index, result)`, a
+    picklable function of the installed package, turns each run's result into its record on the worker;
+    records come back in the order of `configs`, one per run, a failed run as a record of its error."""
+    if runner not in backends.RUNNERS:
+        raise ValueError(f"runner must be one of {backends.RUNNERS}, not {runner!r}")
+    if runner == "native" and scheduler is None:
+        backends.build_native(log)  # the local cluster's workers are this installation
+    n = len(configs)
+    client, cluster = client_for(workers, scheduler, sec)
+    bar = None
+    try:
+        if not client.scheduler_info()["workers"]:
+            log("[campaign] the scheduler has no worker yet: waiting for one")
+            client.wait_for_workers(1)
+        n_workers = len(client.scheduler_info()["workers"])
+        batch = batch_size or max(1, min(50, math.ceil(n / (4 * n_workers))))
+        log(
+            f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
+            f"{' at ' + scheduler if scheduler else ''}"
+        )
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=n, unit="run", file=sys.stderr, dynamic_ncols=True)
+        t0 = time.perf_counter()
+        records, run_seconds, losses = _distribute(client, configs, reduce, runner, fmu_dir, batch, bar, log)
+        wall = time.perf_counter() - t0
+    finally:
+        if bar:
+            bar.close()
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    info = {
+        "runs": n,
+        "runner": runner,
+        "workers": n_workers,
+        "scheduler": scheduler,
+        "batch": batch,
+        "wall_s": wall,
+        "runs_per_s": n / wall if wall > 0 else None,
+        "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
+        "workers_lost": losses.lost,
+        "workers_closed": len(losses.events) - losses.lost,
+        "tasks_retried": losses.retried,
+        "load_average_1min": os.getloadavg()[0],
+    }
+    if losses.events:
+        log(
+            f"[campaign] {losses.lost} worker(s) lost, {len(losses.events) - losses.lost} closed, "
+            f"{losses.retried} task(s) retried; every run is in the table once"
+        )
+    return records, info
 
 
 def execute(
@@ -170,37 +232,11 @@ def execute(
 
     The FMUs of `fmu_dir` travel to the workers as a content-addressed bundle (fmus.py); the workers use
     their own runner (the installed wheel's, or a checkout's build)."""
-    if runner not in backends.RUNNERS:
-        raise ValueError(f"runner must be one of {backends.RUNNERS}, not {runner!r}")
-    if runner == "native" and scheduler is None:
-        backends.build_native(log)  # the local cluster's workers are this installation
     runs = S.expand(spec)
-    n = len(runs)
-    client, cluster = client_for(workers, scheduler, sec)
-    bar = None
-    try:
-        if not client.scheduler_info()["workers"]:
-            log("[campaign] the scheduler has no worker yet: waiting for one")
-            client.wait_for_workers(1)
-        n_workers = len(client.scheduler_info()["workers"])
-        batch = batch_size or max(1, min(50, math.ceil(n / (4 * n_workers))))
-        log(
-            f"[campaign] {n} runs ({runner} runner) in batches of {batch} on {n_workers} worker(s)"
-            f"{' at ' + scheduler if scheduler else ''}"
-        )
-        if progress:
-            from tqdm import tqdm
-
-            bar = tqdm(total=n, unit="run", file=sys.stderr, dynamic_ncols=True)
-        t0 = time.perf_counter()
-        rows, run_seconds, losses = _distribute(client, spec, runs, runner, fmu_dir, batch, bar, log)
-        wall = time.perf_counter() - t0
-    finally:
-        if bar:
-            bar.close()
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    reduce = functools.partial(worker.spec_row, spec.metrics, spec.window)
+    rows, info = distribute(
+        [cfg for _, cfg in runs], reduce, runner, workers, scheduler, fmu_dir, batch_size, progress, log, sec
+    )
     for (values, cfg), r in zip(runs, rows):
         r.update(values)
         r["seed"] = cfg["seed"]
@@ -209,30 +245,11 @@ def execute(
     out.mkdir(parents=True, exist_ok=True)
     pq.write_table(table, out / "runs.parquet")
     failed = sum(r["status"] != "ok" for r in rows)
-    info = {
-        "runs": n,
-        "failed": failed,
-        "runner": runner,
-        "workers": n_workers,
-        "scheduler": scheduler,
-        "batch": batch,
-        "wall_s": wall,
-        "runs_per_s": n / wall if wall > 0 else None,
-        "mean_run_s": float(np.mean(run_seconds)) if run_seconds else None,
-        "workers_lost": losses.lost,
-        "workers_closed": len(losses.events) - losses.lost,
-        "tasks_retried": losses.retried,
-        "load_average_1min": os.getloadavg()[0],
-    }
+    info = {"runs": info["runs"], "failed": failed, **{k: v for k, v in info.items() if k != "runs"}}
     (out / "campaign.json").write_text(json.dumps(info, indent=2) + "\n")
-    if losses.events:
-        log(
-            f"[campaign] {losses.lost} worker(s) lost, {len(losses.events) - losses.lost} closed, "
-            f"{losses.retried} task(s) retried; every run is in the table once"
-        )
     log(
-        f"[campaign] {n - failed} ok, {failed} failed in {wall:.1f} s ({info['runs_per_s']:.1f} runs/s); "
-        f"-> {out / 'runs.parquet'}"
+        f"[campaign] {info['runs'] - failed} ok, {failed} failed in {info['wall_s']:.1f} s "
+        f"({info['runs_per_s']:.1f} runs/s); -> {out / 'runs.parquet'}"
     )
     return table
 

@@ -2,15 +2,18 @@
 mismatch (Monte Carlo) and stability margins, C1, C2 and the mode-4 baseline side by side; exit 1 if a target
 fails.
 
-Usage: ims-robustness [--quick] [--workers N] [--runner native|fmpy] [--out results/robustness]
-                      [--docs]   (from a checkout: .venv/bin/python tools/robustness.py ...)
+Usage: ims-robustness [--quick] [--workers N | --scheduler ADDRESS] [--runner native|fmpy]
+                      [--out results/robustness] [--docs]   (from a checkout: .venv/bin/python tools/robustness.py ...)
 
-The campaign is a list of run configurations (`campaign()`); each is run by `simulate(config)`, the one place
-that knows the co-simulation backend, over a process pool: by default the native runner (tools/ims-runner,
-the FMUs loaded once per worker process and reset between runs, the sensor model of physics/ims-sensor),
-with `--runner fmpy` the paper's harness ims_cosim.run with the Python sensor twin ims_cosim.sensor. Both give
-the same results to rounding where the sensors add no noise (their noise streams differ). Metrics and
-targets: tools/ims_cosim/robust_metrics.py; the sets and the sensor model: docs/robustness.md. Writes
+The campaign is a list of run configurations (`campaign()`) built from the sets of tools/ims_cosim/robustness.toml
+(which the physics harness of the controller's tests reads too). They run on the campaign engine
+(ims_batch.campaign.distribute): a local Dask cluster of --workers processes, or any Dask cluster with
+--scheduler, each worker with its runner: by default the native runner (tools/ims-runner, the FMUs loaded once
+per worker and reset between runs, the sensor model of physics/ims-sensor), with `--runner fmpy` the paper's
+harness ims_cosim.run with the Python sensor twin ims_cosim.sensor. Both give the same results to rounding where
+the sensors add no noise (their noise streams differ; tests/python/test_robustness_runner.py compares them).
+Each run's metrics are computed on its worker (`record`). Metrics and targets: tools/ims_cosim/robust_metrics.py;
+the sets and the sensor model: docs/robustness.md. Writes
   <out>/runs.csv            one row per run: its configuration, status and metrics (also as runs.parquet,
                             the table format of tools/campaign.py),
   <out>/mc_plants.csv       the Monte Carlo plants: drawn parameters and each controller's metrics,
@@ -22,23 +25,21 @@ and with --docs compact copies of the figures in docs/figures/robustness/ and th
 """
 
 import argparse
-import contextlib
 import csv
-import io
+import functools
 import math
 import os
 import pathlib
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import numpy as np
 
 from ims_cosim import robust_metrics as RM
 from ims_cosim.cases import STOP
-from ims_cosim.cosim import FMU_DIR, ROOT, run
+from ims_cosim.cosim import FMU_DIR, ROOT
 from ims_cosim.robust_sets import SETS
-from ims_cosim.sensor import Sensor, SensorSpec
+from ims_cosim.sensor import SensorSpec
 
 from . import backends, paths
 
@@ -191,112 +192,110 @@ def check(cfg, fmu_dir=FMU_DIR):
     return spec
 
 
-MEASURED = ("x_meas", "x_dot_meas", "P1_meas", "P2_meas")
+MEASURED = tuple(backends.MEASURED)
 RUNNERS = backends.RUNNERS
 
 
+def runner_config(cfg, spec):
+    """The runner config (backends.py) of a campaign configuration whose sensor is `spec` (after check())."""
+    return {
+        "case": cfg["case"],
+        "master": cfg["master"],
+        "step": cfg["step"],
+        "stop": cfg["stop"],
+        "plant": cfg["plant"],
+        "controller": {"mode": cfg["mode"], **cfg["controller"]},
+        "sensor": None if spec.ideal else spec.to_dict(),
+        "seed": cfg["seed"],
+        "record": list(RM.RECORDED) + list(MEASURED),
+    }
+
+
+def record(runs, index, result):
+    """The campaign's reducer on the engine's workers: run `index`'s result (backends.py) as its record, with
+    the metrics of its case (`runs[index]` = (case, keep the signals)). The signals of a run that keeps none
+    stay on the worker. A run that failed, or whose metrics fail, is a record with status "error"."""
+    case, keep = runs[index]
+    rec = {
+        "status": result["status"],
+        "error": result["error"] or "",
+        "metrics": None,
+        "signals": None,
+        "seconds": result["seconds"],
+        "messages": "".join(m + "\n" for m in result.get("messages", [])),
+    }
+    if rec["status"] == "ok":
+        try:
+            rec["metrics"] = RM.run_metrics(result["signals"], case)
+            rec["signals"] = result["signals"] if keep else None
+        except Exception as e:  # noqa: BLE001 - a run whose metrics fail is a failed run
+            rec["status"], rec["error"] = "error", f"metrics: {type(e).__name__}: {e}"
+    return rec
+
+
 def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
-    """Runs one configuration; returns (metrics dict, recorded signals dict of numpy arrays, FMU messages).
+    """Runs one configuration here, on the runner the engine's workers use; returns (metrics dict, recorded
+    signals dict of numpy arrays, FMU messages). Raises what check() raises, and RuntimeError for a failed run.
 
     The recorded signals are `RM.RECORDED` plus what the controller received from the sensor (`x_meas`,
     `x_dot_meas`, `P1_meas`, `P2_meas`; NaN where no reading was fed)."""
     spec = check(cfg, fmu_dir)
-    if runner == "native":
-        rc = {
-            "case": cfg["case"],
-            "master": cfg["master"],
-            "step": cfg["step"],
-            "stop": cfg["stop"],
-            "plant": cfg["plant"],
-            "controller": {"mode": cfg["mode"], **cfg["controller"]},
-            "sensor": None if spec.ideal else spec.to_dict(),
-            "seed": cfg["seed"],
-            "record": list(RM.RECORDED) + list(MEASURED),
-        }
-        (res,) = backends.run_native([rc], fmu_dir)
-        messages = "".join(m + "\n" for m in res["messages"])
-        if res["status"] != "ok":
-            raise RuntimeError(res["error"])
-        signals = res["signals"]
-        return RM.run_metrics(signals, cfg["case"]), signals, messages
-    if runner != "fmpy":
-        raise ValueError(f"runner must be one of {RUNNERS}, not {runner!r}")
-    sensor = Sensor(spec, cfg["step"], cfg["seed"])
-    out = io.StringIO()  # the FMUs' log messages (fmpy prints them)
-    with contextlib.redirect_stdout(out):
-        d = run(
-            cfg["case"],
-            mode=cfg["mode"],
-            master=cfg["master"],
-            h=cfg["step"],
-            stop=cfg["stop"],
-            controller=cfg["controller"],
-            plant=cfg["plant"],
-            fmu_dir=fmu_dir,
-            sensor=sensor,
-        )
-    signals = {k: d[k] for k in RM.RECORDED}
-    fed = np.full((len(d["t"]), 4), np.nan)
-    hist = np.array(sensor.history)
-    fed[: len(hist)] = hist
-    for i, name in enumerate(MEASURED):
-        signals[name] = fed[:, i]
-    return RM.run_metrics(signals, cfg["case"]), signals, out.getvalue()
+    (res,) = backends.run_batch(runner, [runner_config(cfg, spec)], fmu_dir)
+    rec = record([(cfg["case"], True)], 0, res)
+    if rec["status"] != "ok":
+        raise RuntimeError(rec["error"])
+    return rec["metrics"], rec["signals"], rec["messages"]
 
 
 def job(item):
-    """Pool task: (index, config[, runner[, fmu_dir]]) -> (index, record); a failed run is a record with status
-    "error", never an exception."""
+    """One run here: (index, config[, runner[, fmu_dir]]) -> (index, record with its config); a failed run is
+    a record with status "error", never an exception."""
     i, cfg = item[0], item[1]
     runner = item[2] if len(item) > 2 else "native"
     fmu_dir = item[3] if len(item) > 3 else FMU_DIR
     t0 = time.perf_counter()
-    messages = ""
     try:
         metrics, signals, messages = simulate(cfg, fmu_dir, runner=runner)
-        rec = {
-            "config": cfg,
-            "status": "ok",
-            "error": "",
-            "metrics": metrics,
-            "signals": signals if cfg["keep"] else None,
-        }
+        rec = {"status": "ok", "error": "", "metrics": metrics, "signals": signals if cfg["keep"] else None}
     except Exception as e:  # noqa: BLE001 - a failed run is reported, the campaign goes on
-        rec = {"config": cfg, "status": "error", "error": f"{type(e).__name__}: {e}", "metrics": None, "signals": None}
-    rec["seconds"] = time.perf_counter() - t0
-    rec["messages"] = messages
+        rec = {"status": "error", "error": f"{type(e).__name__}: {e}", "metrics": None, "signals": None}
+        messages = ""
+    rec.update(config=cfg, seconds=time.perf_counter() - t0, messages=messages)
     return i, rec
 
 
-def run_all(configs, workers, progress=True, runner="native", fmu_dir=FMU_DIR):
-    """Runs every configuration over a process pool; returns the records in the order of `configs`."""
+def run_all(configs, workers=None, progress=True, runner="native", fmu_dir=FMU_DIR, scheduler=None, log=print):
+    """Runs every configuration on the campaign engine (ims_batch.campaign: a local Dask cluster of `workers`
+    processes, or the cluster of `scheduler`); returns the records in the order of `configs`. A configuration
+    the packaged FMUs cannot run is a failed record without being submitted."""
+    from . import campaign as engine
+
     out = [None] * len(configs)
-
-    def bar():
-        if not progress:
-            return None
-        from tqdm import tqdm
-
-        return tqdm(total=len(configs), unit="run", file=sys.stderr, dynamic_ncols=True)
-
-    if workers <= 1:
-        b = bar()
-        for i, cfg in enumerate(configs):
-            i, rec = job((i, cfg, runner, fmu_dir))
+    submit, runs = [], []
+    for i, cfg in enumerate(configs):
+        try:
+            spec = check(cfg, fmu_dir)
+        except Exception as e:  # noqa: BLE001
+            out[i] = {"status": "error", "error": f"{type(e).__name__}: {e}", "metrics": None, "signals": None}
+            out[i].update(seconds=0.0, messages="")
+            continue
+        submit.append((i, runner_config(cfg, spec)))
+        runs.append((cfg["case"], cfg["keep"]))
+    if submit:
+        recs, _ = engine.distribute(
+            [rc for _, rc in submit],
+            functools.partial(record, runs),
+            runner,
+            workers,
+            scheduler,
+            fmu_dir,
+            progress=progress,
+            log=log,
+        )
+        for (i, _), rec in zip(submit, recs):
             out[i] = rec
-            if b:
-                b.update()
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as ex:
-            futures = [ex.submit(job, (i, c, runner, fmu_dir)) for i, c in enumerate(configs)]
-            b = bar()  # after the workers are forked: tqdm's monitor thread stays in this process
-            for fut in as_completed(futures):
-                i, rec = fut.result()
-                out[i] = rec
-                if b:
-                    b.update()
-    if b:
-        b.close()
+    for cfg, rec in zip(configs, out):
+        rec["config"] = cfg
     return out
 
 
@@ -474,18 +473,18 @@ def execute(
     log=print,
     runner="native",
     fmu_dir=FMU_DIR,
+    scheduler=None,
 ):
-    """Runs the campaign and writes its CSVs, figures and table under `out`."""
+    """Runs the campaign on the campaign engine and writes its CSVs, figures and table under `out`."""
     out = pathlib.Path(out)
     workers = workers or os.cpu_count() or 1
     if runner not in RUNNERS:
         raise ValueError(f"runner must be one of {RUNNERS}, not {runner!r}")
-    if runner == "native":
-        backends.build_native(log)
     configs = campaign(quick, seed, n_plants)
-    log(f"robustness campaign: {len(configs)} runs ({runner} runner) on {workers} worker(s), FMUs from {fmu_dir}")
+    where = f"the cluster at {scheduler}" if scheduler else f"{workers} local worker(s)"
+    log(f"robustness campaign: {len(configs)} runs ({runner} runner) on {where}, FMUs from {fmu_dir}")
     t0 = time.perf_counter()
-    records = run_all(configs, workers, progress=progress, runner=runner, fmu_dir=fmu_dir)
+    records = run_all(configs, workers, progress, runner, fmu_dir, scheduler, log)
     wall = time.perf_counter() - t0
     errors = [r for r in records if r["status"] != "ok"]
     log(
@@ -557,6 +556,11 @@ def main(argv=None):
         help="also write compact figures to docs/figures/robustness/ and the table into docs/robustness.md",
     )
     ap.add_argument("--fmu-dir", default=str(FMU_DIR), help="directory of the packaged FMUs (default target/fmu)")
+    ap.add_argument(
+        "--scheduler",
+        default=None,
+        help="address of a running Dask scheduler (tcp://host:8786); default: a local cluster of --workers processes",
+    )
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = ap.parse_args(argv)
     if args.docs and paths.checkout_root() is None:
@@ -572,6 +576,7 @@ def main(argv=None):
         args.docs,
         runner=args.runner,
         fmu_dir=pathlib.Path(args.fmu_dir),
+        scheduler=args.scheduler,
     )
     print()
     print(o.table)

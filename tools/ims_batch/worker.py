@@ -36,10 +36,16 @@ def error_result(message):
     return {"status": "error", "error": message, "seconds": 0.0, "signals": {}, "messages": []}
 
 
-def task(runner, indices, configs, fmu_bundle, metric_names, window):
-    """One Dask task: runs a batch, returns ([row per run], [seconds per run]). Never raises for a run: if
-    the runner process dies (a crash in an FMU, a killed process), the batch is run again run by run, each
-    on a fresh runner process, so only the culprit is a row with status "error"."""
+def spec_row(metric_names, window, index, result):
+    """A campaign spec's reducer: the row of run `index` with the spec's metrics (row() without the seconds)."""
+    return row(index, result, metric_names, window)[0]
+
+
+def task(runner, indices, configs, fmu_bundle, reduce):
+    """One Dask task: runs a batch, returns ([reduce(index, result) per run], [seconds per run]). `reduce` runs
+    here, next to the recorded signals, so only what it keeps travels back. Never raises for a run: if the
+    runner process dies (a crash in an FMU, a killed process), the batch is run again run by run, each on a
+    fresh runner process, so only the culprit is a failed result."""
     fmu_dir = fmus.materialize(fmu_bundle)
     try:
         results = backends.run_batch(runner, configs, fmu_dir)
@@ -50,5 +56,4 @@ def task(runner, indices, configs, fmu_bundle, metric_names, window):
                 results += backends.run_batch(runner, [cfg], fmu_dir)
             except Exception as e:  # noqa: BLE001
                 results.append(error_result(f"{type(e).__name__}: {e}"))
-    rows, secs = zip(*(row(i, r, metric_names, window) for i, r in zip(indices, results)))
-    return list(rows), list(secs)
+    return [reduce(i, r) for i, r in zip(indices, results)], [r["seconds"] for r in results]
