@@ -9,6 +9,8 @@ import math
 
 import numpy as np
 
+from ims_cosim.cases import STOP
+
 H = 0.005
 
 
@@ -83,7 +85,7 @@ def endstop(t):
 
 
 PROFILES = {
-    "case1": (7.0, 0.1, case1),
+    "case1": (STOP[1], 0.1, case1),
     "steps": (4.0, 0.3, steps),
     "sines": (4.0, 0.3, sines),
     "ramps": (3.0, 0.3, ramps),

@@ -29,6 +29,8 @@ from external import require
 from fmpy import read_model_description
 from test_fmu_conformance import COMMON, COSIM
 
+from ims_cosim.cases import STOP
+
 REL_TOL = 1e-9
 IDENTS = {"scenario": "ImsScenario", "controller": "ImsController", "plant": "ImsPlant"}
 VARS = {
@@ -83,7 +85,7 @@ def _compile(platform):
     return out
 
 
-def _config(work, platform, path, stop=7.0):
+def _config(work, platform, path, stop=STOP[1]):
     """Writes the harness configuration: library paths (relative to `work`), GUIDs, value references."""
     ext = PLATFORMS[platform][3]
     lines = ["case=1", "mode=1", f"stop={stop}", "step=0.005"]
