@@ -171,6 +171,20 @@ pub fn stale_descriptions(root: &Path) -> Result<Vec<PathBuf>, String> {
 mod tests {
     use super::*;
 
+    /// ImsScenario's documentation tells each case's length in words: the one of `ims_cases`.
+    #[test]
+    fn the_scenarios_documentation_tells_each_cases_length() {
+        let spec = registry::find("ImsScenario").unwrap();
+        let html = (spec.documentation)("");
+        for c in ims_cases::Case::ALL {
+            let case = format!("Case {}:", c.number());
+            let text = &html[html.find(&case).unwrap_or_else(|| panic!("{case}"))..];
+            let end = text[1..].find("Case ").map_or(text.len(), |i| i + 1);
+            let sentence = format!("Run it to {} s.", c.stop_time());
+            assert!(text[..end].contains(&sentence), "{case}: {sentence}");
+        }
+    }
+
     #[test]
     fn committed_descriptions_match_the_variable_tables() {
         let stale = stale_descriptions(&workspace_root()).unwrap();
