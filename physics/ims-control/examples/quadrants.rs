@@ -1,4 +1,11 @@
 //! Four-quadrant check of the controller on the physics crates: Case 1's trajectory with other loads.
+//!
+//! ```text
+//! cargo run --release -p ims-control --example quadrants -- [--mode4]   constant loads, load steps, a sine load
+//! ... -- --realism          friction, overlap and leakage, each alone and together (the controller not told)
+//! ... -- --realism-score    the realism targets counted, the overlap told and not told
+//! ... -- --step-evidence    the chamber-1 pressure a sudden pulling load needs before the controller answers
+//! ```
 #[path = "evaluate/harness.rs"]
 mod harness;
 use harness::*;
@@ -33,6 +40,14 @@ fn main() {
         Mode::C1
     };
     let cp = ControllerParams::default().with_mode(mode);
+    if args.iter().any(|a| a == "--step-evidence") {
+        step_evidence();
+        return;
+    }
+    if args.iter().any(|a| a == "--realism-score") {
+        realism_score(&cp);
+        return;
+    }
     if args.iter().any(|a| a == "--realism") {
         realism(&cp);
         return;
@@ -183,4 +198,133 @@ pub fn realism(cp: &ControllerParams) {
             }
         }
     }
+}
+
+/// What a sudden pulling load asks of the pressure level: the plant at rest at Case 1's start (x = 0.1 m, no
+/// load, P2*A2 = P1*A1), both valves closed for the `window` before the controller can answer (one sample
+/// under Gauss-Seidel, two under Jacobi), the load stepping to `f` at t = 0. For each step, the lowest
+/// chamber-1 pressure at rest that keeps P1 >= 0.3 MPa through the window, and the rod pressure that holds it.
+pub fn step_evidence() {
+    use ims_hydraulics::{Plant, PlantInputs, PlantState, Tolerance, DEFAULT_TOLERANCE};
+    let pp = PlantParams::default();
+    let tol = Tolerance::scaled(DEFAULT_TOLERANCE, &pp);
+    let lowest = |p1_0: f64, f: f64, window: f64| {
+        let st = PlantState::at_rest(&pp, 0.1, p1_0 * pp.A1 / pp.A2);
+        let mut plant = Plant::new(PlantState { P1: p1_0, ..st });
+        let u = PlantInputs {
+            u_v1: 0.0,
+            u_v2: 0.0,
+            F_ext: f,
+        };
+        let (h, mut lo) = (1e-4, p1_0);
+        for _ in 0..(window / h).round() as usize {
+            plant.advance(&pp, &u, h, &tol).expect("plant");
+            lo = lo.min(plant.state.P1);
+        }
+        lo
+    };
+    println!(
+        "pulling step | window | lowest P1 at rest for P1 >= 0.3 MPa | its P2 at rest (0.9 Ps = {:.1} MPa)",
+        0.9 * pp.Ps / 1e6
+    );
+    for window in [0.005, 0.010] {
+        for f in [8e3, 16e3, 24e3, 32e3] {
+            let need = (1..=400)
+                .map(|k| k as f64 * 0.05e6)
+                .find(|&p1| lowest(p1, f, window) >= 0.3e6);
+            match need {
+                Some(p1) => println!(
+                    "{:+.0} kN | {:.0} ms | {:.2} MPa | {:.2} MPa",
+                    f / 1e3,
+                    window * 1e3,
+                    p1 / 1e6,
+                    p1 * pp.A1 / pp.A2 / 1e6
+                ),
+                None => println!("{:+.0} kN | {:.0} ms | none below 20 MPa", f / 1e3, window * 1e3),
+            }
+        }
+    }
+}
+
+/// The realism targets of the four-quadrant work, counted: every set alone and all together, the overlap
+/// told and not told, both masters. Prints each failure and the number of failures.
+pub fn realism_score(cp: &ControllerParams) {
+    let told = ControllerParams { overlap: 0.05, ..*cp };
+    let plant = |f_c: f64, ov: f64, leak: f64| PlantParams {
+        F_c: f_c,
+        overlap: ov,
+        C_leak: leak,
+        ..PlantParams::default()
+    };
+    let sets: [(&str, PlantParams, &ControllerParams); 8] = [
+        ("none", plant(0.0, 0.0, 0.0), cp),
+        ("friction 300 N", plant(300.0, 0.0, 0.0), cp),
+        ("friction 1000 N", plant(1000.0, 0.0, 0.0), cp),
+        ("overlap told", plant(0.0, 0.05, 0.0), &told),
+        ("overlap not told", plant(0.0, 0.05, 0.0), cp),
+        ("leakage", plant(0.0, 0.0, 1e-13), cp),
+        ("all, overlap told", plant(1000.0, 0.05, 1e-13), &told),
+        ("all, overlap not told", plant(1000.0, 0.05, 1e-13), cp),
+    ];
+    let mut fails = 0;
+    let mut worst = [0.0f64; 4];
+    for master in [Master::GaussSeidel, Master::Jacobi] {
+        for (name, pp, c) in &sets {
+            for case in [Case::One, Case::Three] {
+                let run = simulate(case, c, pp, master, &sensing("ideal"), 1);
+                let mut bad = Vec::new();
+                let (lo, hi) = run.pressure_range();
+                let end = run.samples.last().map_or(f64::INFINITY, |s| (s.x - s.x_d).abs());
+                let rms = if case == Case::One { run.rms_e(2.0, 7.0) } else { 0.0 };
+                let vals = [
+                    rms / 0.3e-3,
+                    run.hold_p2p() / 20e-6,
+                    run.hold_tv_u1() / 0.2,
+                    end / 50e-6,
+                ];
+                for (w, v) in worst.iter_mut().zip(vals) {
+                    *w = w.max(v);
+                }
+                if rms > 0.3e-3 {
+                    bad.push(format!("rms {:.3} mm", rms * 1e3));
+                }
+                if run.hold_p2p() >= 20e-6 {
+                    bad.push(format!("hold p2p {:.1} um", run.hold_p2p() * 1e6));
+                }
+                if run.hold_tv_u1() >= 0.2 {
+                    bad.push(format!("TV {:.3}/s", run.hold_tv_u1()));
+                }
+                if end > 50e-6 {
+                    bad.push(format!("end {:.1} um", end * 1e6));
+                }
+                if lo < 0.3e6 || hi > 0.9 * pp.Ps {
+                    let at = run
+                        .samples
+                        .iter()
+                        .min_by(|a, b| a.p1.min(a.p2).total_cmp(&b.p1.min(b.p2)))
+                        .map(|s| (s.t, if s.p1 < s.p2 { 1 } else { 2 }, s.v))
+                        .unwrap_or_default();
+                    bad.push(format!(
+                        "p {:.2}..{:.2} MPa (min at {:.3} s, chamber {}, v {:.3})",
+                        lo / 1e6,
+                        hi / 1e6,
+                        at.0,
+                        at.1,
+                        at.2
+                    ));
+                }
+                if run.faults > 0 || !run.complete() {
+                    bad.push("fault or incomplete".into());
+                }
+                if !bad.is_empty() {
+                    fails += bad.len();
+                    println!("FAIL {} {name} {case:?}: {}", master.name(), bad.join(", "));
+                }
+            }
+        }
+    }
+    println!(
+        "failures {fails}; worst share of target: rms {:.2} hold p2p {:.2} TV {:.2} end {:.2}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
 }

@@ -135,6 +135,9 @@ pub struct ControllerParams {
     pub P_eps: f64,
     /// Pressure-drop floor dP_min \[Pa\] under the square root of the valve inversion (36).
     pub dP_min: f64,
+    /// Known spool overlap of both valves [-], a dead band as a share of the stroke (datasheet): every
+    /// command is passed through its inverse ([`crate::valve::through_overlap`]); 0 = zero-lapped.
+    pub overlap: f64,
     /// Lower bounds theta_min of theta = [1/m, b/m, F_n/m, beta_e, beta_e*Q1~, beta_e*Q2~],
     /// units [1/kg, 1/s, m/s^2, Pa, Pa*m^3/s, Pa*m^3/s].
     pub theta_min: SVector<f64, 6>,
@@ -197,6 +200,7 @@ impl Default for ControllerParams {
             kv2: 1.78e-6,
             P_eps: 1.5e6,
             dP_min: 2e5,
+            overlap: 0.0,
             theta_min: SVector::<f64, 6>::from([1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6]),
             theta_max: SVector::<f64, 6>::from([1.0 / 250.0, 20.0, 250.0, 1.5e9, 2e6, 2e6]),
             theta_hat_0: SVector::<f64, 6>::from([1.0 / 400.0, 2000.0 / 400.0, 0.0, 0.8e9, 0.0, 0.0]),
@@ -343,6 +347,12 @@ impl ControllerParams {
             "must be in (Pt, Ps)",
         )?;
         check(p.dP_min > 0.0, "dP_min", p.dP_min, "must be > 0")?;
+        check(
+            (0.0..=0.5).contains(&p.overlap),
+            "overlap",
+            p.overlap,
+            "must be in [0, 0.5]",
+        )?;
         p.arc.validate()?;
         check_vec(
             "theta_max",

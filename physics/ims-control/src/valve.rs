@@ -37,3 +37,54 @@ pub fn u_v1(q_v1d: f64, p1: f64, ps: f64, pt: f64, kv: f64, dp_min: f64) -> f64 
 pub fn u_v2(q_v2d: f64, p2: f64, ps: f64, pt: f64, kv: f64, dp_min: f64) -> f64 {
     u_for_inflow(-q_v2d, p2, ps, pt, kv, dp_min)
 }
+
+/// Share of the stroke over which [`through_overlap`] blends to zero, so the compensated command stays
+/// continuous at u = 0 (a residual dead band of about this size remains).
+pub const OVERLAP_BLEND: f64 = 1e-3;
+
+/// The spool command that opens a valve whose spool overlaps by `overlap` (a dead band, as a share of the
+/// stroke) as far as `u` opens one without: sign(u)*(overlap + (1 - overlap)*|u|), blended linearly to 0
+/// within [`OVERLAP_BLEND`] of u = 0. `overlap = 0` returns `u`.
+pub fn through_overlap(u: f64, overlap: f64) -> f64 {
+    if overlap <= 0.0 {
+        return u;
+    }
+    let edge = overlap + (1.0 - overlap) * OVERLAP_BLEND;
+    let a = libm::fabs(u);
+    let c = if a >= OVERLAP_BLEND {
+        overlap + (1.0 - overlap) * a
+    } else {
+        a / OVERLAP_BLEND * edge
+    };
+    libm::copysign(c.min(1.0), u)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plant's dead band: 0 inside, then linear up to 1 at full stroke.
+    fn opening(overlap: f64, s: f64) -> f64 {
+        s.signum() * ((s.abs() - overlap).max(0.0) / (1.0 - overlap))
+    }
+
+    #[test]
+    fn the_overlap_inverse_opens_an_overlapped_spool_as_far_as_asked() {
+        for overlap in [0.02, 0.05, 0.2] {
+            for k in -100..=100 {
+                let u = f64::from(k) / 100.0;
+                let c = through_overlap(u, overlap);
+                assert!((-1.0..=1.0).contains(&c));
+                if u.abs() >= OVERLAP_BLEND {
+                    assert!((opening(overlap, c) - u).abs() < 1e-12, "overlap {overlap}, u {u}");
+                }
+            }
+            // Continuous at the blend's edge and through zero.
+            let e = OVERLAP_BLEND;
+            assert!((through_overlap(e * (1.0 - 1e-12), overlap) - through_overlap(e, overlap)).abs() < 1e-9);
+            assert_eq!(through_overlap(0.0, overlap), 0.0);
+            assert_eq!(through_overlap(-0.3, overlap), -through_overlap(0.3, overlap));
+        }
+        assert_eq!(through_overlap(0.37, 0.0), 0.37);
+    }
+}

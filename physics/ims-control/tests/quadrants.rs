@@ -165,3 +165,53 @@ fn friction_and_leakage_it_is_not_told_about() {
         }
     }
 }
+
+/// A spool overlap of 5 % on both valves that the controller is told (`overlap`), alone and together with
+/// 1000 N of friction and 1e-13 m^3/(s Pa) of leakage it is not told about: the compensated commands track as
+/// a zero-lapped valve does, and the integral at rest removes what the residual dead band and the leak leave.
+#[test]
+fn a_spool_overlap_it_is_told_about() {
+    let told = ControllerParams {
+        overlap: 0.05,
+        ..ControllerParams::default()
+    };
+    let plants = [
+        PlantParams {
+            overlap: 0.05,
+            ..PlantParams::default()
+        },
+        PlantParams {
+            overlap: 0.05,
+            F_c: 1000.0,
+            C_leak: 1e-13,
+            ..PlantParams::default()
+        },
+    ];
+    for master in [Master::GaussSeidel, Master::Jacobi] {
+        for pp in &plants {
+            for case in [Case::One, Case::Three] {
+                let reference = |t: f64| case.reference(t);
+                let r = simulate_with(case, &reference, &told, pp, master);
+                let label = format!(
+                    "{master:?} {case:?} overlap 5 %, F_c = {} N, C_leak = {:e}",
+                    pp.F_c, pp.C_leak
+                );
+                if case == Case::One {
+                    let rms = r.rms(2.0, 7.0, |s| s.x - s.x_d);
+                    assert!(rms <= 0.3e-3, "{label}: RMS {:.3} mm", rms * 1e3);
+                }
+                assert!(r.hold_p2p() < 20e-6, "{label}: hold p2p {:.2} um", r.hold_p2p() * 1e6);
+                assert!(r.hold_tv_u1() < 0.2, "{label}: TV(u_v1) {:.3} /s", r.hold_tv_u1());
+                let last = r.samples.last().expect("samples");
+                let end = (last.x - last.x_d).abs();
+                assert!(end <= 50e-6, "{label}: end {:.1} um", end * 1e6);
+                let (lo, hi) = pressures(&r);
+                assert!(
+                    lo >= P_FLOOR && hi <= 0.9 * told.Ps,
+                    "{label}: pressures {lo:.0}..{hi:.0} Pa"
+                );
+                assert_eq!(r.faults, 0, "{label}");
+            }
+        }
+    }
+}

@@ -61,6 +61,18 @@ fn set(cp: &mut ControllerParams, kv: &str) {
         "p2_band" => cp.flow.p2_band = x,
         "kf_hold" => cp.flow.kf_hold = x,
         "z1_lp" => cp.flow.z1_lp = x,
+        "dp_meter_out" => cp.flow.dp_meter_out = x,
+        "p2_fall" => cp.flow.p2_fall = x,
+        "ki_hold" => cp.flow.ki_hold = x,
+        "z_i" => cp.flow.z_i = x,
+        "v_i_max" => cp.flow.v_i_max = x,
+        "v_stuck" => cp.flow.v_stuck = x,
+        "gamma_ov1" => cp.flow.gamma_ov1 = x,
+        "gamma_ov2" => cp.flow.gamma_ov2 = x,
+        "ov_max" => cp.flow.ov_max = x,
+        "z_ov" => cp.flow.z_ov = x,
+        "overlap" => cp.overlap = x,
+        "P_eps" => cp.P_eps = x,
         _ => panic!("unknown parameter {k}"),
     }
 }

@@ -90,8 +90,9 @@ impl Law for BaselineState {
         let p2_d = g.p2.min(p.Ps - p.dP_min);
         let e_p2 = m.p2 - p2_d;
         let q2_out = p.A2 * v_ff + g.kp2 * v2 / beta * e_p2;
-        let u_v1 = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min);
-        let u_v2 = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
+        // The spool overlap the integrator was told of, compensated.
+        let u_v1 = valve::through_overlap(valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min), p.overlap);
+        let u_v2 = valve::through_overlap(valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min), p.overlap);
         let th1 = p.theta_hat_0[0];
         let theta3_hat = (c.f_obs * th1).clamp(p.theta_min[2], p.theta_max[2]);
         let f_hat = theta3_hat / th1;

@@ -70,6 +70,30 @@ pub struct FlowGains {
     pub dp_meter_out: f64,
     /// Fastest fall of the rod-pressure reference [Pa/s] (0 = no limit).
     pub p2_fall: f64,
+    /// Integral gain at rest [1/s^2]: while the plan is at rest, valve 1's velocity command adds
+    /// v_i, dv_i/dt = -ki_hold*z1 outside the band z_i, so that a spool overlap, leakage or friction the
+    /// controller is not told of leaves no steady position error (0 = none). It fades out with the
+    /// planned speed like kx_hold.
+    pub ki_hold: f64,
+    /// Position error below which the integral at rest holds its value \[m\] (no hunting inside a dead band).
+    pub z_i: f64,
+    /// Bound of the integral velocity command |v_i| [m/s].
+    pub v_i_max: f64,
+    /// Speed below which the piston counts as stuck [m/s]: the integral at rest builds up only then, so
+    /// that it answers a dead band or a leak and never feeds a motion (a lagging spool's oscillation).
+    pub v_stuck: f64,
+    /// Adaptation rate of valve 1's overlap estimate [1/(m*s)]: in motion, d ov1/dt =
+    /// gamma_ov1*w*(-z1*sign(u_v1)), a piston lagging the plan in the direction of the command (0 = the
+    /// told `overlap` stays).
+    pub gamma_ov1: f64,
+    /// Adaptation rate of valve 2's overlap estimate [1/(Pa*s)]: d ov2/dt = gamma_ov2*w*(-e_p2*sign(u_v2)),
+    /// a rod pressure left behind its reference in the direction of the command.
+    pub gamma_ov2: f64,
+    /// Upper bound of the overlap estimates [-].
+    pub ov_max: f64,
+    /// Position error below which valve 1's overlap estimate does not adapt \[m\]: the tracking error of a
+    /// zero-lapped valve must not read as a dead band.
+    pub z_ov: f64,
 }
 
 impl Default for FlowGains {
@@ -93,6 +117,14 @@ impl Default for FlowGains {
             z1_lp: 100.0,
             dp_meter_out: 0.5e6,
             p2_fall: 20e6,
+            ki_hold: 50.0,
+            z_i: 20e-6,
+            v_i_max: 2e-3,
+            v_stuck: 0.3e-3,
+            gamma_ov1: 0.0,
+            gamma_ov2: 0.0,
+            ov_max: 0.1,
+            z_ov: 0.15e-3,
         }
     }
 }
@@ -129,6 +161,19 @@ impl FlowGains {
         check(g.z1_lp >= 0.0, "z1_lp", g.z1_lp, "must be >= 0")?;
         check(g.p2_fall >= 0.0, "p2_fall", g.p2_fall, "must be >= 0")?;
         check(g.dp_meter_out >= 0.0, "dp_meter_out", g.dp_meter_out, "must be >= 0")?;
+        check(g.ki_hold >= 0.0, "ki_hold", g.ki_hold, "must be >= 0")?;
+        check(g.z_i >= 0.0, "z_i", g.z_i, "must be >= 0")?;
+        check(g.v_i_max >= 0.0, "v_i_max", g.v_i_max, "must be >= 0")?;
+        check(g.v_stuck >= 0.0, "v_stuck", g.v_stuck, "must be >= 0")?;
+        check(g.z_ov >= 0.0, "z_ov", g.z_ov, "must be >= 0")?;
+        check(g.gamma_ov1 >= 0.0, "gamma_ov1", g.gamma_ov1, "must be >= 0")?;
+        check(g.gamma_ov2 >= 0.0, "gamma_ov2", g.gamma_ov2, "must be >= 0")?;
+        check(
+            (p.overlap..=0.5).contains(&g.ov_max),
+            "ov_max",
+            g.ov_max,
+            "must be in [overlap, 0.5]",
+        )?;
         Ok(())
     }
 }
@@ -152,6 +197,10 @@ pub struct FlowState {
     /// Rod-pressure reference of the previous sample \[Pa\] (its fall is rate-limited); None before the
     /// first sample.
     pub p2_d: Option<f64>,
+    /// Integral velocity command of valve 1 at rest [m/s].
+    pub v_i: f64,
+    /// Overlap estimates of valve 1 and valve 2 [-], within [0, ov_max]; they start at the told `overlap`.
+    pub ov: [f64; 2],
 }
 
 impl FlowState {
@@ -162,6 +211,8 @@ impl FlowState {
             psi: [1.0, 1.0],
             z1_f: 0.0,
             p2_d: None,
+            v_i: 0.0,
+            ov: [p.overlap; 2],
         }
     }
 }
@@ -202,8 +253,21 @@ impl Law for FlowState {
         } else {
             z1
         };
+        // Integral action at rest only: in motion the position loop has the plan's feedforward, and an
+        // offset learned at rest (a dead band's edge, a leak) would be wrong for the other direction.
+        let rest = 1.0 - w;
+        let stuck = libm::fabs(m.x_dot) < g.v_stuck;
+        let z_out = if stuck && libm::fabs(z1_f) > g.z_i { z1_f } else { 0.0 };
+        // The integral restarts from zero when the error changes sign: through a dead band or against
+        // friction, what it built up to break the piston loose would otherwise carry it past the target.
+        let v_i_prev = if self.z1_f * z1_f < 0.0 { 0.0 } else { self.v_i };
+        let v_i = if estimate {
+            rest * (v_i_prev - t * g.ki_hold * z_out).clamp(-g.v_i_max, g.v_i_max)
+        } else {
+            0.0
+        };
         // Flow into chamber 1: velocity command through A1, and the oil volume that moves F_L towards F_Ld.
-        let q1 = p.A1 * (v_ff - kx * z1_f)
+        let q1 = p.A1 * (v_ff - kx * z1_f + v_i)
             - v1 / (beta * p.A1) * (kf * (z3 + g.kf_lead * (f_l - c.f_l_prev)) + g.c_load * (f_hat - f_hat_prev) / t);
         // Rod pressure: the held value, or higher when chamber 1 would otherwise fall below P_eps or, when
         // retracting, below what valve 1 needs to meter the head-side oil out to tank. Extending, chamber 2
@@ -235,8 +299,34 @@ impl Law for FlowState {
         let e_p2 = m.p2 - p2_d;
         let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2;
-        let u_v1 = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
-        let u_v2 = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
+        let u1_open = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
+        let u2_open = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
+        let u_v1 = valve::through_overlap(u1_open, self.ov[0]);
+        let u_v2 = valve::through_overlap(u2_open, self.ov[1]);
+        // A dead band shows, in motion, as a lag behind the plan (valve 1) or a rod pressure behind its
+        // reference (valve 2) in the direction of the command, whatever the command's size.
+        let ov = if estimate {
+            let sign = |u: f64| {
+                if u > 0.0 {
+                    1.0
+                } else if u < 0.0 {
+                    -1.0
+                } else {
+                    0.0
+                }
+            };
+            let lag = -z1 * sign(u1_open);
+            let lag = if libm::fabs(lag) > g.z_ov {
+                lag - libm::copysign(g.z_ov, lag)
+            } else {
+                0.0
+            };
+            let o1 = self.ov[0] + t * g.gamma_ov1 * w * lag;
+            let o2 = self.ov[1] - t * g.gamma_ov2 * w * e_p2 * sign(u2_open);
+            [o1.clamp(0.0, g.ov_max), o2.clamp(0.0, g.ov_max)]
+        } else {
+            self.ov
+        };
         let psi = if estimate {
             // Valve 1 short of flow shows as a position error against the planned motion; valve 2 short of
             // flow as a rod pressure off its reference in the direction of the flow.
@@ -269,6 +359,8 @@ impl Law for FlowState {
                 psi,
                 z1_f,
                 p2_d: Some(p2_d),
+                v_i,
+                ov,
             },
             out,
         ))
@@ -277,7 +369,10 @@ impl Law for FlowState {
     /// Finite, the estimate inside its bounds, psi inside its bounds.
     fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
         let p2_ok = self.p2_d.is_none_or(f64::is_finite);
-        if !(self.theta3_hat.is_finite() && self.psi.iter().all(|x| x.is_finite()) && self.z1_f.is_finite() && p2_ok) {
+        let finite = self.theta3_hat.is_finite()
+            && self.psi.iter().chain(&self.ov).all(|x| x.is_finite())
+            && self.z1_f.is_finite();
+        if !(finite && p2_ok && self.v_i.is_finite()) {
             return Err("the control-law state holds a non-finite value");
         }
         if !(self.theta3_hat >= p.theta_min[2] && self.theta3_hat <= p.theta_max[2]) {
@@ -285,6 +380,12 @@ impl Law for FlowState {
         }
         if !self.psi.iter().all(|x| *x >= p.flow.psi_min && *x <= p.flow.psi_max) {
             return Err("a flow-gain correction psi lies outside [psi_min, psi_max]");
+        }
+        if !self.ov.iter().all(|o| (0.0..=p.flow.ov_max).contains(o)) {
+            return Err("an overlap estimate lies outside [0, ov_max]");
+        }
+        if libm::fabs(self.v_i) > p.flow.v_i_max {
+            return Err("the integral velocity command v_i lies outside [-v_i_max, v_i_max]");
         }
         Ok(())
     }

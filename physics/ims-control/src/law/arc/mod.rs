@@ -221,10 +221,12 @@ impl ArcState {
                 variant,
             },
         );
-        let u_v2 = valve::u_v2(pl.q_v2d, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
+        let u_v2_open = valve::u_v2(pl.q_v2d, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
         // Valve 1 compensates the flow valve 2 can actually deliver (its saturated command), not the
         // unreachable request.
-        let q_v2_real = -valve::inflow(u_v2, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
+        let q_v2_real = -valve::inflow(u_v2_open, m.p2, p.Ps, p.Pt, p.kv2, p.dP_min);
+        // The spool overlap the integrator was told of, compensated.
+        let u_v2 = valve::through_overlap(u_v2_open, p.overlap);
 
         // Adaptation of theta1..theta3 first: their rate enters dF_Ld/dt (eq. 26), and their regressor
         // entries in phi3 do not depend on Q_v1da.
@@ -269,7 +271,7 @@ impl ArcState {
                 variant,
             },
         );
-        let u_v1 = valve::u_v1(s2.q_v1d, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min);
+        let u_v1 = valve::through_overlap(valve::u_v1(s2.q_v1d, m.p1, p.Ps, p.Pt, p.kv1, p.dP_min), p.overlap);
 
         // Full adaptation, eq. (19): tau = tau2 + w3*phi3*z3 (Printed) or tau2 (DelayRobust).
         let tau = tau2 + s2.phi3 * (w3 * s2.z3);
