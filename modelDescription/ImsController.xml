@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{cd5f16c1-f296-3d13-db3e-4e5b3d412986}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{6ff93c00-6ebf-b777-7d81-c7c06c23ebef}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -470,6 +470,9 @@
     </ScalarVariable>
     <ScalarVariable name="ref_jerk" valueReference="125" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s3" min="0" max="1000000" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="input_time" valueReference="126" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

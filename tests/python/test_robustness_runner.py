@@ -2,8 +2,8 @@
 add no noise (the two sensor implementations draw different noise streams).
 
 A sample of the campaign's own configurations: nominal, the noise-free sensing case S3 (quantized,
-differentiated, delayed position), valve dynamics, a stability margin and Monte Carlo plants, under both
-masters where the campaign uses them."""
+differentiated, delayed position), valve dynamics, a stability margin, Monte Carlo plants, a quantized and a
+held reference and fixed master steps other than 5 ms, under both masters where the campaign uses them."""
 
 import math
 
@@ -14,8 +14,13 @@ from ims_batch import robustness as R
 
 
 def _noise_free(cfg):
-    s = cfg["sensor"]
-    return all(s.get(k, 0.0) == 0.0 for k in ("x_noise", "p_noise", "v_noise"))
+    """No random stream: the sensor, the reference (noise, missed updates) and the steps are deterministic."""
+    s, r = cfg["sensor"], cfg.get("reference") or {}
+    return (
+        all(s.get(k, 0.0) == 0.0 for k in ("x_noise", "p_noise", "v_noise"))
+        and all(r.get(k, 0.0) == 0.0 for k in ("noise", "miss"))
+        and not cfg.get("step_range")
+    )
 
 
 def _sample():
@@ -37,7 +42,8 @@ SAMPLE = _sample()
 
 
 def test_the_sample_covers_the_sets():
-    assert {c["set"] for c in SAMPLE} == {"nominal", "sensing", "sens_d0", "valve", "mc", "margins"}
+    sets = {"nominal", "sensing", "sens_d0", "valve", "mc", "margins", "references", "master_steps"}
+    assert {c["set"] for c in SAMPLE} == sets
     assert {c["master"] for c in SAMPLE} == {"gauss-seidel", "jacobi"}
 
 

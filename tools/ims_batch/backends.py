@@ -166,16 +166,25 @@ def _fmpy_one(cfg, fmu_dir):
         sensor = Sensor(dict(cfg.get("sensor") or {}), cfg["step"], cfg["seed"])
     ctrl = dict(cfg.get("controller", {}))
     mode = int(ctrl.pop("mode", 1))
+    from ims_cosim.cases import STOP
+    from ims_cosim.reference import Reference, random_steps
+
+    h, stop = cfg["step"], cfg.get("stop")
+    if cfg.get("step_range"):
+        r = cfg["step_range"]
+        h = random_steps(r["min"], r["max"], stop if stop is not None else STOP[cfg["case"]], cfg.get("seed", 0))
+    reference = Reference(cfg["reference"], cfg.get("seed", 0)) if cfg.get("reference") else None
     d = run(
         cfg["case"],
         mode=mode,
         master=cfg["master"],
-        h=cfg["step"],
-        stop=cfg.get("stop"),
+        h=h,
+        stop=stop,
         controller=ctrl,
         plant=cfg.get("plant", {}),
         fmu_dir=fmu_dir,
         sensor=sensor,
+        reference=reference,
     )
     signals = {k: d[k] for k in record if k in COLUMNS}
     if measured:

@@ -55,6 +55,8 @@ MC_TAU_MAX = SETS["mc"]["tau_spool_max"]
 MC_PLANTS, MC_PLANTS_QUICK = SETS["mc"]["plants"], SETS["mc"]["plants_quick"]
 MC_CASES = tuple(SETS["mc"]["cases"])
 SENSING = SETS["sensing"]
+REFERENCES = SETS["references"]
+STEPS = SETS["master_steps"]
 VALVE_TAUS = tuple(SETS["valve"]["tau_spool"])
 VALVE_CASES = tuple(SETS["valve"]["cases"])
 # Each margin: (plant values, cases); `scale` multiplies the assumed value.
@@ -68,7 +70,20 @@ MARGINS = {
 
 
 def config(
-    set_, group, case, mode, master, plant=None, controller=None, sensor=None, seed=0, keep=True, plant_index=None
+    set_,
+    group,
+    case,
+    mode,
+    master,
+    plant=None,
+    controller=None,
+    sensor=None,
+    seed=0,
+    keep=True,
+    plant_index=None,
+    step=H,
+    step_range=None,
+    reference=None,
 ):
     return {
         "set": set_,
@@ -76,7 +91,7 @@ def config(
         "case": case,
         "mode": mode,
         "master": master,
-        "step": H,
+        "step": step,
         "stop": STOP[case],
         "plant": dict(plant or {}),
         "controller": dict(controller or {}),
@@ -84,6 +99,8 @@ def config(
         "seed": seed,
         "keep": keep,
         "plant_index": plant_index,
+        "step_range": dict(step_range) if step_range else None,
+        "reference": dict(reference or {}),
     }
 
 
@@ -155,6 +172,32 @@ def campaign(quick=False, seed=1, n_plants=None):
             for master in MASTERS:
                 for mode in MODES:
                     out.append(config("margins", group, case, mode, master, plant=plant))
+    # Real references (held, quantized, noisy, missed updates) and master steps other than T_s, Case 1.
+    for i, (group, ref) in enumerate(REFERENCES["groups"].items(), start=1):
+        for master in MASTERS:
+            for mode in MODES:
+                out.append(config("references", group, 1, mode, master, reference=ref, seed=seed * 100 + 50 + i))
+    for h in STEPS["steps"] + [float(k) for k in STEPS["long"]]:
+        for master in MASTERS:
+            for mode in MODES:
+                out.append(config("master_steps", f"h{h * 1e3:g}ms", 1, mode, master, step=h))
+    # Random steps: the campaign's Gauss-Seidel master steps the plant first and passes its new outputs, which
+    # the controller is told (input_time = 2); a Jacobi master's inputs are those of the step's start.
+    lo, hi = STEPS["random"]
+    for master in MASTERS:
+        for mode in MODES:
+            out.append(
+                config(
+                    "master_steps",
+                    "random",
+                    1,
+                    mode,
+                    master,
+                    controller={"input_time": STEPS["input_time"][master]},
+                    step_range={"min": lo, "max": hi},
+                    seed=seed * 100 + 99,
+                )
+            )
     return out
 
 
@@ -208,14 +251,17 @@ def runner_config(cfg, spec):
         "sensor": None if spec.ideal else spec.to_dict(),
         "seed": cfg["seed"],
         "record": list(RM.RECORDED) + list(MEASURED),
+        **({"reference": cfg["reference"]} if cfg.get("reference") else {}),
+        **({"step_range": cfg["step_range"]} if cfg.get("step_range") else {}),
     }
 
 
 def record(runs, index, result):
     """The campaign's reducer on the engine's workers: run `index`'s result (backends.py) as its record, with
-    the metrics of its case (`runs[index]` = (case, keep the signals)). The signals of a run that keeps none
-    stay on the worker. A run that failed, or whose metrics fail, is a record with status "error"."""
-    case, keep = runs[index]
+    the metrics of its case (`runs[index]` = (case, keep the signals, the reference's perturbation)). The
+    signals of a run that keeps none stay on the worker. A run that failed, or whose metrics fail, is a record
+    with status "error"."""
+    case, keep, reference = runs[index]
     rec = {
         "status": result["status"],
         "error": result["error"] or "",
@@ -226,7 +272,7 @@ def record(runs, index, result):
     }
     if rec["status"] == "ok":
         try:
-            rec["metrics"] = RM.run_metrics(result["signals"], case)
+            rec["metrics"] = RM.run_metrics(result["signals"], case, reference)
             rec["signals"] = result["signals"] if keep else None
         except Exception as e:  # noqa: BLE001 - a run whose metrics fail is a failed run
             rec["status"], rec["error"] = "error", f"metrics: {type(e).__name__}: {e}"
@@ -241,7 +287,7 @@ def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
     `x_dot_meas`, `P1_meas`, `P2_meas`; NaN where no reading was fed)."""
     spec = check(cfg, fmu_dir)
     (res,) = backends.run_batch(runner, [runner_config(cfg, spec)], fmu_dir)
-    rec = record([(cfg["case"], True)], 0, res)
+    rec = record([(cfg["case"], True, cfg.get("reference"))], 0, res)
     if rec["status"] != "ok":
         raise RuntimeError(rec["error"])
     return rec["metrics"], rec["signals"], rec["messages"]
@@ -280,7 +326,7 @@ def run_all(configs, workers=None, progress=True, runner="native", fmu_dir=FMU_D
             out[i].update(seconds=0.0, messages="")
             continue
         submit.append((i, runner_config(cfg, spec)))
-        runs.append((cfg["case"], cfg["keep"]))
+        runs.append((cfg["case"], cfg["keep"], cfg.get("reference")))
     if submit:
         recs, _ = engine.distribute(
             [rc for _, rc in submit],
@@ -321,6 +367,8 @@ def flat(rec):
     row.update({f"plant.{k}": v for k, v in c["plant"].items()})
     row.update({f"controller.{k}": v for k, v in c["controller"].items()})
     row.update({f"sensor.{k}": v for k, v in c["sensor"].items()})
+    row.update({f"reference.{k}": v for k, v in (c.get("reference") or {}).items()})
+    row.update({f"step_range.{k}": v for k, v in (c.get("step_range") or {}).items()})
     row["status"], row["error"], row["seconds"] = rec["status"], rec["error"], round(rec["seconds"], 3)
     row["fmu_messages"] = rec["messages"].count("\n")
     row.update(rec["metrics"] or {})

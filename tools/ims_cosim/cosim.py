@@ -203,9 +203,21 @@ def _check(status, what):
         raise FMICallException(what, status)
 
 
+def _h(h, k):
+    """The communication step k of `h`: a number (every step) or a sequence of steps."""
+    return h if isinstance(h, float) else h[k]
+
+
+def _times(h, n):
+    """The n + 1 communication points of the steps `h` from t = 0."""
+    if isinstance(h, float):
+        return h * np.arange(n + 1)
+    return np.concatenate(([0.0], np.cumsum(h)))
+
+
 def _scenario(loop, params, h, n):
     """(n + 1, 3) table of x_d, x_d_dot, F_ext at t_k, k = 0..n, from the scenario FMU stepped alone
-    with `params` (its `case` and, for case 4, the move and the load)."""
+    with `params` (its `case` and, for case 4, the move and the load); `h`: the step or the steps."""
     key = (tuple(sorted(params.items())), h, n)
     table = loop.scenario_cache.get(key)
     if table is not None:
@@ -223,8 +235,9 @@ def _scenario(loop, params, h, n):
     _check(s.get_real(c, vr, n_vr, base), "fmi2GetReal")
     t = 0.0
     for k in range(n):
-        _check(s.do_step(c, t, h, 1) | s.get_real(c, vr, n_vr, base + (k + 1) * stride), "fmi2DoStep/fmi2GetReal")
-        t += h
+        hk = _h(h, k)
+        _check(s.do_step(c, t, hk, 1) | s.get_real(c, vr, n_vr, base + (k + 1) * stride), "fmi2DoStep/fmi2GetReal")
+        t += hk
     s.fmu.terminate()
     table.flags.writeable = False
     loop.scenario_cache[key] = table
@@ -250,10 +263,10 @@ def _reference(loop, case, scenario, x_d, F_ext, h, n):
         table = np.zeros((n + 1, 3))
     else:
         raise ValueError("give a case, scenario parameters or x_d(t)")
-    t = h * np.arange(n + 1)
+    t = _times(h, n)
     if x_d is not None:
         table[:, 0] = _signal(x_d, t)
-        table[:, 1] = np.gradient(table[:, 0], h) if n > 0 else 0.0
+        table[:, 1] = np.gradient(table[:, 0], t) if n > 0 else 0.0
     if F_ext is not None:
         table[:, 2] = _signal(F_ext, t)
     table.flags.writeable = False
@@ -275,6 +288,7 @@ def run(
     x_d=None,
     F_ext=None,
     scenario=None,
+    reference=None,
 ):
     """Runs one closed loop; returns a dict of numpy arrays (one sample per communication point).
     case: the paper's 1, 2 or 3 (or 4 with `scenario` giving the move); mode: controller mode (1 = C1,
@@ -286,23 +300,41 @@ def run(
     stop: end time [s] (needed unless `case` is one of the paper's);
     csv_path: where to write the run, if given;
     sensor: callable [x, x_dot, P1, P2] -> what the controller receives (e.g. ims_cosim.sensor.Sensor),
-    called once per communication point starting with the initial state; None = ideal sensing.
+    called once per communication point starting with the initial state; None = ideal sensing;
+    h: the communication step [s], or a sequence of steps (then `stop` is their sum);
+    reference: callable (t, x_d) -> the x_d the controller receives (e.g. ims_cosim.reference.Reference),
+    called once per communication point in order; the recorded x_d stays the scenario's.
     """
     if master not in MASTERS:
         raise ValueError(f"master must be one of {MASTERS}, not {master!r}")
     if case is None and scenario is None and x_d is None:
         raise ValueError("give a case, scenario parameters or x_d(t)")
-    if stop is None:
-        if case not in STOP:
-            raise ValueError("stop is required unless case is 1, 2 or 3")
-        stop = STOP[case]
-    n = int(round(stop / h))
+    if isinstance(h, (int, float)):
+        h = float(h)
+        if stop is None:
+            if case not in STOP:
+                raise ValueError("stop is required unless case is 1, 2 or 3")
+            stop = STOP[case]
+        n = int(round(stop / h))
+    else:
+        h = tuple(float(x) for x in h)
+        n = len(h)
     loop = _get_loop(fmu_dir)
     key = (os.getpid(), threading.get_ident(), str(pathlib.Path(fmu_dir).resolve()))
     try:
         table = _reference(loop, case, scenario, x_d, F_ext, h, n)
         data = _run(
-            loop, table, mode, master, h, n, ssv.parameters(controller), ssv.parameters(plant), progress, sensor
+            loop,
+            table,
+            mode,
+            master,
+            h,
+            n,
+            ssv.parameters(controller),
+            ssv.parameters(plant),
+            progress,
+            sensor,
+            reference,
         )
     except BaseException:
         _drop(key)  # an FMU may be left in an error state: the next run loads fresh instances
@@ -312,7 +344,7 @@ def run(
     return data
 
 
-def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor):
+def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor, reference=None):
     ctrl, pl = loop.ctrl, loop.pl
     for f in (ctrl, pl):
         f.begin()
@@ -329,6 +361,8 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     U = np.zeros((n + 1, 1 + len(CTRL_OUT)))
     fault = np.zeros(n + 1, dtype=np.int32)
     Y[:, 4] = scen_table[:, 0]
+    if reference is not None:
+        Y[:, 4] = [reference(tk, xk) for tk, xk in zip(_times(h, n), scen_table[:, 0])]
     U[:, 0] = scen_table[:, 2]
     y0, ys = Y.ctypes.data, Y.strides[0]
     u0, us = U.ctypes.data, U.strides[0]
@@ -341,7 +375,7 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     n_out = len(CTRL_OUT)
     if sensor is not None:
         M = np.zeros((n + 1, 5))  # what the controller receives: measured x, x_dot, P1, P2, and x_d
-        M[:, 4] = scen_table[:, 0]
+        M[:, 4] = Y[:, 4]
         m0 = M.ctypes.data
 
     # Initialization: the plant starts at equilibrium with the initial load (zero commands); the
@@ -366,6 +400,7 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     times = [0.0] * (n + 1)
     jacobi = master == "jacobi"
     for k in range(n):
+        h_k = _h(h, k)
         yk, uk = y0 + k * ys, u0 + k * us
         if jacobi:
             if sensor is not None:
@@ -377,15 +412,15 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
             st = (
                 p_set(p_c, p_in, 3, uk)
                 | c_set(c_c, c_in, 5, ck)
-                | p_step(p_c, t, h, 1)
-                | c_step(c_c, t, h, 1)
+                | p_step(p_c, t, h_k, 1)
+                | c_step(c_c, t, h_k, 1)
                 # exchange at t_{k+1}
                 | p_get(p_c, p_out, 4, yk + ys)
                 | c_get(c_c, c_out, n_out, uk + us + 8)
                 | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1))
             )
         else:
-            st = p_set(p_c, p_in, 3, uk) | p_step(p_c, t, h, 1) | p_get(p_c, p_out, 4, yk + ys)
+            st = p_set(p_c, p_in, 3, uk) | p_step(p_c, t, h_k, 1) | p_get(p_c, p_out, 4, yk + ys)
             if sensor is not None:
                 M[k + 1, :4] = sensor(Y[k + 1, :4].tolist())
                 ck = m0 + (k + 1) * ys
@@ -393,13 +428,13 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
                 ck = yk + ys
             st |= (
                 c_set(c_c, c_in, 5, ck)
-                | c_step(c_c, t, h, 1)
+                | c_step(c_c, t, h_k, 1)
                 | c_get(c_c, c_out, n_out, uk + us + 8)
                 | c_geti(c_c, c_fault, 1, f0 + 4 * (k + 1))
             )
         if st > 1:
             raise FMICallException(f"an FMI call of step {k} (t = {t!r})", st)
-        t += h
+        t += h_k
         times[k + 1] = t
         if progress is not None and k % 200 == 0:
             progress(k / n)

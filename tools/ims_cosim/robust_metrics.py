@@ -40,6 +40,8 @@ MC_SHARE = 0.95  # "in at least 95 of 100 plants"
 MARGIN_RMS = 2.0e-3
 MARGIN_P_MAX = PS
 MARGIN_LOAD_FINAL = 0.10
+REFS = SETS["references"]
+STEPS = SETS["master_steps"]
 
 
 def window(d, t0, t1):
@@ -94,8 +96,42 @@ def holds(m):
     return bool(m["hold_p2p"] < HOLD_P2P_MAX and m["hold_tv_u1"] < HOLD_TV_MAX)
 
 
-def run_metrics(d, case):
-    """Every per-run metric of the campaign from a run's recorded signals."""
+def reference_metrics(d, reference=None):
+    """The references set's metrics of a Case 1 run whose controller received x_d perturbed by `reference`
+    ({"hold", "quant", "noise", "miss"}; the recorded x_d is the smooth one): RMS(x - x_d) over RMS_WINDOW
+    against x_d half a hold late; how far x_r passes the final set-point; the final |x - x_d| (against the
+    quantized target for a quantized reference); TV(u_v1) per second from the end of the move."""
+    ref = reference or {}
+    t, x_d = d["t"], d["x_d"]
+    lag = 0.5 * float(ref.get("hold", 0.0))
+    late = np.interp(t - lag, t, x_d)
+    w = window(d, *RMS_WINDOW)
+    moving = np.nonzero(np.diff(x_d) != 0.0)[0]
+    i_stop = int(moving[-1]) + 1 if len(moving) else 0
+    target = x_d[-1]
+    q = float(ref.get("quant", 0.0))
+    if q > 0.0:
+        target = float(np.floor(target / q + 0.5) * q)
+    before = x_d[max(i_stop - int(round(0.1 / max(t[1] - t[0], 1e-9))), 0)]
+    direction = np.sign(target - before) or 1.0
+    after = slice(i_stop, None)
+    return {
+        "ref_rms": M.rms_of(d["x"][w] - late[w]),
+        "ref_over": float(max(0.0, np.max(direction * (d["x_r"][after] - target)))),
+        "ref_final": float(abs(d["x"][-1] - target)),
+        "ref_tv": tv_rate(d, "u_v1", float(t[i_stop]), float(t[-1])),
+    }
+
+
+def target_overshoot(d):
+    """Case 1: how far the plant's x passes the turning point 0.5 m and, after the return, the final 0.1 m."""
+    after = d["t"] >= 5.2
+    return float(max(0.0, np.max(d["x"]) - 0.5, 0.1 - np.min(d["x"][after])))
+
+
+def run_metrics(d, case, reference=None):
+    """Every per-run metric of the campaign from a run's recorded signals (`reference`: how the controller's
+    x_d was perturbed, if it was)."""
     finite = all(np.all(np.isfinite(d[c])) for c in RECORDED)
     lo, hi = pressure_extremes(d)
     h0, h1 = HOLD[case]
@@ -116,6 +152,8 @@ def run_metrics(d, case):
         m["rms_e"] = rms_error(d, *RMS_WINDOW)
         m["rms_z1_ctrl"] = rms_z1_ctrl(d, *RMS_WINDOW)
         m["load_entry"] = load_entry_time(d)
+        m.update(reference_metrics(d, reference))
+        m["target_over"] = target_overshoot(d)
     if case == 3:
         m["settle"] = M.settle_time(d, M.X_TARGET, MC_SETTLE_TOL)
     return m
@@ -618,6 +656,167 @@ def rows_mc(records):
     return rows
 
 
+def rows_references(records, idx):
+    """Real references: per group, C1 under both masters (groups listed as reported: the RMS reported)."""
+    rows = []
+    for group, case in _groups(records, "references"):
+        ms = _masters(records, "references", group)
+        hold = REFS["groups"][group].get("hold", 0.0) if group in REFS["groups"] else 0.0
+        against = f"x_d(t-{hold * 500:g} ms)" if hold else "x_d"
+        rms = _per_run_row(
+            idx,
+            "references",
+            group,
+            case,
+            ms,
+            "rms",
+            f"RMS(x-{against}) [2,7] s",
+            "mm",
+            f"<= {REFS['rms_max'] * 1e3:g} mm",
+            lambda m: m["ref_rms"],
+            lambda v: v <= REFS["rms_max"],
+        )
+        group_rows = [rms]
+        group_rows += [
+            _per_run_row(
+                idx,
+                "references",
+                group,
+                case,
+                ms,
+                "over",
+                "x_r beyond the final set-point",
+                "mm",
+                f"<= {REFS['over_max'] * 1e3:g} mm",
+                lambda m: m["ref_over"],
+                lambda v: v <= REFS["over_max"],
+            ),
+            _per_run_row(
+                idx,
+                "references",
+                group,
+                case,
+                ms,
+                "final",
+                "final |x-x_d|",
+                "mm",
+                f"< {REFS['final_max'] * 1e3:g} mm",
+                lambda m: m["ref_final"],
+                lambda v: v < REFS["final_max"],
+            ),
+            _per_run_row(
+                idx,
+                "references",
+                group,
+                case,
+                ms,
+                "tv",
+                "final hold TV(u_v1)/len",
+                "1/s",
+                f"< {REFS['tv_max']:g} 1/s",
+                lambda m: m["ref_tv"],
+                lambda v: v < REFS["tv_max"],
+            ),
+            _per_run_row(
+                idx,
+                "references",
+                group,
+                case,
+                ms,
+                "faults",
+                "fault samples",
+                "",
+                "0",
+                lambda m: m["fault_samples"] if m["finite"] else float("nan"),
+                lambda v: v == 0,
+            ),
+        ]
+        reported = REFS["reported"].get(group, [])
+        rows += [reported_only(r) if r.key.rsplit(".", 1)[-1] in reported else r for r in group_rows]
+    return rows
+
+
+def rows_master_steps(records, idx):
+    """Master steps other than T_s: short and random steps against the nominal 5 ms run, long ones absolute."""
+    rows = []
+    long = {float(k): v for k, v in STEPS["long"].items()}
+    for group, case in _groups(records, "master_steps"):
+        ms = _masters(records, "master_steps", group)
+        h = None if group == "random" else float(group[1:-2]) * 1e-3
+        is_long = h is not None and any(abs(h - k) < 1e-12 for k in long)
+        if is_long:
+            limit = next(v for k, v in long.items() if abs(h - k) < 1e-12)
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "master_steps",
+                    group,
+                    case,
+                    ms,
+                    "rms",
+                    "RMS(x-x_d) [2,7] s",
+                    "mm",
+                    f"<= {limit * 1e3:g} mm",
+                    lambda m: m["rms_e"],
+                    lambda v, limit=limit: v <= limit,
+                )
+            )
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "master_steps",
+                    group,
+                    case,
+                    ms,
+                    "stable",
+                    "stable (no fault, holds)",
+                    "",
+                    "1",
+                    lambda m: float(_faultless(m) and m["holds"]),
+                    lambda v: v == 1,
+                )
+            )
+        else:
+            values, passed = {}, {}
+            for master in ms:
+                for mode, _ in CTRLS:
+                    m = idx.get(("master_steps", group, case, mode, master), "absent")
+                    nom = idx.get(("nominal", "ideal", case, mode, master))
+                    if m == "absent":
+                        continue
+                    values[mode, master] = None if m is None or nom is None else m["rms_e"] / nom["rms_e"]
+                if ("master_steps", group, case, 1, master) in idx:
+                    passed[master] = _ok(values.get((1, master)), lambda v: v <= STEPS["ratio"])
+            rows.append(
+                Row(
+                    "master_steps",
+                    f"{group} case {case}",
+                    "RMS(x-x_d) / nominal 5 ms",
+                    "x",
+                    f"<= {STEPS['ratio']:g}",
+                    values,
+                    passed,
+                    f"master_steps.{group}.case{case}.rms_ratio",
+                )
+            )
+        rows.append(
+            _per_run_row(
+                idx,
+                "master_steps",
+                group,
+                case,
+                ms,
+                "target_over",
+                "x beyond 0.5 m / 0.1 m",
+                "mm",
+                f"<= {STEPS['over_max'] * 1e3:g} mm",
+                lambda m: m["target_over"],
+                lambda v: v <= STEPS["over_max"],
+            )
+        )
+    return rows
+
+
 def evaluate(records):
     """All table rows of a campaign's records ({"config", "status", "error", "metrics"} dicts)."""
     idx = _index(records)
@@ -628,11 +827,13 @@ def evaluate(records):
         + rows_valve(records, idx)
         + rows_mc(records)
         + rows_margins(records, idx)
+        + rows_references(records, idx)
+        + rows_master_steps(records, idx)
     )
 
 
 # ------------------------------------------------------------------ formatting
-SCALE = {"mm": 1e3, "um": 1e6, "MPa": 1e-6, "%": 100.0, "s": 1.0, "1/s": 1.0, "": 1.0, "plants": 1.0}
+SCALE = {"mm": 1e3, "um": 1e6, "MPa": 1e-6, "%": 100.0, "s": 1.0, "1/s": 1.0, "": 1.0, "x": 1.0, "plants": 1.0}
 
 
 def fmt(v, unit):

@@ -60,6 +60,8 @@ pub struct ControllerModel {
     monitor: Monitor,
     /// Start time t0 \[s\].
     t0: f64,
+    /// The inputs of a step are the values at its end (input_time = 2), not at its start.
+    inputs_at_end: bool,
     /// Index of the next sample to commit (instant t0 + next*T_s).
     next: u64,
     /// Samples committed.
@@ -123,6 +125,7 @@ impl ControllerModel {
             state: None,
             monitor: Monitor::default(),
             t0,
+            inputs_at_end: false,
             next: 0,
             committed: 0,
             fault: None,
@@ -176,13 +179,20 @@ impl ControllerModel {
         (base, self.monitor, out)
     }
 
-    /// Commits the sample at `next` with the inputs held since `set_at` \[s\] (the step's start); returns
-    /// Warning while in a fault or when a warning was logged.
-    fn commit(&mut self, v: &mut Values, ctx: &mut Context, set_at: f64) -> Status {
+    /// Commits the sample at `next` with the inputs set for the step from `start` \[s\] of length `h`;
+    /// returns Warning while in a fault or when a warning was logged.
+    fn commit(&mut self, v: &mut Values, ctx: &mut Context, start: f64, h: f64) -> Status {
         let m = measurements(v);
-        // How old the inputs are at this instant: a known delay of the reference and the measurements.
+        // How old the inputs are at this instant, against a step of T_s that starts at it (the tuned case):
+        // a known delay of the reference and the measurements (negative: newer).
         let at = self.instant(self.next);
-        let age = if at - set_at > self.eps(at) { at - set_at } else { 0.0 };
+        let mut age = at - start;
+        if self.inputs_at_end {
+            age += self.params.T_s - h;
+        }
+        if age.abs() <= self.eps(at) {
+            age = 0.0;
+        }
         let (state, monitor, out) = self.compute(&m, age);
         self.state = Some(state);
         self.monitor = monitor;
@@ -270,8 +280,10 @@ impl Model for ControllerModel {
                 e.rule
             ))
         })?;
+        let inputs_at_end = read_parameters(v).is_ok_and(|p| p.input_time == 2);
         *self = ControllerModel {
             initialized: true,
+            inputs_at_end,
             ..ControllerModel::from_params(params, plausibility, ctx.time)
         };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
@@ -363,7 +375,7 @@ impl Model for ControllerModel {
             if at > t + start_eps && interior.is_none() {
                 interior = Some(at);
             }
-            status = status.max(self.commit(v, ctx, t));
+            status = status.max(self.commit(v, ctx, t, h));
             n += 1;
         }
         if n > 1 && !self.warned_long_step {

@@ -16,6 +16,8 @@ pub struct Parameters {
     /// Mass and load ranges the theta bounds may be derived from.
     pub mass_and_load: MassAndLoad,
     pub bounds_from_mass_and_load: bool,
+    /// When the inputs set before a communication step were taken: 1 = at its start, 2 = at its end.
+    pub input_time: u32,
 }
 
 /// What a sample reports: the control law's outputs, the fault code and the number of updates.
@@ -289,4 +291,9 @@ ims_fmu::variables! {
     /// Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate
     /// replaces the differences
     parameter ref_jerk => control.ref_jerk: Real = 50.0, unit "m/s3", range 0.0..=1e6;
+    /// When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the
+    /// step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its
+    /// end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is
+    /// compensated as a known delay
+    parameter input_time => input_time: Integer = 1, range 1..=2;
 }

@@ -126,7 +126,7 @@ impl Common {
     /// sample instant): the next shared state and what the law reads. `None` if a value is not finite.
     pub fn step(&self, p: &ControllerParams, m: &Measurements, age: f64) -> Option<(Common, Sample)> {
         let t = p.T_s;
-        let age = if age.is_finite() { age.max(0.0) } else { 0.0 };
+        let age = if age.is_finite() { age } else { 0.0 };
         // Backward differences of x_d (C3 follows them as the paper's comparison requires).
         let first = self.k == 0;
         let xd_dot = if first { 0.0 } else { (m.x_d - self.xd_prev) / t };

@@ -50,7 +50,7 @@ pub struct Measurements {
     /// Rod-side pressure x4 = P2 \[Pa\].
     pub p2: f64,
     /// Reference x_d: a position \[m\] (`reference_mode` 1; its derivatives are estimated, see
-    /// [`reference`]) or a velocity command [m/s] (`reference_mode` 2).
+    /// [`mod@reference`]) or a velocity command [m/s] (`reference_mode` 2).
     pub x_d: f64,
 }
 

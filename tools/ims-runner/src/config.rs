@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::RunError;
 use crate::fmu::Value;
+use crate::reference::{ReferenceConfig, StepRange};
 
 /// The co-simulation master algorithm.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, Serialize)]
@@ -96,9 +97,15 @@ pub struct RunConfig {
     /// The sensor; absent = the controller reads the plant's outputs as they are.
     #[serde(default)]
     pub sensor: Option<SensorConfig>,
-    /// Seed of the sensor's noise stream.
+    /// Seed of the sensor's noise stream (and, offset, of the reference's and the steps').
     #[serde(default)]
     pub seed: u64,
+    /// The reference as the controller receives it; absent = the scenario's x_d as it is.
+    #[serde(default)]
+    pub reference: Option<ReferenceConfig>,
+    /// Communication steps drawn at random in [min, max] instead of `step`.
+    #[serde(default)]
+    pub step_range: Option<StepRange>,
     /// Signals to record, one sample per communication point (see `record::Source`).
     #[serde(default)]
     pub record: Vec<String>,
@@ -129,5 +136,11 @@ impl RunConfig {
             return Err(RunError::new(format!("stop / step = {n}: more than 1e8 steps")));
         }
         Ok(n as usize)
+    }
+
+    /// The communication steps of the run \[s\]: `step` each, or drawn from `step_range`.
+    pub fn step_sizes(&self) -> Result<Vec<f64>, RunError> {
+        let n = self.steps()?;
+        crate::reference::steps(self.step, n as f64 * self.step, self.step_range.as_ref(), self.seed)
     }
 }

@@ -16,6 +16,7 @@ pub mod error;
 pub mod fmu;
 pub mod protocol;
 pub mod record;
+pub mod reference;
 pub mod run;
 
 pub use config::{Master, RunConfig, SensorConfig};

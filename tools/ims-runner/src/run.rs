@@ -10,6 +10,7 @@ use crate::config::{Master, RunConfig};
 use crate::error::{take_log, RunError};
 use crate::fmu::{Fmu, Kind, Value};
 use crate::record::{resolve, Offer, Source, Trace};
+use crate::reference::Reference;
 
 const SCEN_OUT: [&str; 3] = ["x_d", "x_d_dot", "F_ext"];
 const PLANT_IN: [&str; 3] = ["u_v1", "u_v2", "F_ext"];
@@ -105,9 +106,18 @@ impl Runner {
     }
 
     fn run_inner(&mut self, cfg: &RunConfig) -> Result<Trace, RunError> {
-        let n = cfg.steps()?;
+        let hs = cfg.step_sizes()?;
+        let n = hs.len();
         let h = cfg.step;
         let w = self.wiring(&cfg.record)?;
+        let mut reference = match &cfg.reference {
+            Some(r) => Some(Reference::new(r, cfg.seed)?),
+            None => None,
+        };
+        let mut receive = |t: f64, x_d: f64| match reference.as_mut() {
+            Some(r) => r.receive(t, x_d),
+            None => x_d,
+        };
         let mut sensor = match &cfg.sensor {
             Some(s) => Some(Sensor::new(s.params()?, cfg.seed).map_err(|e| RunError::new(e.to_string()))?),
             None => None,
@@ -143,7 +153,7 @@ impl Runner {
         self.plant.get_real(&w.p_out, &mut y)?;
         let mut m = measure(&mut sensor, &y, h, 0.0)?;
         c_inp[..4].copy_from_slice(&m);
-        c_inp[4] = s[0];
+        c_inp[4] = receive(0.0, s[0]);
         self.ctrl.set_real(&w.c_in, &c_inp)?;
         self.scen.exit_init()?;
         self.ctrl.exit_init()?;
@@ -182,11 +192,14 @@ impl Runner {
             if k == n {
                 break;
             }
+            let h = hs[k];
             u_in = [c[0], c[1], s[2]];
             if jacobi {
                 self.plant.set_real(&w.p_in, &u_in)?;
                 c_inp[..4].copy_from_slice(&m);
-                c_inp[4] = s[0];
+                if k > 0 {
+                    c_inp[4] = receive(t, s[0]);
+                }
                 self.ctrl.set_real(&w.c_in, &c_inp)?;
                 self.plant.do_step(t, h)?;
                 self.ctrl.do_step(t, h)?;
@@ -199,7 +212,7 @@ impl Runner {
                 self.scen.get_real(&w.s_vr, &mut s)?;
                 m = measure(&mut sensor, &y, h, t + h)?;
                 c_inp[..4].copy_from_slice(&m);
-                c_inp[4] = s[0];
+                c_inp[4] = receive(t + h, s[0]);
                 self.ctrl.set_real(&w.c_in, &c_inp)?;
                 self.ctrl.do_step(t, h)?;
                 self.ctrl.get_real(&w.c_out, &mut c)?;
