@@ -215,3 +215,39 @@ fn a_spool_overlap_it_is_told_about() {
         }
     }
 }
+
+/// The practitioner's baseline (mode 4) in the same quadrants: its rod-pressure reference follows the load
+/// the pressure sensors show (base_p1), so it too retracts without an assisting load and holds a pulling
+/// one; the comparison with C1 stays fair.
+#[test]
+fn the_baseline_follows_the_measured_load_too() {
+    let cp = ControllerParams::default().with_mode(ims_control::Mode::Baseline);
+    for master in [Master::GaussSeidel, Master::Jacobi] {
+        for f in LOADS {
+            let pp = PlantParams {
+                P2_0: if f > 0.0 { 14e6 } else { 2e6 },
+                ..PlantParams::default()
+            };
+            let reference = |t: f64| Reference {
+                f_ext: f,
+                ..Case::One.reference(t)
+            };
+            let r = simulate_with(Case::One, &reference, &cp, &pp, master);
+            let label = format!("mode 4 {master:?} F_ext = {:+.0} kN", f / 1e3);
+            let rms = r.rms(0.0, 7.0, |s| s.x - s.x_d);
+            let max = r.max_abs(0.0, 7.0, |s| s.x - s.x_d);
+            assert!(
+                rms <= 0.3e-3 && max <= 1.0e-3,
+                "{label}: RMS {:.3} mm, max {:.3} mm",
+                rms * 1e3,
+                max * 1e3
+            );
+            assert!(
+                pressures(&r).0 >= P_FLOOR,
+                "{label}: lowest pressure {:.0} Pa",
+                pressures(&r).0
+            );
+            assert_eq!(r.faults, 0, "{label}");
+        }
+    }
+}

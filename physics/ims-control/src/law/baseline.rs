@@ -1,7 +1,9 @@
 //! The practitioner's baseline (mode 4): what a commissioning engineer would set up without a model.
 //! The same planner; valve 1 = planned-velocity feedforward through the static orifice inversion plus P
-//! position feedback; valve 2 = P loop on a fixed rod pressure plus rod-flow feedforward. No load model,
-//! no adaptation; the observer's load estimate is reported as a diagnostic only.
+//! position feedback; valve 2 = P loop on a rod pressure plus rod-flow feedforward, the rod pressure raised
+//! from its floor base_p2 with the load the pressure sensors show, so that the head side keeps base_p1 (what
+//! a commissioning engineer sets for overrunning loads). No load model, no adaptation; the observer's load
+//! estimate is reported as a diagnostic only.
 
 use serde::{Deserialize, Serialize};
 
@@ -18,8 +20,15 @@ pub struct BaselineGains {
     pub kx: f64,
     /// Rod-pressure loop gain [1/s]; valve 2 adds kp2*V2/beta*(P2 - p2) outflow (FMU `base_kp2`).
     pub kp2: f64,
-    /// Fixed rod-pressure reference \[Pa\] (FMU `base_p2`).
+    /// Lowest rod-pressure reference \[Pa\] (FMU `base_p2`).
     pub p2: f64,
+    /// Head-side pressure the rod-pressure reference keeps at least \[Pa\] (FMU `base_p1`): the reference
+    /// rises to (base_p1*A1 + F_m)/A2 with the load F_m = P2*A2 - P1*A1 read from the two pressure sensors,
+    /// so that valve 1 keeps the pressure it needs to meter the head-side oil out to tank (set it from the
+    /// datasheet: Pt + (A1*v_max/kv1)^2 and a margin). 0 = the fixed reference base_p2.
+    pub p1: f64,
+    /// Corner of the low-pass on the measured load [rad/s] (FMU `base_w_load`).
+    pub w_load: f64,
 }
 
 impl Default for BaselineGains {
@@ -28,6 +37,8 @@ impl Default for BaselineGains {
             kx: 16.0,
             kp2: 50.0,
             p2: 3.1e6,
+            p1: 3.5e6,
+            w_load: 20.0,
         }
     }
 }
@@ -43,6 +54,13 @@ impl BaselineGains {
             self.p2,
             "must be in (Pt, Ps)",
         )?;
+        check(self.w_load > 0.0, "base_w_load", self.w_load, "must be > 0")?;
+        check(
+            self.p1 == 0.0 || (self.p1 > p.Pt && self.p1 < p.Ps),
+            "base_p1",
+            self.p1,
+            "must be 0 or in (Pt, Ps)",
+        )?;
         Ok(())
     }
 }
@@ -52,6 +70,8 @@ impl BaselineGains {
 pub struct BaselineState {
     /// The observer's load estimate as theta3_hat = F_hat/m [m/s^2] (a diagnostic; not used by the law).
     pub theta3_hat: f64,
+    /// The load the pressure sensors show, low-passed \[N\]; None before the first sample.
+    pub f_m: Option<f64>,
 }
 
 impl BaselineState {
@@ -59,6 +79,7 @@ impl BaselineState {
     pub fn new(p: &ControllerParams) -> Self {
         BaselineState {
             theta3_hat: p.theta_hat_0[2],
+            f_m: None,
         }
     }
 }
@@ -66,7 +87,9 @@ impl BaselineState {
 impl Law for BaselineState {
     fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
         match self.theta3_hat {
-            t if !t.is_finite() => Err("the control-law state holds a non-finite value"),
+            t if !(t.is_finite() && self.f_m.is_none_or(f64::is_finite)) => {
+                Err("the control-law state holds a non-finite value")
+            }
             t if t < p.theta_min[2] || t > p.theta_max[2] => {
                 Err("an estimate lies outside its bounds [theta_min, theta_max]")
             }
@@ -87,7 +110,13 @@ impl Law for BaselineState {
         let f_ld = mass * r.xr_ddot + b * r.xr_dot;
         let z3 = f_l - f_ld;
         let q1 = p.A1 * (v_ff - g.kx * z1);
-        let p2_d = g.p2.min(p.Ps - p.dP_min);
+        // The load as the two pressure sensors show it (at rest or steady speed; no model), through a
+        // first-order low-pass of base_w_load: the rod-pressure loop must not chase the hydraulic mode.
+        let f_now = m.p2 * p.A2 - m.p1 * p.A1;
+        let a = libm::exp(-g.w_load * p.T_s);
+        let f_m = self.f_m.map_or(f_now, |f| a * f + (1.0 - a) * f_now);
+        let p2_load = if g.p1 > 0.0 { (g.p1 * p.A1 + f_m) / p.A2 } else { 0.0 };
+        let p2_d = g.p2.max(p2_load).min(p.Ps - p.dP_min);
         let e_p2 = m.p2 - p2_d;
         let q2_out = p.A2 * v_ff + g.kp2 * v2 / beta * e_p2;
         // The spool overlap the integrator was told of, compensated.
@@ -110,6 +139,12 @@ impl Law for BaselineState {
             theta3_hat,
         }
         .outputs(p, r)?;
-        Some((BaselineState { theta3_hat }, out))
+        Some((
+            BaselineState {
+                theta3_hat,
+                f_m: Some(f_m),
+            },
+            out,
+        ))
     }
 }

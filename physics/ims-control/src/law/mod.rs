@@ -99,7 +99,7 @@ impl LawState {
         match self {
             LawState::Arc(s) => (s.theta_hat.into(), s.theta_p_hat.into()),
             LawState::Flow(flow::FlowState { theta3_hat, .. })
-            | LawState::Baseline(baseline::BaselineState { theta3_hat }) => {
+            | LawState::Baseline(baseline::BaselineState { theta3_hat, .. }) => {
                 theta_hat[2] = *theta3_hat;
                 (theta_hat, theta_p_hat)
             }
