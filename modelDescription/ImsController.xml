@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{1b09a461-c228-374a-3e71-9a6c20ecb78e}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{7dfca564-d47c-0125-5f8e-38a6902e9754}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -79,6 +79,12 @@
     </Unit>
     <Unit name="Pa/s">
       <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
+    <Unit name="1/(m.s)">
+      <BaseUnit m="-1" s="-1"/>
+    </Unit>
+    <Unit name="1/(Pa.s)">
+      <BaseUnit kg="-1" m="1" s="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -458,6 +464,39 @@
     </ScalarVariable>
     <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa/s" min="0" max="1000000000000" start="20000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="overlap" valueReference="123" description="Known spool overlap of both valves (datasheet), a dead band as a share of the stroke: every command is passed through its inverse, so the overlapped valves open as far as the law asks (0 = zero-lapped)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.5" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ki_hold" valueReference="124" description="Structure 3: integral gain at rest: while the plan is at rest and the piston stuck (|x_dot| &lt; v_stuck), valve 1 adds the velocity command v_i, dv_i/dt = -ki_hold*z1 (|z1| &gt; z_i), against what a leak or a residual dead band leaves (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s2" min="0" max="10000" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_i" valueReference="125" description="Structure 3: position error below which the integral at rest holds its value" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.00002"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_i_max" valueReference="126" description="Structure 3: bound of the integral velocity command at rest (a trim: it does not push through a dead band the controller is not told of)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="1" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_stuck" valueReference="127" description="Structure 3: speed below which the piston counts as stuck for the integral at rest" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="1" start="0.0003"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_ov1" valueReference="128" description="Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 = the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(m.s)" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma_ov2" valueReference="129" description="Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/(Pa.s)" min="0" max="0.001" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ov_max" valueReference="130" description="Structure 3: upper bound of the overlap estimates (&gt;= overlap)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" max="0.5" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_ov" valueReference="131" description="Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1" start="0.00015"/>
+    </ScalarVariable>
+    <ScalarVariable name="base_p1" valueReference="132" description="Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="3500000"/>
+    </ScalarVariable>
+    <ScalarVariable name="base_w_load" valueReference="133" description="Mode 4: corner of the low-pass on the measured load" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.001" max="10000" start="20"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{3ca18abb-3cd8-266b-ffef-e2f1d702feff}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{0bac9573-a2fa-865a-5fa0-1c60d020570c}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -16,6 +16,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -59,6 +62,12 @@
     </ScalarVariable>
     <ScalarVariable name="t_load" valueReference="10" description="Case 4: time the load F_load is applied" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="load" valueReference="11" description="External load in place of the case's: 1 = the case's own (case 4: F_load from t_load); 2 = F_load from t_load on, 0 before, on any case's trajectory; 3 = F_load*sin(2*pi*load_frequency*(t - t_load)) from t_load on, 0 before (a load that changes sign mid-stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_frequency" valueReference="12" description="Frequency of the sine load (load = 3), in Hz" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="0.4"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

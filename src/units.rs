@@ -73,6 +73,8 @@ pub const UNITS: &[UnitDef] = &[
     u("rad/s", 0, 0, -1),
     u("1/(Pa.m)", -1, 0, 2),
     u("Pa/s", 1, -1, -3),
+    u("1/(m.s)", 0, -1, -1),
+    u("1/(Pa.s)", -1, 1, 1),
 ];
 
 pub fn find(name: &str) -> Option<&'static UnitDef> {

@@ -278,4 +278,32 @@ ims_fmu::variables! {
     /// Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let
     /// the rod chamber bleed faster than valve 1 can refill chamber 1
     parameter p2_fall => control.flow.p2_fall: Real = 20e6, unit "Pa/s", range 0.0..=1e12;
+    /// Known spool overlap of both valves (datasheet), a dead band as a share of the stroke: every command is
+    /// passed through its inverse, so the overlapped valves open as far as the law asks (0 = zero-lapped)
+    parameter overlap => control.overlap: Real = 0.0, unit "1", range 0.0..=0.5;
+    /// Structure 3: integral gain at rest: while the plan is at rest and the piston stuck (|x_dot| <
+    /// v_stuck), valve 1 adds the velocity command v_i, dv_i/dt = -ki_hold*z1 (|z1| > z_i), against what a
+    /// leak or a residual dead band leaves (0 = none)
+    parameter ki_hold => control.flow.ki_hold: Real = 50.0, unit "1/s2", range 0.0..=1e4;
+    /// Structure 3: position error below which the integral at rest holds its value
+    parameter z_i => control.flow.z_i: Real = 20e-6, unit "m", range 0.0..=1.0;
+    /// Structure 3: bound of the integral velocity command at rest (a trim: it does not push through a dead
+    /// band the controller is not told of)
+    parameter v_i_max => control.flow.v_i_max: Real = 2e-3, unit "m/s", range 0.0..=1.0;
+    /// Structure 3: speed below which the piston counts as stuck for the integral at rest
+    parameter v_stuck => control.flow.v_stuck: Real = 0.3e-3, unit "m/s", range 0.0..=1.0;
+    /// Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 =
+    /// the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)
+    parameter gamma_ov1 => control.flow.gamma_ov1: Real = 0.0, unit "1/(m.s)", range 0.0..=1e6;
+    /// Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion
+    parameter gamma_ov2 => control.flow.gamma_ov2: Real = 0.0, unit "1/(Pa.s)", range 0.0..=1e-3;
+    /// Structure 3: upper bound of the overlap estimates (>= overlap)
+    parameter ov_max => control.flow.ov_max: Real = 0.1, unit "1", range 0.0..=0.5;
+    /// Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt
+    parameter z_ov => control.flow.z_ov: Real = 0.15e-3, unit "m", range 0.0..=1.0;
+    /// Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the
+    /// pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)
+    parameter base_p1 => control.baseline.p1: Real = 3.5e6, unit "Pa", display "bar", range 0.0..=1e8;
+    /// Mode 4: corner of the low-pass on the measured load
+    parameter base_w_load => control.baseline.w_load: Real = 20.0, unit "rad/s", range 1e-3..=1e4;
 }

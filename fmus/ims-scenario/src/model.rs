@@ -1,6 +1,6 @@
 //! ImsScenario's equations: outputs are pure functions of time (crate `ims-cases`).
 
-use ims_cases::{Case, Move};
+use ims_cases::{Case, Load, Move};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
 use serde::{Deserialize, Serialize};
 
@@ -21,12 +21,20 @@ Case 1: x_d = 0.1 m until 2.0 s, a minimum-jerk (quintic) rise to 0.5 m over [2.
 Case 2: F_ext = -10 kN; x_d = 0.1 m until 1.8 s, a +0.3 m/s ramp to 0.52 m at 3.2 s, hold, a -0.3 m/s ramp from 4.6 s back to 0.1 m at 6.0 s, hold; a +5/-5 mm square-wave dither at 10 Hz lasting 0.2 s is added from 1.8 s and from 4.6 s (positive half first). Run it to 7.5 s.\n\n\
 Case 3: F_ext = -10 kN; a trapezoidal move from 0.1 m to 0.5 m starting at 1.0 s with 1 m/s2 acceleration and deceleration and a 0.6 m/s cruise (above the 0.5 m/s limit). Run it to 4 s.\n\n\
 Case 4, your own: x_d = x_start until t_start, then a trapezoidal move to x_end with acceleration and deceleration a_move and cruise speed v_move (triangular when the move is too short to reach v_move), then hold; F_ext = 0 before t_load and F_load from t_load on. Its defaults give Case 3. Check the load against the cylinder's capacity (A1*(Ps - Pt) against a load resisting extension, A2*(Ps - Pt) against one assisting it) and the move against the usable stroke: `fmu-build parameter-set --ssp` does.\n\n\
+Any case's load can be replaced (parameter load): 2 = F_load from t_load on (0 before), 3 = F_load*sin(2*pi*load_frequency*(t - t_load)) from t_load on (0 before); 1 keeps the case's own.\n\n\
 All functions are right-continuous; a time within 1e-9 s of a breakpoint counts as the breakpoint, so masters that accumulate t += h see the same values as masters that compute t = k*h.",
 };
 
-/// What the scenario runs: one of the paper's cases or a user's own move.
+/// What the scenario runs: one of the paper's cases or a user's own move, and the load.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
-pub enum Run {
+pub struct Run {
+    pub motion: Motion,
+    pub load: LoadOverride,
+}
+
+/// The trajectory: one of the paper's cases or a user's own move.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub enum Motion {
     Paper(i32),
     Own {
         x_start: f64,
@@ -39,11 +47,37 @@ pub enum Run {
     },
 }
 
+/// [`ims_cases::Load`] as the state keeps it.
+#[derive(Clone, Copy, Debug, Serialize, Deserialize, PartialEq)]
+pub enum LoadOverride {
+    Case,
+    Step { f: f64, t0: f64 },
+    Sine { amplitude: f64, frequency: f64, t0: f64 },
+}
+
+impl LoadOverride {
+    fn load(self) -> Load {
+        match self {
+            LoadOverride::Case => Load::Case,
+            LoadOverride::Step { f, t0 } => Load::Step { f, t0 },
+            LoadOverride::Sine {
+                amplitude,
+                frequency,
+                t0,
+            } => Load::Sine {
+                amplitude,
+                frequency,
+                t0,
+            },
+        }
+    }
+}
+
 impl Run {
     fn reference(self, t: f64) -> Option<ims_cases::Reference> {
-        match self {
-            Run::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t)),
-            Run::Own {
+        let r = match self.motion {
+            Motion::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t))?,
+            Motion::Own {
                 x_start,
                 x_end,
                 t_start,
@@ -51,19 +85,18 @@ impl Run {
                 a,
                 f_load,
                 t_load,
-            } => Some(
-                Move {
-                    x_start,
-                    x_end,
-                    t_start,
-                    v,
-                    a,
-                    f_load,
-                    t_load,
-                }
-                .reference(t),
-            ),
-        }
+            } => Move {
+                x_start,
+                x_end,
+                t_start,
+                v,
+                a,
+                f_load,
+                t_load,
+            }
+            .reference(t),
+        };
+        Some(self.load.load().apply(r, t))
     }
 }
 
@@ -83,7 +116,22 @@ impl Scenario {
     /// What the parameters name, or why they name nothing runnable.
     fn run_of(v: &Values) -> Result<Run, String> {
         let p = read_parameters(v).map_err(|e| e.to_string())?;
-        if p.case == 4 {
+        let load = match p.load {
+            2 => LoadOverride::Step {
+                f: p.f_load,
+                t0: p.t_load,
+            },
+            3 => LoadOverride::Sine {
+                amplitude: p.f_load,
+                frequency: p.load_frequency,
+                t0: p.t_load,
+            },
+            _ => LoadOverride::Case,
+        };
+        load.load()
+            .check()
+            .map_err(|e| format!("parameter 'load' = {}: {e}", p.load))?;
+        let motion = if p.case == 4 {
             let m = Move {
                 x_start: p.x_start,
                 x_end: p.x_end,
@@ -94,7 +142,7 @@ impl Scenario {
                 t_load: p.t_load,
             };
             m.check().map_err(|e| format!("case 4: {e}"))?;
-            return Ok(Run::Own {
+            Motion::Own {
                 x_start: m.x_start,
                 x_end: m.x_end,
                 t_start: m.t_start,
@@ -102,16 +150,18 @@ impl Scenario {
                 a: m.a,
                 f_load: m.f_load,
                 t_load: m.t_load,
-            });
-        }
-        Case::from_number(p.case.into())
-            .map(|c| Run::Paper(c.number()))
-            .ok_or_else(|| {
-                format!(
-                    "parameter 'case' = {}: the scenario knows the paper's cases 1, 2 and 3 and your own, 4",
-                    p.case
-                )
-            })
+            }
+        } else {
+            Case::from_number(p.case.into())
+                .map(|c| Motion::Paper(c.number()))
+                .ok_or_else(|| {
+                    format!(
+                        "parameter 'case' = {}: the scenario knows the paper's cases 1, 2 and 3 and your own, 4",
+                        p.case
+                    )
+                })?
+        };
+        Ok(Run { motion, load })
     }
 }
 
@@ -183,7 +233,10 @@ mod tests {
         );
         // SAFETY: `s` is a live state of this instance, a boxed Core.
         let core = unsafe { &mut *(s as *mut ims_fmu::Core<Scenario>) };
-        core.model.run = Some(Run::Paper(2));
+        core.model.run = Some(Run {
+            motion: Motion::Paper(2),
+            load: LoadOverride::Case,
+        });
         let (st, _) = fmu.deserialize(&fmu.serialize(s));
         assert_eq!(st, FMI2_ERROR);
         assert!(

@@ -30,4 +30,10 @@ ims_fmu::variables! {
     parameter F_load => f_load: Real = -10e3, unit "N", range -1e9..=1e9;
     /// Case 4: time the load F_load is applied
     parameter t_load: Real = 0.0, unit "s", range 0.0..=1e6;
+    /// External load in place of the case's: 1 = the case's own (case 4: F_load from t_load); 2 = F_load
+    /// from t_load on, 0 before, on any case's trajectory; 3 = F_load*sin(2*pi*load_frequency*(t - t_load))
+    /// from t_load on, 0 before (a load that changes sign mid-stroke)
+    parameter load: Integer = 1, range 1..=3;
+    /// Frequency of the sine load (load = 3), in Hz
+    parameter load_frequency: Real = 0.4, unit "1/s", range 0.0..=1e3;
 }

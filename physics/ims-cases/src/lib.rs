@@ -252,6 +252,61 @@ impl Move {
     }
 }
 
+/// Another external load on a case's trajectory: the four-quadrant checks run the paper's moves against loads
+/// that pull as well as push.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Load {
+    /// The case's own load.
+    Case,
+    /// `f` \[N\] (positive in +x) from `t0` \[s\] on, 0 before.
+    Step { f: f64, t0: f64 },
+    /// `amplitude * sin(2 pi frequency (t - t0))` \[N\] from `t0` \[s\] on, 0 before; frequency in Hz.
+    Sine { amplitude: f64, frequency: f64, t0: f64 },
+}
+
+impl Load {
+    /// The load at time `t` in place of `r`'s.
+    pub fn apply(self, r: Reference, t: f64) -> Reference {
+        let f_ext = match self {
+            Load::Case => return r,
+            Load::Step { .. } | Load::Sine { .. } if !after(t, self.start()) => 0.0,
+            Load::Step { f, .. } => f,
+            Load::Sine {
+                amplitude,
+                frequency,
+                t0,
+            } => amplitude * (2.0 * core::f64::consts::PI * frequency * (t - t0)).sin(),
+        };
+        Reference { f_ext, ..r }
+    }
+
+    /// When the load starts \[s\] (the case's own: 0).
+    pub fn start(self) -> f64 {
+        match self {
+            Load::Case => 0.0,
+            Load::Step { t0, .. } | Load::Sine { t0, .. } => t0,
+        }
+    }
+
+    /// Why the load cannot be applied, if it cannot: every number finite, the frequency >= 0.
+    pub fn check(&self) -> Result<(), String> {
+        let ok = match *self {
+            Load::Case => true,
+            Load::Step { f, t0 } => f.is_finite() && t0.is_finite(),
+            Load::Sine {
+                amplitude,
+                frequency,
+                t0,
+            } => amplitude.is_finite() && frequency.is_finite() && frequency >= 0.0 && t0.is_finite(),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(format!("the load {self:?} needs finite values and a frequency >= 0"))
+        }
+    }
+}
+
 /// Case 3's trapezoidal move: 0.1 m to 0.5 m from 1.0 s, 1 m/s^2 up and down, cruise at 0.6 m/s.
 fn case3(t: f64) -> Reference {
     Move::CASE3.reference(t)
@@ -294,6 +349,30 @@ mod tests {
         assert!(close(back.reference(10.0).x_d, 0.28, 1e-12));
         assert!(Move { v: 0.0, ..m }.check().is_err());
         assert!(Move { x_end: f64::NAN, ..m }.check().is_err());
+    }
+
+    #[test]
+    fn a_load_override_replaces_the_cases_load_from_its_start() {
+        let r = Case::One.reference(3.0);
+        assert_eq!(Load::Case.apply(r, 3.0), r);
+        let step = Load::Step { f: 16e3, t0: 2.0 };
+        assert_eq!(step.apply(Case::One.reference(1.0), 1.0).f_ext, 0.0);
+        assert_eq!(step.apply(r, 3.0), Reference { f_ext: 16e3, ..r });
+        let sine = Load::Sine {
+            amplitude: 25e3,
+            frequency: 0.4,
+            t0: 0.0,
+        };
+        // A quarter period after the start: the amplitude.
+        assert!(close(sine.apply(r, 0.625).f_ext, 25e3, 1e-9));
+        assert!(close(sine.apply(r, 1.25).f_ext, 0.0, 1e-9));
+        let backwards = Load::Sine {
+            amplitude: 25e3,
+            frequency: -1.0,
+            t0: 0.0,
+        };
+        assert!(sine.check().is_ok() && backwards.check().is_err());
+        assert!(Load::Step { f: f64::NAN, t0: 0.0 }.check().is_err());
     }
 
     #[test]
