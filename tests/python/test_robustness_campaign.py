@@ -43,7 +43,19 @@ def test_every_run_runs(quick):
     assert not errors, f"{len(errors)} runs failed:\n" + "\n".join(f"{k}: {v}" for k, v in list(errors.items())[:20])
 
 
-@pytest.mark.parametrize("key", KEYS)
+def _param(key):
+    """A target; one the sets document as not met (out_of_reach) is an expected failure, strict: the test
+    fails once the target is met, so that the documentation is brought up to date."""
+    if key in RM.OUT_OF_REACH:
+        return pytest.param(key, marks=pytest.mark.xfail(reason=RM.OUT_OF_REACH[key], strict=True))
+    return key
+
+
+def test_every_documented_exception_is_a_target():
+    assert set(RM.OUT_OF_REACH) <= set(KEYS), set(RM.OUT_OF_REACH) - set(KEYS)
+
+
+@pytest.mark.parametrize("key", [_param(k) for k in KEYS])
 def test_target(quick, key):
     o, _ = quick
     (r,) = [r for r in o.rows if r.key == key]

@@ -37,7 +37,16 @@ SAMPLE = _sample()
 
 
 def test_the_sample_covers_the_sets():
-    assert {c["set"] for c in SAMPLE} == {"nominal", "sensing", "sens_d0", "valve", "mc", "margins"}
+    assert {c["set"] for c in SAMPLE} == {
+        "nominal",
+        "sensing",
+        "sens_d0",
+        "valve",
+        "mc",
+        "margins",
+        "quadrants",
+        "realism",
+    }
     assert {c["master"] for c in SAMPLE} == {"gauss-seidel", "jacobi"}
 
 

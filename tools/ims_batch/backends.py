@@ -174,6 +174,7 @@ def _fmpy_one(cfg, fmu_dir):
         stop=cfg.get("stop"),
         controller=ctrl,
         plant=cfg.get("plant", {}),
+        scenario=cfg.get("scenario") or None,
         fmu_dir=fmu_dir,
         sensor=sensor,
     )

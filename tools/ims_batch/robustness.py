@@ -65,10 +65,23 @@ MARGINS = {
     )
     for name, m in SETS["margins"].items()
 }
+QUADRANTS = SETS["quadrants"]
+REALISM = SETS["realism"]
 
 
 def config(
-    set_, group, case, mode, master, plant=None, controller=None, sensor=None, seed=0, keep=True, plant_index=None
+    set_,
+    group,
+    case,
+    mode,
+    master,
+    plant=None,
+    controller=None,
+    sensor=None,
+    seed=0,
+    keep=True,
+    plant_index=None,
+    scenario=None,
 ):
     return {
         "set": set_,
@@ -78,6 +91,7 @@ def config(
         "master": master,
         "step": H,
         "stop": STOP[case],
+        "scenario": dict(scenario or {}),
         "plant": dict(plant or {}),
         "controller": dict(controller or {}),
         "sensor": dict(sensor or {}),
@@ -155,6 +169,34 @@ def campaign(quick=False, seed=1, n_plants=None):
             for master in MASTERS:
                 for mode in MODES:
                     out.append(config("margins", group, case, mode, master, plant=plant))
+    out += quadrant_configs()
+    for group, r in REALISM.items():
+        for case in (1, 3):
+            for master in MASTERS:
+                for mode in MODES:
+                    out.append(
+                        config("realism", group, case, mode, master, plant=r["plant"], controller=r.get("controller"))
+                    )
+    return out
+
+
+def quadrant_configs():
+    """The four-quadrant runs: (group, case, ImsScenario parameters) per load, every mode and master."""
+    q = QUADRANTS
+    runs = []
+    for f in q["loads"]:
+        tag = f"{f / 1e3:+g}kN"
+        runs.append((f"const{tag}", 1, {"load": 2, "F_load": f, "t_load": 0.0}, f))
+        runs.append((f"step{tag}", 1, {"load": 2, "F_load": f, "t_load": q["step_time"]}, 0.0))
+        runs.append((f"case3{tag}", 3, {"load": 2, "F_load": f, "t_load": 0.0}, f))
+    sine = q["sine"]
+    runs.append(("sine", 1, {"load": 3, "F_load": sine["amplitude"], "load_frequency": sine["frequency"]}, 0.0))
+    out = []
+    for group, case, scenario, f0 in runs:
+        plant = {"P2_0": q["p2_0_pulling"]} if f0 > 0.0 else {}
+        for master in MASTERS:
+            for mode in MODES:
+                out.append(config("quadrants", group, case, mode, master, plant=plant, scenario=scenario))
     return out
 
 
@@ -177,6 +219,10 @@ def _variables(ident, fmu_dir):
 def check(cfg, fmu_dir=FMU_DIR):
     """Refuses a configuration the packaged FMUs cannot run, naming what is missing."""
     pv, cv = _variables("ImsPlant", fmu_dir), _variables("ImsController", fmu_dir)
+    sv = _variables("ImsScenario", fmu_dir)
+    for name in cfg.get("scenario", {}):
+        if name not in sv or sv[name].causality != "parameter":
+            raise KeyError(f"ImsScenario.fmu has no parameter '{name}'")
     for name in cfg["plant"]:
         if name not in pv or pv[name].causality != "parameter":
             raise KeyError(f"ImsPlant.fmu has no parameter '{name}'")
@@ -203,6 +249,7 @@ def runner_config(cfg, spec):
         "master": cfg["master"],
         "step": cfg["step"],
         "stop": cfg["stop"],
+        "scenario": cfg.get("scenario", {}),
         "plant": cfg["plant"],
         "controller": {"mode": cfg["mode"], **cfg["controller"]},
         "sensor": None if spec.ideal else spec.to_dict(),
@@ -318,6 +365,7 @@ def flat(rec):
         "seed": c["seed"],
         "plant_index": c["plant_index"],
     }
+    row.update({f"scenario.{k}": v for k, v in c.get("scenario", {}).items()})
     row.update({f"plant.{k}": v for k, v in c["plant"].items()})
     row.update({f"controller.{k}": v for k, v in c["controller"].items()})
     row.update({f"sensor.{k}": v for k, v in c["sensor"].items()})
@@ -423,7 +471,9 @@ def text_table(rows):
     lines = [head, "-" * len(head)]
     for r in rows:
         cells = "".join(f" {RM.fmt(r.values[k], r.unit) if k in r.values else '-':>{W_VAL}s}" for k in COLS)
-        verdict = " ".join(("ok" if r.passed[m] else "FAIL") for m in MASTERS if m in r.passed) or "info"
+        # A target the sets document as not met reads "out" (docs/robustness.md), any other miss "FAIL".
+        miss = "out" if r.key in RM.OUT_OF_REACH else "FAIL"
+        verdict = " ".join(("ok" if r.passed[m] else miss) for m in MASTERS if m in r.passed) or "info"
         metric = r.metric + (f" ({r.unit})" if r.unit and r.unit != "plants" else "")
         lines.append(
             f"{r.set:{W_SET}.{W_SET}s} {r.run:{W_RUN}.{W_RUN}s} {metric:{W_MET}.{W_MET}s} "
@@ -440,7 +490,8 @@ def markdown_table(rows):
         for k in COLS:
             v = RM.fmt(r.values[k], r.unit) if k in r.values else "–"
             if k[0] == 1 and k[1] in r.passed:
-                v = f"{v} {'✓' if r.passed[k[1]] else '**✗**'}"
+                known = "*" if r.key in RM.OUT_OF_REACH else ""
+                v = f"{v} {'✓' if r.passed[k[1]] else '**✗**' + known}"
             cells.append(v)
         metric = r.metric + (f" ({r.unit})" if r.unit and r.unit != "plants" else "")
         out.append(f"| {r.set} | {r.run} | {metric.replace('|', '/')} | {r.target} | " + " | ".join(cells) + " |")
@@ -591,15 +642,21 @@ def main(argv=None):
     if len(o.errors) > 10:
         print(f"  ... and {len(o.errors) - 10} more failed runs (runs.csv, column error)")
     n = sum(bool(r.passed) for r in o.rows)
-    if o.failed:
-        print(f"\n{len(o.failed)} of {n} target rows FAIL for C1:")
-        for r in o.failed:
+    known = [r for r in o.failed if r.key in RM.OUT_OF_REACH]
+    if known:
+        print(f"\n{len(known)} of {n} target rows are not met, as documented ('out'; docs/robustness.md):")
+        for r in known:
+            print(f"  {r.key} [{', '.join(RM.MASTER_TAG[m] for m in r.failed)}]: {RM.OUT_OF_REACH[r.key]}")
+    unexpected = [r for r in o.failed if r.key not in RM.OUT_OF_REACH]
+    if unexpected:
+        print(f"\n{len(unexpected)} of {n} target rows FAIL for C1:")
+        for r in unexpected:
             print(f"  {r.key} [{', '.join(RM.MASTER_TAG[m] for m in r.failed)}]: {r.metric} target {r.target}")
         return 1
     if o.errors:
         print(f"\nevery target row passes for C1, but {len(o.errors)} run(s) failed to run")
         return 1
-    print(f"\nall {n} target rows PASS for C1")
+    print(f"\nevery other of the {n} target rows PASSES for C1" if known else f"\nall {n} target rows PASS for C1")
     return 0
 
 

@@ -37,6 +37,15 @@ MC_RMS_WORST = 2.0e-3
 MC_SETTLE_TOL = M.SETTLE_TOL  # Case 3 within 0.5 mm of the target ...
 MC_SETTLE_BY = 2.5  # ... from 2.5 s on
 MC_SHARE = 0.95  # "in at least 95 of 100 plants"
+# Four quadrants and what a real machine adds (the sets' [quadrants] and [realism]).
+QUAD_P_LOW = 0.3e6  # both pressures >= this absolute pressure (Pa) ...
+QUAD_P_HIGH = P_HIGH  # ... and <= 0.9 Ps at every sample
+QUAD_RMS, QUAD_MAX = 0.15e-3, 1.0e-3  # constant loads on Case 1: RMS and max |x - x_d| over the run (m)
+STEP_RMS, STEP_MAX = 0.2e-3, 2.0e-3  # load steps at 2 s: RMS and max over [2, 7] s (m)
+SINE_RMS = 0.3e-3  # the sine load: RMS over the run (m)
+CASE3_SETTLE_BY, CASE3_FINAL = 2.5, 0.1e-3  # Case 3: within 0.5 mm of the target by 2.5 s; final error (m)
+REAL_RMS, REAL_END = 0.3e-3, 50e-6  # realism: Case 1 RMS over [2, 7] s; |x - x_d| at the end, Cases 1, 3 (m)
+OUT_OF_REACH = dict(SETS.get("out_of_reach", {}))  # target key -> why the default controller does not meet it
 MARGIN_RMS = 2.0e-3
 MARGIN_P_MAX = PS
 MARGIN_LOAD_FINAL = 0.10
@@ -112,7 +121,11 @@ def run_metrics(d, case):
         "load_final_err": final_load_error(d),
     }
     m["holds"] = holds(m)
+    m["rms_all"] = rms_error(d, -math.inf, math.inf)
+    m["final_e"] = float(abs(d["x"][-1] - d["x_d"][-1]))
     if case == 1:
+        w = window(d, *RMS_WINDOW)
+        m["max_e_window"] = M.max_abs_of(d["x"][w] - d["x_d"][w])
         m["rms_e"] = rms_error(d, *RMS_WINDOW)
         m["rms_z1_ctrl"] = rms_z1_ctrl(d, *RMS_WINDOW)
         m["load_entry"] = load_entry_time(d)
@@ -478,6 +491,151 @@ def rows_margins(records, idx):
     return rows
 
 
+def _pressure_rows(idx, set_, group, case, ms):
+    return [
+        _per_run_row(
+            idx,
+            set_,
+            group,
+            case,
+            ms,
+            "P_min",
+            "min(P1, P2)",
+            "MPa",
+            f">= {QUAD_P_LOW / 1e6:g} MPa",
+            lambda m: m["P_min"],
+            lambda v: v >= QUAD_P_LOW,
+        ),
+        _per_run_row(
+            idx,
+            set_,
+            group,
+            case,
+            ms,
+            "P_max",
+            "max(P1, P2)",
+            "MPa",
+            f"<= {QUAD_P_HIGH / 1e6:g} MPa",
+            lambda m: m["P_max"],
+            lambda v: v <= QUAD_P_HIGH,
+        ),
+        _per_run_row(
+            idx,
+            set_,
+            group,
+            case,
+            ms,
+            "faults",
+            "fault samples",
+            "",
+            "0",
+            lambda m: m["fault_samples"],
+            lambda v: v == 0,
+        ),
+    ]
+
+
+def _mm_row(idx, set_, group, case, ms, key, metric, limit, value):
+    return _per_run_row(
+        idx, set_, group, case, ms, key, metric, "mm", f"<= {limit * 1e3:g} mm", value, lambda v: v <= limit
+    )
+
+
+def rows_quadrants(records, idx):
+    """Case 1 with constant loads, load steps and a sine load; Case 3 with constant loads."""
+    rows = []
+    for group, case in _groups(records, "quadrants"):
+        ms = _masters(records, "quadrants", group)
+        if group.startswith("const"):
+            rows.append(
+                _mm_row(idx, "quadrants", group, case, ms, "rms", "RMS(x-x_d), run", QUAD_RMS, lambda m: m["rms_all"])
+            )
+            rows.append(
+                _mm_row(idx, "quadrants", group, case, ms, "max", "max|x-x_d|, run", QUAD_MAX, lambda m: m["max_abs_e"])
+            )
+        elif group.startswith("step"):
+            rows.append(
+                _mm_row(idx, "quadrants", group, case, ms, "rms", "RMS(x-x_d) [2,7] s", STEP_RMS, lambda m: m["rms_e"])
+            )
+            rows.append(
+                _mm_row(
+                    idx,
+                    "quadrants",
+                    group,
+                    case,
+                    ms,
+                    "max",
+                    "max|x-x_d| [2,7] s",
+                    STEP_MAX,
+                    lambda m: m["max_e_window"],
+                )
+            )
+        elif group == "sine":
+            rows.append(
+                _mm_row(idx, "quadrants", group, case, ms, "rms", "RMS(x-x_d), run", SINE_RMS, lambda m: m["rms_all"])
+            )
+        else:
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "quadrants",
+                    group,
+                    case,
+                    ms,
+                    "settle",
+                    "in 0.5 mm of target from",
+                    "s",
+                    f"<= {CASE3_SETTLE_BY:g} s",
+                    lambda m: m["settle"],
+                    lambda v: v <= CASE3_SETTLE_BY,
+                )
+            )
+            rows.append(
+                _mm_row(
+                    idx,
+                    "quadrants",
+                    group,
+                    case,
+                    ms,
+                    "final",
+                    "|x-x_d| at the end",
+                    CASE3_FINAL,
+                    lambda m: m["final_e"],
+                )
+            )
+        rows += _pressure_rows(idx, "quadrants", group, case, ms)
+    return rows
+
+
+def rows_realism(records, idx):
+    """Friction, spool overlap (told and not) and leakage, alone and together, Cases 1 and 3."""
+    rows = []
+    for group, case in _groups(records, "realism"):
+        ms = _masters(records, "realism", group)
+        if case == 1:
+            rows.append(
+                _mm_row(idx, "realism", group, case, ms, "rms", "RMS(x-x_d) [2,7] s", REAL_RMS, lambda m: m["rms_e"])
+            )
+        rows += _hold_rows(idx, "realism", group, case, ms)
+        rows.append(
+            _per_run_row(
+                idx,
+                "realism",
+                group,
+                case,
+                ms,
+                "final",
+                "|x-x_d| at the end",
+                "um",
+                f"<= {REAL_END * 1e6:g} um",
+                lambda m: m["final_e"],
+                lambda v: v <= REAL_END,
+            )
+        )
+        rows += _pressure_rows(idx, "realism", group, case, ms)
+    return rows
+
+
 def mc_table(records):
     """{(plant, case, mode): metrics or None (failed run)} of the Monte Carlo set."""
     out = {}
@@ -628,6 +786,8 @@ def evaluate(records):
         + rows_valve(records, idx)
         + rows_mc(records)
         + rows_margins(records, idx)
+        + rows_quadrants(records, idx)
+        + rows_realism(records, idx)
     )
 
 

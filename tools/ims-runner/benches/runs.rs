@@ -45,6 +45,7 @@ fn main() {
         master,
         step: 0.005,
         stop: None,
+        scenario: Default::default(),
         plant: Default::default(),
         controller: [("mode".to_owned(), ims_runner::fmu::Value::Number(1.0))].into(),
         sensor: None,

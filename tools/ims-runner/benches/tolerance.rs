@@ -34,6 +34,7 @@ fn cfg(case: i32, tol: f64) -> RunConfig {
         master: Master::GaussSeidel,
         step: 0.005,
         stop: None,
+        scenario: Default::default(),
         plant: [("tolerance".to_owned(), Value::Number(tol))].into(),
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,

@@ -88,7 +88,9 @@ pub struct RunConfig {
     /// Stop time \[s\]; default: the case's own length.
     #[serde(default)]
     pub stop: Option<f64>,
-    /// Parameter overrides by variable name.
+    /// Parameter overrides by variable name (ImsScenario's other than `case`: its `load` on any case, say).
+    #[serde(default)]
+    pub scenario: BTreeMap<String, Value>,
     #[serde(default)]
     pub plant: BTreeMap<String, Value>,
     #[serde(default)]

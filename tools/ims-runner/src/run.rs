@@ -119,6 +119,9 @@ impl Runner {
         }
         self.dirty = true;
         self.scen.set_parameter("case", Value::Number(cfg.case as f64))?;
+        for (name, v) in &cfg.scenario {
+            self.scen.set_parameter(name, *v)?;
+        }
         for (name, v) in &cfg.controller {
             self.ctrl.set_parameter(name, *v)?;
         }

@@ -18,6 +18,7 @@ fn config(case: i32, master: Master, record: &[&str]) -> RunConfig {
         master,
         step: 0.005,
         stop: None,
+        scenario: Default::default(),
         plant: Default::default(),
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,
