@@ -42,8 +42,18 @@ SAMPLE = _sample()
 
 
 def test_the_sample_covers_the_sets():
-    sets = {"nominal", "sensing", "sens_d0", "valve", "mc", "margins", "references", "master_steps"}
-    assert {c["set"] for c in SAMPLE} == sets
+    assert {c["set"] for c in SAMPLE} == {
+        "nominal",
+        "sensing",
+        "sens_d0",
+        "valve",
+        "mc",
+        "margins",
+        "quadrants",
+        "realism",
+        "references",
+        "master_steps",
+    }
     assert {c["master"] for c in SAMPLE} == {"gauss-seidel", "jacobi"}
 
 

@@ -36,7 +36,7 @@ pub const HOLD_MAX: usize = 16;
 
 /// Most rough samples (differenced jerk beyond `ref_jerk`) among the last 64 for the reference to
 /// still count as exact: one kink of a piecewise-smooth reference makes three, one jump four.
-const ROUGH_MAX: u32 = 4;
+const ROUGH_MAX: u32 = 8;
 
 /// Two timestamps closer than this fraction of T_s are the same communication point.
 const SAME_TIME: f64 = 1e-6;
