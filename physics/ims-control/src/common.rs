@@ -175,6 +175,24 @@ impl Common {
         Some((next, sample))
     }
 
+    /// The shared part of a sample while the controller is disabled, with finite measurements `m`: the
+    /// planner holds at the measured position (inside the usable stroke) at rest and the difference
+    /// memories at x_d, so the plan starts from there, at rest, once enabled; the observer keeps running.
+    pub fn held(&self, p: &ControllerParams, m: &Measurements) -> Option<Common> {
+        let x = p.stroke().clamp(m.x);
+        let obs = self.obs.step(p, m.x, m.x_dot, m.p1 * p.A1 - m.p2 * p.A2);
+        let next = Common {
+            x_r: Vector2::new(x, 0.0),
+            xr_ddot_prev: 0.0,
+            xd_prev: m.x_d,
+            xd_dot_prev: 0.0,
+            k: self.k.saturating_add(1),
+            obs,
+            x_r_hist: [x; MAX_MEAS_DELAY + 1],
+        };
+        next.check().ok().map(|_| next)
+    }
+
     /// Invariants of a restored shared state.
     pub fn check(&self) -> Result<(), &'static str> {
         let finite = self.x_r.iter().chain(self.x_r_hist.iter()).all(|x| x.is_finite())

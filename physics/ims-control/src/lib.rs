@@ -138,11 +138,37 @@ pub fn update(p: &ControllerParams, s: &ControllerState, m: &Measurements) -> (C
         ..*m
     };
     let stepped = s.common.step(p, m).and_then(|(common, sample)| {
-        let (law, out) = s.law.step(p, &sample)?;
+        // `mode` may change while running: the law it selects takes over at this sample.
+        let (law, out) = s.law.switched(p).step(p, &sample)?;
         Some((ControllerState { common, law }, out))
     });
     match stepped {
         Some(r) => r,
         None => (*s, Outputs::safe(p, s, Fault::NonFiniteInternal)),
     }
+}
+
+/// One sample with the controller disabled (the machine's enable off): both valves closed, the planner
+/// following the measured position at rest (so that the plan starts there when enabled again, and the
+/// commands step no more than the planner's limits let them), the observer running, the estimates and
+/// adaptations frozen. Pure, like [`update`]; non-finite measurements give the safe output with the fault.
+pub fn hold(p: &ControllerParams, s: &ControllerState, m: &Measurements) -> (ControllerState, Outputs) {
+    if !m.is_finite() {
+        return (*s, Outputs::safe(p, s, Fault::NonFiniteInput(*m)));
+    }
+    let Some(common) = s.common.held(p, m) else {
+        return (*s, Outputs::safe(p, s, Fault::NonFiniteInternal));
+    };
+    let next = ControllerState {
+        common,
+        law: s.law.switched(p).held(),
+    };
+    let out = Outputs {
+        x_r: common.x_r[0],
+        x_r_dot: 0.0,
+        f_hat: common.obs.f_hat(p),
+        fault: None,
+        ..Outputs::safe(p, &next, Fault::NonFiniteInternal)
+    };
+    (next, out)
 }

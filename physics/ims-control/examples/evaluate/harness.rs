@@ -11,7 +11,7 @@
 #![allow(dead_code)]
 
 use ims_cases::Case;
-use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs};
+use ims_control::{hold, update, ControllerParams, ControllerState, Measurements, Outputs};
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance, DEFAULT_TOLERANCE};
 use ims_sensor::{Sensor, SensorParams, Signals, Velocity};
 use serde::Deserialize;
@@ -159,6 +159,31 @@ pub fn simulate_with(
     sp: &SensorParams,
     seed: u64,
 ) -> Run {
+    let schedule = Schedule {
+        params: &|_| *cp,
+        enable: &|_| true,
+    };
+    simulate_scheduled(case, reference, &schedule, pp, master, sp, seed)
+}
+
+/// What the machine changes while running: the parameters (tunable ones) and the enable input at time t,
+/// as a master sets them before the sample at t.
+pub struct Schedule<'a> {
+    pub params: &'a dyn Fn(f64) -> ControllerParams,
+    pub enable: &'a dyn Fn(f64) -> bool,
+}
+
+/// As [`simulate_with`], with the parameters and the enable input of `schedule`.
+pub fn simulate_scheduled(
+    case: Case,
+    reference: &dyn Fn(f64) -> ims_cases::Reference,
+    schedule: &Schedule,
+    pp: &PlantParams,
+    master: Master,
+    sp: &SensorParams,
+    seed: u64,
+) -> Run {
+    let cp = &(schedule.params)(0.0);
     let t_s = cp.T_s;
     let r0 = reference(0.0);
     let mut plant = Plant::new(PlantState::initial(pp, r0.f_ext).expect("plant initial state"));
@@ -195,7 +220,12 @@ pub fn simulate_with(
             Master::GaussSeidel => now,
             Master::Jacobi => prev,
         };
-        let (ns, out) = update(cp, &cs, &used);
+        let cp = (schedule.params)(t);
+        let (ns, out) = if (schedule.enable)(t) {
+            update(&cp, &cs, &used)
+        } else {
+            hold(&cp, &cs, &used)
+        };
         faults += usize::from(out.fault.is_some());
         cs = ns;
         prev = now;

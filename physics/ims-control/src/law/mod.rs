@@ -80,10 +80,46 @@ impl LawState {
         }
     }
 
-    /// Invariants of a restored state, the law among them.
+    /// The state of the law `p` selects, taking over from this one (`mode` changed while running): the law
+    /// in use is kept, another starts from its initial state with the load estimate carried over, so
+    /// that the switch costs no more than the two laws' different feedback.
+    pub fn switched(&self, p: &ControllerParams) -> Self {
+        if self.kind() == Kind::of(p) {
+            return *self;
+        }
+        let theta3_hat = self.estimates(p).0[2].clamp(p.theta_min[2], p.theta_max[2]);
+        match LawState::new(p) {
+            LawState::Arc(mut s) => {
+                s.theta_hat[2] = theta3_hat;
+                LawState::Arc(s)
+            }
+            LawState::Flow(s) => LawState::Flow(flow::FlowState { theta3_hat, ..s }),
+            LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { theta3_hat, ..s }),
+        }
+    }
+
+    /// While the controller is disabled: estimates and adaptations keep their values, the memories of the
+    /// motion (integral, filters, the last references) are cleared, so the law starts afresh when enabled.
+    pub fn held(&self) -> Self {
+        match *self {
+            LawState::Arc(s) => LawState::Arc(arc::ArcState { p2d_prev: 0.0, ..s }),
+            LawState::Flow(s) => LawState::Flow(flow::FlowState {
+                z1_f: 0.0,
+                p2_d: None,
+                v_i: 0.0,
+                ..s
+            }),
+            LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
+        }
+    }
+
+    /// Invariants of a restored state. A state of another law than `p` selects is one whose `mode` was
+    /// changed while running and that switches at the next sample: it is checked as its own law's.
     pub fn check(&self, p: &ControllerParams) -> Result<(), &'static str> {
-        if self.kind() != Kind::of(p) {
-            return Err("the control-law state belongs to another law than mode and structure select");
+        // What a change of mode can reach: the baseline, or the law of `structure`.
+        let reachable = [Kind::Baseline, Kind::of(&p.with_mode(Mode::C1))];
+        if !reachable.contains(&self.kind()) {
+            return Err("the control-law state belongs to another law than the structure selects");
         }
         match self {
             LawState::Arc(s) => s.check(p),
