@@ -145,18 +145,23 @@ fn line(x: &[f64; HOLD_MAX], t: &[f64; HOLD_MAX]) -> (f64, f64, f64, f64) {
 impl RefState {
     /// At the first sample `x_d`, at rest.
     pub fn new(x_d: f64) -> Self {
+        RefState::new_at(x_d, 0.0)
+    }
+
+    /// `x_d` at rest from the sample at `t` \[s\] on (after the controller was disabled).
+    pub fn new_at(x_d: f64, t: f64) -> Self {
         RefState {
             z: [x_d; 4],
-            tz: [0.0; 4],
+            tz: [t; 4],
             n: 1,
             v_prev: 0.0,
             est: [x_d, 0.0, 0.0],
-            t_est: 0.0,
+            t_est: t,
             run: 1,
             runs: [0; 3],
             changes: [0.0; 3],
             recent: [x_d; HOLD_MAX],
-            recent_t: [0.0; HOLD_MAX],
+            recent_t: [t; HOLD_MAX],
             trusted: true,
             rough: 0,
             missed: 0,
@@ -277,9 +282,9 @@ impl RefState {
             // not a repeated value inside the stencil, and not a value constant for no longer than the
             // previous run (which may be a hold, not a stop) unless that run was itself a rest (a set-point
             // step).
-            let exact = self.rough.count_ones() <= ROUGH_MAX && self.missed == 0;
+            let exact = self.rough.count_ones() <= ROUGH_MAX;
             let r0 = self.runs[0];
-            let resting = z[0] != z[1] || r0 as usize > HOLD_MAX || self.run > (2 * r0).min(HOLD_MAX as u32);
+            let resting = z[0] != z[1] || r0 <= 1 || r0 as usize > HOLD_MAX || self.run > (2 * r0).min(HOLD_MAX as u32);
             (a0, exact && resting && self.hold() == 1, smooth)
         } else {
             (0.0, false, false)

@@ -38,7 +38,7 @@ pub struct Reference {
 }
 
 /// The random stream of the reference is not the sensor's: a fixed offset on the run's seed.
-const SEED_OFFSET: u64 = 0x5eed_0f_12ef;
+const SEED_OFFSET: u64 = 0x005e_ed0f_12ef;
 
 impl Reference {
     pub fn new(cfg: &ReferenceConfig, seed: u64) -> Result<Reference, RunError> {

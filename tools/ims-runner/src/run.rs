@@ -195,7 +195,7 @@ impl Runner {
             if k == n {
                 break;
             }
-            let h = hs[k];
+            let h = hs.get(k).copied().unwrap_or(cfg.step);
             u_in = [c[0], c[1], s[2]];
             if jacobi {
                 self.plant.set_real(&w.p_in, &u_in)?;

@@ -23,6 +23,8 @@ fn config(case: i32, master: Master, record: &[&str]) -> RunConfig {
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,
         seed: 0,
+        reference: None,
+        step_range: None,
         record: record.iter().map(|s| s.to_string()).collect(),
     }
 }
@@ -130,4 +132,45 @@ fn the_protocol_answers_every_run_in_order() {
     assert!(resp.results[2].error.as_ref().unwrap().contains("case"));
     assert!(resp.results[3].error.as_ref().unwrap().contains("sensor.velocity"));
     assert!(protocol::handle(&mut r, "{not json").is_err());
+}
+
+#[test]
+fn a_perturbed_reference_reaches_the_controller_and_the_recorded_one_stays_smooth() {
+    let mut r = runner();
+    let plain = r.run(&config(1, Master::GaussSeidel, &REC)).unwrap();
+    let mut cfg = config(1, Master::GaussSeidel, &REC);
+    cfg.reference = Some(ims_runner::reference::ReferenceConfig {
+        hold: 0.05,
+        quant: 1e-3,
+        ..Default::default()
+    });
+    let held = r.run(&cfg).unwrap();
+    let col =
+        |t: &ims_runner::record::Trace, name: &str| t.data[t.names.iter().position(|n| n == name).unwrap()].clone();
+    assert_eq!(
+        col(&plain, "x_d"),
+        col(&held, "x_d"),
+        "the recorded x_d is the scenario's"
+    );
+    assert_ne!(col(&plain, "x"), col(&held, "x"), "the controller received another x_d");
+}
+
+#[test]
+fn random_steps_cover_the_run_within_their_range() {
+    let range = ims_runner::reference::StepRange { min: 0.001, max: 0.005 };
+    let hs = ims_runner::reference::steps(0.005, 7.0, Some(&range), 3).unwrap();
+    assert!((hs.iter().sum::<f64>() - 7.0).abs() < 1e-9);
+    assert!(hs[..hs.len() - 1].iter().all(|h| (0.001..=0.005).contains(h)));
+    assert_eq!(
+        hs,
+        ims_runner::reference::steps(0.005, 7.0, Some(&range), 3).unwrap(),
+        "seeded"
+    );
+    assert!(ims_runner::reference::steps(
+        0.005,
+        7.0,
+        Some(&ims_runner::reference::StepRange { min: 0.0, max: 1.0 }),
+        3
+    )
+    .is_err());
 }
