@@ -50,6 +50,8 @@ fn main() {
         controller: [("mode".to_owned(), ims_runner::fmu::Value::Number(1.0))].into(),
         sensor: None,
         seed: 0,
+        reference: None,
+        step_range: None,
         record: vec![],
     };
     if let Some(tol) = args.tolerance {
