@@ -39,6 +39,8 @@ fn cfg(case: i32, tol: f64) -> RunConfig {
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,
         seed: 0,
+        reference: None,
+        step_range: None,
         record: ["x", "x_d", "P1", "P2"].iter().map(|s| s.to_string()).collect(),
     }
 }
