@@ -19,7 +19,12 @@ fn main() {
         w: 35.0,
         jerk: 50.0,
     };
-    let x = |t: f64| Case::One.reference(t).x_d;
+    let case = match std::env::var("CASE").as_deref() {
+        Ok("3") => Case::Three,
+        Ok("2") => Case::Two,
+        _ => Case::One,
+    };
+    let x = |t: f64| case.reference(t).x_d;
     let seen = |k: usize| {
         let t = k as f64 * t_s;
         if let Some(q) = kind.strip_prefix('q') {
@@ -46,9 +51,8 @@ fn main() {
     for k in 0..1400 {
         let t = k as f64 * t_s;
         let (n, r) = s.step(&p, t, 0.0, seen(k));
-        let a_ref = if r.trusted { r.a } else { r.a.clamp(-0.75, 0.75) };
         let plan = xr;
-        if let Some(st) = step_in_stroke(&lim, &c.stroke(), xr, r.x, r.v, a_ref) {
+        if let Some(st) = step_in_stroke(&lim, &c.stroke(), xr, r.x, r.v, r.a) {
             xr = st.next;
         }
         if t >= from && t <= to {

@@ -68,9 +68,6 @@ pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
     (v1, v2)
 }
 
-/// Share of the acceleration bounds an estimated reference's acceleration may take [-].
-const EST_GUARD: f64 = 0.75;
-
 fn limits(p: &ControllerParams) -> planner::Limits {
     planner::Limits {
         t_s: p.T_s,
@@ -147,14 +144,7 @@ impl Common {
         } else if p.mode.plans() {
             let xr = planner::into_stroke(&p.stroke(), self.x_r);
             let x_ref = p.stroke().clamp(r.x);
-            // An estimated reference is corrected at every new sample: the planner keeps a quarter of
-            // the acceleration range to follow those corrections (an exact one keeps ff_guard).
-            let a_ref = if r.trusted {
-                r.a
-            } else {
-                r.a.clamp(EST_GUARD * p.a_min, EST_GUARD * p.a_max)
-            };
-            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, x_ref, r.v, a_ref)?;
+            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, x_ref, r.v, r.a)?;
             (xr[0], xr[1], st.xr_ddot, st.next)
         } else {
             (m.x_d, xd_dot, xd_ddot, Vector2::new(m.x_d, xd_dot))
