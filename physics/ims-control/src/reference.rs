@@ -44,7 +44,7 @@ const SAME_TIME: f64 = 1e-6;
 /// Rest test: a slope within this many standard errors of zero is no motion ...
 const REST_IN: f64 = 3.0;
 /// ... and one beyond this many is motion again.
-const REST_OUT: f64 = 4.0;
+const REST_OUT: f64 = 5.0;
 
 /// Reference velocity and acceleration as the planner uses them.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -169,12 +169,14 @@ impl RefState {
         }
     }
 
-    /// Whether the last three changes of value had the same size: a quantized reference, not a held one
-    /// (two equal changes also occur around a held reference's inflection point).
+    /// Whether the last three changes of value had the same size and the value is a multiple of it: a
+    /// quantized reference, not a held one (two equal changes also occur around a held reference's
+    /// inflection point, and a held ramp changes evenly too).
     fn quantized(&self) -> bool {
         let [c0, c1, c2] = self.changes.map(libm::fabs);
         let eq = |a: f64, b: f64| libm::fabs(a - b) <= 1e-9 * c0;
-        c0 != 0.0 && eq(c0, c1) && eq(c0, c2)
+        let levels = self.z[0] / c0;
+        c0 != 0.0 && eq(c0, c1) && eq(c0, c2) && libm::fabs(levels - libm::round(levels)) <= 1e-6
     }
 
     /// Samples per hold of a held reference (1 when it is not held): the last two runs between changes
@@ -318,7 +320,7 @@ impl RefState {
         if fresh {
             self.v_prev = v01;
         }
-        if let Some(x) = self.rest {
+        if let (Some(x), 1) = (self.rest, self.hold()) {
             return RefSample {
                 x,
                 v: 0.0,
