@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{7dfca564-d47c-0125-5f8e-38a6902e9754}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{8f9f913b-fc5e-a3e9-0b22-06b1fcbdbe5e}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -174,16 +174,16 @@
     <ScalarVariable name="T_s" valueReference="25" description="Sampling time T of the control law; updates happen at t0 + k*T_s; eq. (7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="0.1" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="v_min" valueReference="26" description="Lower velocity constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_min" valueReference="26" description="Lower velocity constraint of the planner; eq. (37)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="-10" max="-0.000001" start="-0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="v_max" valueReference="27" description="Upper velocity constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_max" valueReference="27" description="Upper velocity constraint of the planner; eq. (37)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="0.000001" max="10" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="a_min" valueReference="28" description="Lower acceleration constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_min" valueReference="28" description="Lower acceleration constraint of the planner; eq. (37)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" min="-100" max="-0.000001" start="-1"/>
     </ScalarVariable>
-    <ScalarVariable name="a_max" valueReference="29" description="Upper acceleration constraint of the planner; eq. (37)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="a_max" valueReference="29" description="Upper acceleration constraint of the planner; eq. (37)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s2" min="0.000001" max="100" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="ff_guard" valueReference="30" description="Planner feedforward guard: the reference acceleration fed forward is clamped to (1 - ff_guard) times the limits; eq. (18)" causality="parameter" variability="fixed" initial="exact">
@@ -216,7 +216,7 @@
     <ScalarVariable name="kv2" valueReference="39" description="Flow gain of valve 2 (rod side) used to invert its orifice law; eqs. (3), (36)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa0.5)" min="0.000000001" max="0.001" start="0.00000178"/>
     </ScalarVariable>
-    <ScalarVariable name="P_eps" valueReference="40" description="Minimum working pressure kept in chamber 1 by valve 2, absolute; eq. (31)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="P_eps" valueReference="40" description="Minimum working pressure kept in chamber 1 by valve 2, absolute; eq. (31)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="1500000"/>
     </ScalarVariable>
     <ScalarVariable name="dP_min" valueReference="41" description="Floor of the pressure drop (a difference) under the square root of the valve inversion; eq. (36)" causality="parameter" variability="fixed" initial="exact">
@@ -225,61 +225,61 @@
     <ScalarVariable name="P_margin" valueReference="42" description="Margin (a difference): measured absolute pressures outside [-P_margin, Ps + P_margin] are implausible: both valves close and the step returns fmi2Warning" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="5000000"/>
     </ScalarVariable>
-    <ScalarVariable name="k1" valueReference="43" description="Position-error gain; eq. (20)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k1" valueReference="43" description="Position-error gain; eq. (20)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="k2" valueReference="44" description="Velocity-error gain, F_Lds1 = -k2*z2/theta1_min; eq. (23)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k2" valueReference="44" description="Velocity-error gain, F_Lds1 = -k2*z2/theta1_min; eq. (23)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="ks2" valueReference="45" description="Linear robust gain of F_Lds2 = -ks2*z2; eq. (24)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ks2" valueReference="45" description="Linear robust gain of F_Lds2 = -ks2*z2; eq. (24)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="k3" valueReference="46" description="Force-error gain; eq. (27)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="k3" valueReference="46" description="Force-error gain; eq. (27)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="14"/>
     </ScalarVariable>
-    <ScalarVariable name="ks3" valueReference="47" description="Linear robust gain of Q_v1ds2 = -ks3*z3; eq. (28)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ks3" valueReference="47" description="Linear robust gain of Q_v1ds2 = -ks3*z3; eq. (28)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m3/(s.N)" min="0" max="0.001" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp2" valueReference="48" description="Pressure-error gain of valve 2; eq. (33)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp2" valueReference="48" description="Pressure-error gain of valve 2; eq. (33)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="ksp2" valueReference="49" description="Linear robust gain of Q_v2ds2; eq. (34)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ksp2" valueReference="49" description="Linear robust gain of Q_v2ds2; eq. (34)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m3/(s.Pa)" min="0" max="0.000001" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="w3" valueReference="50" description="Weight of phi3*z3 in tau3 = tau2 + w3*phi3*z3 (printed structure only); eq. (29)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="w3" valueReference="50" description="Weight of phi3*z3 in tau3 = tau2 + w3*phi3*z3 (printed structure only); eq. (29)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/(s.N)" min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="blend_x2" valueReference="51" description="Delay-robust structure: share of the measured velocity in valve 1's flow compensation (the rest is the planned velocity)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="blend_x2" valueReference="51" description="Delay-robust structure: share of the measured velocity in valve 1's flow compensation (the rest is the planned velocity)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="1" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="kz1_comp" valueReference="52" description="Delay-robust structure: position-error term in valve 1's flow-compensation velocity" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kz1_comp" valueReference="52" description="Delay-robust structure: position-error term in valve 1's flow-compensation velocity" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="16"/>
     </ScalarVariable>
-    <ScalarVariable name="lead" valueReference="53" description="Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lead" valueReference="53" description="Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="5" start="0.82"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_1" valueReference="54" description="Adaptation rate Gamma_1 of theta1; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_1" valueReference="54" description="Adaptation rate Gamma_1 of theta1; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="s2/(kg2.m2)" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_2" valueReference="55" description="Adaptation rate Gamma_2 of theta2; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_2" valueReference="55" description="Adaptation rate Gamma_2 of theta2; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/m2" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_3" valueReference="56" description="Adaptation rate Gamma_3 of theta3; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_3" valueReference="56" description="Adaptation rate Gamma_3 of theta3; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" min="0" max="1000000000000" start="4500"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_4" valueReference="57" description="Adaptation rate Gamma_4 of theta4; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_4" valueReference="57" description="Adaptation rate Gamma_4 of theta4; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa.s/m3" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_5" valueReference="58" description="Adaptation rate Gamma_5 of theta5; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_5" valueReference="58" description="Adaptation rate Gamma_5 of theta5; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa.m3/s" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_6" valueReference="59" description="Adaptation rate Gamma_6 of theta6; 0 freezes it; eq. (19)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_6" valueReference="59" description="Adaptation rate Gamma_6 of theta6; 0 freezes it; eq. (19)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa.m3/s" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_p_1" valueReference="60" description="Adaptation rate of the pressure loop's theta_p1; eqs. (19), (35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_p_1" valueReference="60" description="Adaptation rate of the pressure loop's theta_p1; eqs. (19), (35)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_p_2" valueReference="61" description="Adaptation rate of the pressure loop's theta_p2; eqs. (19), (35)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_p_2" valueReference="61" description="Adaptation rate of the pressure loop's theta_p2; eqs. (19), (35)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m6/s2" min="0" max="1000000000000" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="theta_min_1" valueReference="62" description="Lower bound of theta1 = 1/m; eq. (19)" causality="parameter" variability="fixed" initial="exact">
@@ -354,7 +354,7 @@
     <ScalarVariable name="theta_p_hat_0_2" valueReference="85" description="Initial estimate of the pressure loop's theta_p2 = beta_e*Q_v2 deviation; eqs. (32)-(35)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.m3/s" min="-1000000000000" max="1000000000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="86" description="Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2 = C2 constrained deterministic robust (planner, no estimation or adaptation), 3 = C3 adaptive robust without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with planned-velocity feedforward through the orifice inversion, valve 2 holding base_p2 with a P loop base_kp2; for commissioning and as a fallback)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mode" valueReference="86" description="Controller: 1 = C1 constrained adaptive robust (planner + load estimation + flow-gain adaptation), 2 = C2 constrained deterministic robust (planner, no estimation or adaptation), 3 = C3 adaptive robust without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with planned-velocity feedforward through the orifice inversion, valve 2 holding base_p2 with a P loop base_kp2; for commissioning and as a fallback)" causality="parameter" variability="tunable" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="structure" valueReference="87" description="Loop structure of modes 1-3: 1 = delay-robust backstepping (stable with one sample of loop delay), 2 = the paper as printed (needs same-instant measurements, i.e. a Gauss-Seidel master, and the gains listed in the documentation), 3 = observer-based flow control (default: load from the measured pressure force, adapted valve gains, no velocity feedback)" causality="parameter" variability="fixed" initial="exact">
@@ -396,25 +396,25 @@
     <ScalarVariable name="obs_w" valueReference="99" description="Bandwidth of the load/velocity observer on the measured pressure force (poles at exp(-obs_w*T_s)); it gives F_hat (structure 3) and the velocity when velocity_source = 2" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1" max="1000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="kx" valueReference="100" description="Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kx" valueReference="100" description="Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x - x_r)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="25"/>
     </ScalarVariable>
-    <ScalarVariable name="lead_ff" valueReference="101" description="Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lead_ff" valueReference="101" description="Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="kf" valueReference="102" description="Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot + b*x_r_dot - F_hat" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf" valueReference="102" description="Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot + b*x_r_dot - F_hat" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_p2" valueReference="103" description="Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kp_p2" valueReference="103" description="Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_hold" valueReference="104" description="Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_hold" valueReference="104" description="Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="3100000"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_kv1" valueReference="105" description="Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt = -gamma_kv1*z1*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_kv1" valueReference="105" description="Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt = -gamma_kv1*z1*v_ff); 0 freezes it at 1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/m2" min="0" max="1000000" start="1000"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_kv2" valueReference="106" description="Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt = gamma_kv2*e_p2*v_ff); 0 freezes it at 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_kv2" valueReference="106" description="Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt = gamma_kv2*e_p2*v_ff); 0 freezes it at 1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/(Pa.m)" min="0" max="0.001" start="0.000001"/>
     </ScalarVariable>
     <ScalarVariable name="psi_min" valueReference="107" description="Lower bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
@@ -423,13 +423,13 @@
     <ScalarVariable name="psi_max" valueReference="108" description="Upper bound of the flow-gain corrections psi = kv_assumed/kv_true" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="1" max="100" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="base_kx" valueReference="109" description="Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_kx" valueReference="109" description="Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="16"/>
     </ScalarVariable>
-    <ScalarVariable name="base_kp2" valueReference="110" description="Mode 4 baseline: rod-pressure loop gain of valve 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_kp2" valueReference="110" description="Mode 4 baseline: rod-pressure loop gain of valve 2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="base_p2" valueReference="111" description="Mode 4 baseline: fixed rod-pressure reference, absolute" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_p2" valueReference="111" description="Mode 4 baseline: fixed rod-pressure reference, absolute" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="100000" max="100000000" start="3100000"/>
     </ScalarVariable>
     <ScalarVariable name="velocity_source" valueReference="112" description="Piston velocity: 1 = the x_dot input, 2 = estimated inside the controller from x and the measured pressure force (the x_dot input is then ignored)" causality="parameter" variability="fixed" initial="exact">
@@ -438,91 +438,94 @@
     <ScalarVariable name="meas_delay" valueReference="113" description="Known delay of the measurements in samples (sensor and bus, not the master's exchange): structure 3 and mode 4 compare the measured x with the plan of that many samples earlier" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="8" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kx_hold" valueReference="114" description="Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned speed &gt;= v_sched), because closed valves give the hydraulic mode no damping" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kx_hold" valueReference="114" description="Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned speed &gt;= v_sched), because closed valves give the hydraulic mode no damping" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="10"/>
     </ScalarVariable>
-    <ScalarVariable name="v_sched" valueReference="115" description="Structure 3: planned speed from which the full position gain kx applies" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_sched" valueReference="115" description="Structure 3: planned speed from which the full position gain kx applies" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="c_load" valueReference="116" description="Structure 3: share of the load-change compressibility volume fed forward, c_load*V1/(beta*A1)*dF_hat/dt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="c_load" valueReference="116" description="Structure 3: share of the load-change compressibility volume fed forward, c_load*V1/(beta*A1)*dF_hat/dt" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="kf_lead" valueReference="117" description="Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf_lead" valueReference="117" description="Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" max="5" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_band" valueReference="118" description="Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_band" valueReference="118" description="Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="1000" max="100000000" start="300000"/>
     </ScalarVariable>
-    <ScalarVariable name="kf_hold" valueReference="119" description="Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="kf_hold" valueReference="119" description="Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s" min="0" max="1000" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="z1_lp" valueReference="120" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="z1_lp" valueReference="120" description="Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="dp_meter_out" valueReference="121" description="Structure 3: pressure margin (a difference) of the meter-out chamber above what its fully open valve needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dp_meter_out" valueReference="121" description="Structure 3: pressure margin (a difference) of the meter-out chamber above what its fully open valve needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2 (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="500000"/>
     </ScalarVariable>
-    <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="p2_fall" valueReference="122" description="Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let the rod chamber bleed faster than valve 1 can refill chamber 1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa/s" min="0" max="1000000000000" start="20000000"/>
     </ScalarVariable>
     <ScalarVariable name="overlap" valueReference="123" description="Known spool overlap of both valves (datasheet), a dead band as a share of the stroke: every command is passed through its inverse, so the overlapped valves open as far as the law asks (0 = zero-lapped)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.5" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_hold" valueReference="124" description="Structure 3: integral gain at rest: while the plan is at rest and the piston stuck (|x_dot| &lt; v_stuck), valve 1 adds the velocity command v_i, dv_i/dt = -ki_hold*z1 (|z1| &gt; z_i), against what a leak or a residual dead band leaves (0 = none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ki_hold" valueReference="124" description="Structure 3: integral gain at rest: while the plan is at rest and the piston stuck (|x_dot| &lt; v_stuck), valve 1 adds the velocity command v_i, dv_i/dt = -ki_hold*z1 (|z1| &gt; z_i), against what a leak or a residual dead band leaves (0 = none)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/s2" min="0" max="10000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="z_i" valueReference="125" description="Structure 3: position error below which the integral at rest holds its value" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="z_i" valueReference="125" description="Structure 3: position error below which the integral at rest holds its value" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0" max="1" start="0.00002"/>
     </ScalarVariable>
     <ScalarVariable name="v_i_max" valueReference="126" description="Structure 3: bound of the integral velocity command at rest (a trim: it does not push through a dead band the controller is not told of)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0" max="1" start="0.002"/>
     </ScalarVariable>
-    <ScalarVariable name="v_stuck" valueReference="127" description="Structure 3: speed below which the piston counts as stuck for the integral at rest" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="v_stuck" valueReference="127" description="Structure 3: speed below which the piston counts as stuck for the integral at rest" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="0" max="1" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_ov1" valueReference="128" description="Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 = the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_ov1" valueReference="128" description="Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 = the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/(m.s)" min="0" max="1000000" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_ov2" valueReference="129" description="Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="gamma_ov2" valueReference="129" description="Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1/(Pa.s)" min="0" max="0.001" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ov_max" valueReference="130" description="Structure 3: upper bound of the overlap estimates (&gt;= overlap)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ov" valueReference="131" description="Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="z_ov" valueReference="131" description="Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" min="0" max="1" start="0.00015"/>
     </ScalarVariable>
-    <ScalarVariable name="base_p1" valueReference="132" description="Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_p1" valueReference="132" description="Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="3500000"/>
     </ScalarVariable>
-    <ScalarVariable name="base_w_load" valueReference="133" description="Mode 4: corner of the low-pass on the measured load" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="base_w_load" valueReference="133" description="Mode 4: corner of the low-pass on the measured load" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" min="0.001" max="10000" start="20"/>
+    </ScalarVariable>
+    <ScalarVariable name="enable" valueReference="134" description="The machine's enable: while false both valves are closed, the plan follows the measured position at rest and the estimates and adaptations are frozen; when it turns true the plan starts from the measured position at rest, so the commands change no faster than the planner's limits allow" causality="input" variability="discrete">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="1 2 3 4 5"/>
-      <Unknown index="7" dependencies="1 2 3 4 5"/>
-      <Unknown index="8" dependencies="1 2 3 4 5"/>
-      <Unknown index="9" dependencies="1 2 3 4 5"/>
-      <Unknown index="10" dependencies="1 2 3 4 5"/>
-      <Unknown index="11" dependencies="1 2 3 4 5"/>
-      <Unknown index="12" dependencies="1 2 3 4 5"/>
-      <Unknown index="13" dependencies="1 2 3 4 5"/>
-      <Unknown index="14" dependencies="1 2 3 4 5"/>
-      <Unknown index="15" dependencies="1 2 3 4 5"/>
-      <Unknown index="16" dependencies="1 2 3 4 5"/>
-      <Unknown index="17" dependencies="1 2 3 4 5"/>
-      <Unknown index="18" dependencies="1 2 3 4 5"/>
-      <Unknown index="19" dependencies="1 2 3 4 5"/>
-      <Unknown index="20" dependencies="1 2 3 4 5"/>
-      <Unknown index="21" dependencies="1 2 3 4 5"/>
-      <Unknown index="22" dependencies="1 2 3 4 5"/>
-      <Unknown index="23" dependencies="1 2 3 4 5"/>
-      <Unknown index="24" dependencies="1 2 3 4 5"/>
-      <Unknown index="25" dependencies="1 2 3 4 5"/>
-      <Unknown index="89" dependencies="1 2 3 4 5"/>
-      <Unknown index="90" dependencies="1 2 3 4 5"/>
+      <Unknown index="6" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 135"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>

@@ -373,6 +373,7 @@ impl<M: Model> Instance<M> {
                 self.core.values = before;
                 return self.invalid_argument(what, &msg);
             }
+            self.core.model.tuned(&self.core.values);
         }
         self.core.dirty = true;
         Status::Ok

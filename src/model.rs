@@ -91,6 +91,11 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok(())
     }
 
+    /// Takes over tunable parameters changed while stepping, after `validate_tunable` accepted them; they
+    /// apply from the model's next computation on. The model's own copy of its parameters, if it keeps one,
+    /// is brought up to date here, so that a state saved at any point matches its values.
+    fn tuned(&mut self, _values: &Values) {}
+
     /// Refuses a value for input `var` that the model cannot take (the reason names the input and the
     /// value). The layer then writes nothing and returns fmi2Discard. `values` are the current ones.
     fn check_input(_values: &Values, _var: &Variable, _value: Incoming) -> Result<(), String> {

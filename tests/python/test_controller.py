@@ -155,3 +155,47 @@ def test_mode_3_does_not_plan(master):
     lag = 1 if master == "jacobi" else 0
     assert np.array_equal(d["x_r"][1 + lag :], d["x_d"][1 : len(d["x_d"]) - lag])
     assert np.max(np.abs(d["x_r_dot"])) > 0.59, "C3 follows the reference's 0.6 m/s"
+
+
+def test_the_machine_interface_enable_and_tunable_parameters(controller_fmu):
+    """enable = false closes both valves and holds the plan at the measured position; the gains, the
+    planner's limits and `mode` may change while running (tunable), taking effect at the next sample; a
+    tunable value that fails the checks is refused naming it, and the previous value is kept; a fixed
+    parameter stays fixed; a state saved right after a change restores."""
+    md = {v.name: v for v in Slave(controller_fmu).md.modelVariables}
+    assert md["enable"].causality == "input" and md["enable"].start in ("true", True)
+    for name in ("mode", "v_max", "a_max", "kx", "base_p2", "k1", "P_eps"):
+        assert md[name].variability == "tunable", name
+    for name in ("T_s", "A1", "structure", "psi_max"):
+        assert md[name].variability == "fixed", name
+    c = Slave(controller_fmu)
+    c.init(**meas(0))
+    t = 0.0
+    for k in range(40):
+        c.set(**meas(5 * k))
+        c.fmu.doStep(t, 0.005)
+        t += 0.005
+    assert c.get("u_v1") != 0.0
+    c.set(enable=False)
+    c.set(**meas(200))
+    c.fmu.doStep(t, 0.005)
+    t += 0.005
+    assert c.get("u_v1", "u_v2", "fault") == [0.0, 0.0, 0]
+    assert c.get("x_r") == pytest.approx(meas(200)["x"], abs=1e-12), "the plan holds at the measured x"
+    c.set(enable=True)
+    assert c.set_status("v_max", 0.2) == 0  # fmi2OK: tunable
+    c.set(mode=4)  # raises unless fmi2OK
+    state = c.fmu.getFMUstate()
+    assert c.set_status("v_max", -1.0) == 3, "fmi2Error for an impossible tunable value"
+    assert any("v_max" in m[2] for m in c.messages), c.messages
+    assert c.get("v_max") == 0.2, "the previous value is kept"
+    assert c.set_status("T_s", 0.01) == 3, "T_s is fixed"
+    for k in range(41, 80):
+        c.set(**meas(5 * k))
+        c.fmu.doStep(t, 0.005)
+        t += 0.005
+        assert c.get("x_r_dot") <= 0.2 + 1e-12
+        assert c.get("fault") == 0
+    c.fmu.setFMUstate(state)
+    assert c.get("mode", "v_max") == [4, 0.2], "the state saved after the change restores"
+    c.close()

@@ -23,6 +23,7 @@ def signals(stop=7.0, **over):
         "P2": np.full_like(t, 3e6),
         "x_d": np.full_like(t, 0.1),
         "x_r": np.full_like(t, 0.1),
+        "x_r_dot": np.zeros_like(t),
         "z1": np.zeros_like(t),
         "u_v1": np.zeros_like(t),
         "u_v2": np.zeros_like(t),
@@ -265,3 +266,24 @@ def test_sets_with_the_same_group_names_stay_apart():
     assert judged.values[1, "gauss-seidel"] == 1.2e-3 and judged.passed == {"gauss-seidel": False}
     known = row(rows, "sens_d0.S1.case1.rms_z1")
     assert known.values[1, "gauss-seidel"] == 0.1e-3 and known.passed == {}
+
+
+def test_interface_metrics_read_the_events():
+    """The step of u_v1 at re-enabling, the overshoot past where the reference comes to rest (seen from x at
+    re-enabling), and the fastest planned extension 0.3 s after v_max was lowered."""
+    # Re-enabled at 3.5 s 50 mm above a reference that rests at 0.1 m; x then dips 2 mm below it.
+    x = lambda t: np.where(  # noqa: E731
+        t < 3.5, 0.15, 0.1 + 0.05 * np.exp(-(t - 3.5) / 0.1) - 0.002 * np.exp(-((t - 5.0) ** 2) / 0.01)
+    )
+    u = lambda t: np.where(t < 3.5 - 1e-9, 0.0, 0.04)  # noqa: E731
+    d = signals(x=x, u_v1=u, x_r_dot=lambda t: np.where(t < 2.9, 0.4, 0.19))
+    events = [
+        {"t": 3.0, "controller": {"enable": False}},
+        {"t": 3.5, "controller": {"enable": True}},
+        {"t": 2.6, "controller": {"v_max": 0.2}},
+    ]
+    m = RM.run_metrics(d, 1, events)
+    assert m["enable_jump_u1"] == pytest.approx(0.04, abs=1e-12)
+    assert m["overshoot_rest"] == pytest.approx(0.002, rel=1e-3)
+    assert m["xr_dot_max_after"] == pytest.approx(0.19, abs=1e-12)
+    assert "enable_jump_u1" not in RM.run_metrics(d, 1)

@@ -103,7 +103,9 @@ def test_campaign_covers_the_sets():
     modes = {}
     for c in full:  # every robustness figure for C1, C2 and mode 4 side by side
         modes.setdefault((c["set"], c["group"], c["case"], c["master"]), set()).add(c["mode"])
-    assert all(m == {1, 2, 4} for m in modes.values())
+    switching = {k for k in modes if k[:2] == ("interface", "mode")}  # C1 switched to mode 4 and back
+    assert switching and all(modes[k] == {1} for k in switching)
+    assert all(m == {1, 2, 4} for k, m in modes.items() if k not in switching)
     assert {c["master"] for c in full if c["set"] != "mc"} == {"gauss-seidel", "jacobi"}
     assert {c["master"] for c in full if c["set"] == "mc"} == {"gauss-seidel"}
 

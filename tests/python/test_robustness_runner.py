@@ -46,6 +46,7 @@ def test_the_sample_covers_the_sets():
         "margins",
         "quadrants",
         "realism",
+        "interface",
     }
     assert {c["master"] for c in SAMPLE} == {"gauss-seidel", "jacobi"}
 

@@ -175,6 +175,7 @@ def _fmpy_one(cfg, fmu_dir):
         controller=ctrl,
         plant=cfg.get("plant", {}),
         scenario=cfg.get("scenario") or None,
+        events=cfg.get("events") or None,
         fmu_dir=fmu_dir,
         sensor=sensor,
     )

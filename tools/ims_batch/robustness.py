@@ -67,6 +67,7 @@ MARGINS = {
 }
 QUADRANTS = SETS["quadrants"]
 REALISM = SETS["realism"]
+INTERFACE = SETS["interface"]
 
 
 def config(
@@ -82,6 +83,7 @@ def config(
     keep=True,
     plant_index=None,
     scenario=None,
+    events=None,
 ):
     return {
         "set": set_,
@@ -92,6 +94,7 @@ def config(
         "step": H,
         "stop": STOP[case],
         "scenario": dict(scenario or {}),
+        "events": list(events or []),
         "plant": dict(plant or {}),
         "controller": dict(controller or {}),
         "sensor": dict(sensor or {}),
@@ -170,6 +173,12 @@ def campaign(quick=False, seed=1, n_plants=None):
                 for mode in MODES:
                     out.append(config("margins", group, case, mode, master, plant=plant))
     out += quadrant_configs()
+    for group, i in INTERFACE.items():
+        # Switching the mode is C1's own test; the other events run under every controller.
+        modes = (1,) if any("mode" in e["controller"] for e in i["events"]) else MODES
+        for master in MASTERS:
+            for mode in modes:
+                out.append(config("interface", group, 1, mode, master, events=i["events"]))
     for group, r in REALISM.items():
         for case in (1, 3):
             for master in MASTERS:
@@ -250,6 +259,7 @@ def runner_config(cfg, spec):
         "step": cfg["step"],
         "stop": cfg["stop"],
         "scenario": cfg.get("scenario", {}),
+        "events": cfg.get("events", []),
         "plant": cfg["plant"],
         "controller": {"mode": cfg["mode"], **cfg["controller"]},
         "sensor": None if spec.ideal else spec.to_dict(),
@@ -262,7 +272,7 @@ def record(runs, index, result):
     """The campaign's reducer on the engine's workers: run `index`'s result (backends.py) as its record, with
     the metrics of its case (`runs[index]` = (case, keep the signals)). The signals of a run that keeps none
     stay on the worker. A run that failed, or whose metrics fail, is a record with status "error"."""
-    case, keep = runs[index]
+    case, keep, events = runs[index]
     rec = {
         "status": result["status"],
         "error": result["error"] or "",
@@ -273,7 +283,7 @@ def record(runs, index, result):
     }
     if rec["status"] == "ok":
         try:
-            rec["metrics"] = RM.run_metrics(result["signals"], case)
+            rec["metrics"] = RM.run_metrics(result["signals"], case, events)
             rec["signals"] = result["signals"] if keep else None
         except Exception as e:  # noqa: BLE001 - a run whose metrics fail is a failed run
             rec["status"], rec["error"] = "error", f"metrics: {type(e).__name__}: {e}"
@@ -288,7 +298,7 @@ def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
     `x_dot_meas`, `P1_meas`, `P2_meas`; NaN where no reading was fed)."""
     spec = check(cfg, fmu_dir)
     (res,) = backends.run_batch(runner, [runner_config(cfg, spec)], fmu_dir)
-    rec = record([(cfg["case"], True)], 0, res)
+    rec = record([(cfg["case"], True, cfg.get("events", []))], 0, res)
     if rec["status"] != "ok":
         raise RuntimeError(rec["error"])
     return rec["metrics"], rec["signals"], rec["messages"]
@@ -327,7 +337,7 @@ def run_all(configs, workers=None, progress=True, runner="native", fmu_dir=FMU_D
             out[i].update(seconds=0.0, messages="")
             continue
         submit.append((i, runner_config(cfg, spec)))
-        runs.append((cfg["case"], cfg["keep"]))
+        runs.append((cfg["case"], cfg["keep"], cfg.get("events", [])))
     if submit:
         recs, _ = engine.distribute(
             [rc for _, rc in submit],

@@ -275,6 +275,7 @@ def run(
     x_d=None,
     F_ext=None,
     scenario=None,
+    events=None,
 ):
     """Runs one closed loop; returns a dict of numpy arrays (one sample per communication point).
     case: the paper's 1, 2 or 3 (or 4 with `scenario` giving the move); mode: controller mode (1 = C1,
@@ -286,7 +287,9 @@ def run(
     stop: end time [s] (needed unless `case` is one of the paper's);
     csv_path: where to write the run, if given;
     sensor: callable [x, x_dot, P1, P2] -> what the controller receives (e.g. ims_cosim.sensor.Sensor),
-    called once per communication point starting with the initial state; None = ideal sensing.
+    called once per communication point starting with the initial state; None = ideal sensing;
+    events: what the machine changes while running, [{"t": s, "controller": {name: value}}, ...]: controller
+    parameters (tunable ones) and inputs (`enable`) set before the controller's sample at t.
     """
     if master not in MASTERS:
         raise ValueError(f"master must be one of {MASTERS}, not {master!r}")
@@ -302,7 +305,17 @@ def run(
     try:
         table = _reference(loop, case, scenario, x_d, F_ext, h, n)
         data = _run(
-            loop, table, mode, master, h, n, ssv.parameters(controller), ssv.parameters(plant), progress, sensor
+            loop,
+            table,
+            mode,
+            master,
+            h,
+            n,
+            ssv.parameters(controller),
+            ssv.parameters(plant),
+            progress,
+            sensor,
+            sorted(events or [], key=lambda e: e["t"]),
         )
     except BaseException:
         _drop(key)  # an FMU may be left in an error state: the next run loads fresh instances
@@ -312,7 +325,7 @@ def run(
     return data
 
 
-def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor):
+def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor, events):
     ctrl, pl = loop.ctrl, loop.pl
     for f in (ctrl, pl):
         f.begin()
@@ -365,8 +378,13 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     t = 0.0
     times = [0.0] * (n + 1)
     jacobi = master == "jacobi"
+    pending = list(events)
     for k in range(n):
         yk, uk = y0 + k * ys, u0 + k * us
+        # The events due at the instant whose inputs are set now (t under Jacobi, t + h otherwise).
+        at = t if jacobi else t + h
+        while pending and pending[0]["t"] <= at + 1e-9 * h:
+            ctrl.set_params(pending.pop(0)["controller"])
         if jacobi:
             if sensor is not None:
                 if k > 0:  # t_0's reading was taken at initialization

@@ -17,7 +17,7 @@ from . import metrics as M
 from .cases import STOP
 from .robust_sets import SETS
 
-RECORDED = ("t", "x", "x_dot", "P1", "P2", "x_d", "x_r", "z1", "u_v1", "u_v2", "F_hat", "F_ext", "fault")
+RECORDED = ("t", "x", "x_dot", "P1", "P2", "x_d", "x_r", "x_r_dot", "z1", "u_v1", "u_v2", "F_hat", "F_ext", "fault")
 
 PS = M.PS  # plant supply pressure (Pa)
 RMS_WINDOW = (2.0, 7.0)  # Case 1, from the load step on
@@ -45,6 +45,8 @@ STEP_RMS, STEP_MAX = 0.2e-3, 2.0e-3  # load steps at 2 s: RMS and max over [2, 7
 SINE_RMS = 0.3e-3  # the sine load: RMS over the run (m)
 CASE3_SETTLE_BY, CASE3_FINAL = 2.5, 0.1e-3  # Case 3: within 0.5 mm of the target by 2.5 s; final error (m)
 REAL_RMS, REAL_END = 0.3e-3, 50e-6  # realism: Case 1 RMS over [2, 7] s; |x - x_d| at the end, Cases 1, 3 (m)
+IFACE_JUMP, IFACE_OVERSHOOT, IFACE_MAX_E = 0.1, 1.0e-3, 2.0e-3  # re-enabling step of u_v1; overshoot; mode switch
+V_MAX_LOWERED = SETS["interface"]["v_max"]["events"][0]["controller"]["v_max"]  # m/s
 OUT_OF_REACH = dict(SETS.get("out_of_reach", {}))  # target key -> why the default controller does not meet it
 MARGIN_RMS = 2.0e-3
 MARGIN_P_MAX = PS
@@ -103,8 +105,29 @@ def holds(m):
     return bool(m["hold_p2p"] < HOLD_P2P_MAX and m["hold_tv_u1"] < HOLD_TV_MAX)
 
 
-def run_metrics(d, case):
-    """Every per-run metric of the campaign from a run's recorded signals."""
+def interface_metrics(d, events):
+    """What the machine interface's targets read, from a run whose `events` set controller variables: the
+    step of u_v1 at the sample that re-enables, and from there how far x passes the position where the
+    reference comes to rest, beyond it as seen from x at re-enabling; the fastest planned extension once
+    v_max was lowered (0.3 s later: time to brake at 1 m/s2)."""
+    t, out = d["t"], {}
+    for e in events:
+        c = e["controller"]
+        if c.get("enable") in (True, 1, 1.0):
+            k = int(np.searchsorted(t, e["t"] - M.EPS_T))
+            if 0 < k < len(t):
+                out["enable_jump_u1"] = float(abs(d["u_v1"][k] - d["u_v1"][k - 1]))
+                rest = d["x_d"][-1]
+                side = 1.0 if rest >= d["x"][k] else -1.0
+                out["overshoot_rest"] = float(max(0.0, np.max(side * (d["x"][k:] - rest))))
+        if "v_max" in c:
+            later = t >= e["t"] + 0.3 - M.EPS_T
+            out["xr_dot_max_after"] = float(np.max(d["x_r_dot"][later])) if later.any() else float("nan")
+    return out
+
+
+def run_metrics(d, case, events=()):
+    """Every per-run metric of the campaign from a run's recorded signals (and the run's events, if any)."""
     finite = all(np.all(np.isfinite(d[c])) for c in RECORDED)
     lo, hi = pressure_extremes(d)
     h0, h1 = HOLD[case]
@@ -131,6 +154,8 @@ def run_metrics(d, case):
         m["load_entry"] = load_entry_time(d)
     if case == 3:
         m["settle"] = M.settle_time(d, M.X_TARGET, MC_SETTLE_TOL)
+    if events:
+        m.update(interface_metrics(d, events))
     return m
 
 
@@ -636,6 +661,80 @@ def rows_realism(records, idx):
     return rows
 
 
+def rows_interface(records, idx):
+    """The enable input off and on, mode switched while running, v_max lowered below the present speed."""
+    rows = []
+    for group, case in _groups(records, "interface"):
+        ms = _masters(records, "interface", group)
+        if group == "enable":
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "interface",
+                    group,
+                    case,
+                    ms,
+                    "jump",
+                    "|du_v1| re-enabling",
+                    "",
+                    f"<= {IFACE_JUMP:g}",
+                    lambda m: m.get("enable_jump_u1", math.inf),
+                    lambda v: v <= IFACE_JUMP,
+                )
+            )
+            rows.append(
+                _mm_row(
+                    idx,
+                    "interface",
+                    group,
+                    case,
+                    ms,
+                    "overshoot",
+                    "overshoot of the rest",
+                    IFACE_OVERSHOOT,
+                    lambda m: m["overshoot_rest"],
+                )
+            )
+        elif group == "mode":
+            rows.append(
+                _mm_row(
+                    idx, "interface", group, case, ms, "max", "max|x-x_d|, run", IFACE_MAX_E, lambda m: m["max_abs_e"]
+                )
+            )
+        elif group == "v_max":
+            rows.append(
+                _per_run_row(
+                    idx,
+                    "interface",
+                    group,
+                    case,
+                    ms,
+                    "xr_dot",
+                    "x_r_dot from +0.3 s",
+                    "m/s",
+                    f"<= {V_MAX_LOWERED:g} m/s",
+                    lambda m: m["xr_dot_max_after"],
+                    lambda v: v <= V_MAX_LOWERED + 1e-9,
+                )
+            )
+        rows.append(
+            _per_run_row(
+                idx,
+                "interface",
+                group,
+                case,
+                ms,
+                "faults",
+                "fault samples",
+                "",
+                "0",
+                lambda m: m["fault_samples"],
+                lambda v: v == 0,
+            )
+        )
+    return rows
+
+
 def mc_table(records):
     """{(plant, case, mode): metrics or None (failed run)} of the Monte Carlo set."""
     out = {}
@@ -788,11 +887,12 @@ def evaluate(records):
         + rows_margins(records, idx)
         + rows_quadrants(records, idx)
         + rows_realism(records, idx)
+        + rows_interface(records, idx)
     )
 
 
 # ------------------------------------------------------------------ formatting
-SCALE = {"mm": 1e3, "um": 1e6, "MPa": 1e-6, "%": 100.0, "s": 1.0, "1/s": 1.0, "": 1.0, "plants": 1.0}
+SCALE = {"mm": 1e3, "um": 1e6, "MPa": 1e-6, "%": 100.0, "s": 1.0, "1/s": 1.0, "m/s": 1.0, "": 1.0, "plants": 1.0}
 
 
 def fmt(v, unit):

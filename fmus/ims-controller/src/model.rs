@@ -12,13 +12,13 @@
 //! fmi2Discard before anything is computed.
 
 use ims_control::plausibility::{self, Monitor, Plausibility};
-use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs, VelocitySource};
+use ims_control::{hold, update, ControllerParams, ControllerState, Outputs, VelocitySource};
 use ims_fmu::instance::TIME_TOLERANCE;
 use ims_fmu::log::{LOG_EVENTS, LOG_WARNING};
 use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
 use serde::{Deserialize, Serialize};
 
-use crate::variables::{read_inputs, read_parameters, write_outputs, Report, VARIABLES};
+use crate::variables::{read_inputs, read_parameters, write_outputs, Inputs, Report, VARIABLES};
 
 static INFO: ModelInfo = ModelInfo {
     identifier: "ImsController",
@@ -97,9 +97,23 @@ fn parameters(v: &Values) -> Result<(ControllerParams, Plausibility), ModelError
     ))
 }
 
-fn measurements(v: &Values) -> Measurements {
-    // All inputs are Real: reading them cannot fail.
+fn inputs(v: &Values) -> Inputs {
+    // Real and Boolean inputs: reading them cannot fail.
     read_inputs(v).unwrap_or_default()
+}
+
+/// The parameters as initialization derives them, validated (the message names the offending parameter).
+fn validated(v: &Values, context: &str) -> Result<(ControllerParams, Plausibility), String> {
+    let (params, plausibility) = parameters(v).map_err(|e| e.message.replace("fmi2ExitInitializationMode", context))?;
+    params.validate().map_err(|e| {
+        // Vector parameters are separate FMU variables, numbered from 1.
+        let name = match e.index {
+            Some(i) => format!("{}_{}", e.name, i + 1),
+            None => e.name.to_string(),
+        };
+        format!("{context}: parameter '{name}' = {}: {}", G(e.value), e.rule)
+    })?;
+    Ok((params, plausibility))
 }
 
 fn report(v: &mut Values, o: &Outputs, samples: u64) {
@@ -150,16 +164,17 @@ impl ControllerModel {
 
     /// The control law at the next sample with measurements `m`: new state, monitor and outputs (with
     /// the fault, if any), without committing anything.
-    fn compute(&self, m: &Measurements) -> (ControllerState, Monitor, Outputs) {
+    fn compute(&self, i: &Inputs) -> (ControllerState, Monitor, Outputs) {
         // velocity_source = 2 ignores the x_dot input entirely: whatever it holds (NaN included) is not used.
-        let ignored;
-        let m = if self.params.velocity_source == VelocitySource::Estimated {
-            ignored = Measurements { x_dot: 0.0, ..*m };
-            &ignored
-        } else {
-            m
+        let m = &match self.params.velocity_source {
+            VelocitySource::Estimated => ims_control::Measurements { x_dot: 0.0, ..i.m },
+            VelocitySource::Input => i.m,
         };
         let base = self.state.unwrap_or_else(|| ControllerState::new(&self.params, m));
+        if !i.enable {
+            let (next, out) = hold(&self.params, &base, m);
+            return (if out.fault.is_some() { base } else { next }, self.monitor, out);
+        }
         // Non-finite measurements are the control law's own fault (code 1).
         if m.is_finite() {
             let (monitor, fault) = plausibility::check(&self.params, &self.plausibility, &self.monitor, m);
@@ -177,8 +192,9 @@ impl ControllerModel {
     /// Commits the sample at `next` with the held inputs; returns Warning while in a fault or when a
     /// warning was logged.
     fn commit(&mut self, v: &mut Values, ctx: &mut Context) -> Status {
-        let m = measurements(v);
-        let (state, monitor, out) = self.compute(&m);
+        let i = inputs(v);
+        let m = i.m;
+        let (state, monitor, out) = self.compute(&i);
         self.state = Some(state);
         self.monitor = monitor;
         self.next += 1;
@@ -220,6 +236,21 @@ impl ControllerModel {
         }
     }
 
+    /// Takes over tunable parameters that the layer accepted (validated as at initialization): they apply
+    /// from the next sample on, and a new `mode` switches the law at once, so that the state always belongs
+    /// to the parameters.
+    fn retune(&mut self, v: &Values) {
+        if !self.initialized {
+            return;
+        }
+        if let Ok((params, _)) = validated(v, "tunable parameter") {
+            self.params = params;
+            if let Some(s) = self.state.as_mut() {
+                s.law = s.law.switched(&params);
+            }
+        }
+    }
+
     /// Updates a step from `t` to `end` would commit: samples k >= next with instant(k) < end - eps.
     fn updates_until(&self, end: f64) -> f64 {
         let k_end = ((end - self.eps(end) - self.t0) / self.params.T_s).ceil();
@@ -243,33 +274,20 @@ impl Model for ControllerModel {
             return Ok(());
         }
         if self.is_sample_instant(ctx.time) {
-            let m = measurements(v);
-            let (_, _, out) = self.compute(&m);
+            let (_, _, out) = self.compute(&inputs(v));
             report(v, &out, self.committed);
         }
         Ok(())
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {
-        let (params, plausibility) = parameters(v)?;
-        params.validate().map_err(|e| {
-            // Vector parameters are separate FMU variables, numbered from 1.
-            let name = match e.index {
-                Some(i) => format!("{}_{}", e.name, i + 1),
-                None => e.name.to_string(),
-            };
-            ModelError::error(format!(
-                "fmi2ExitInitializationMode: parameter '{name}' = {}: {}",
-                G(e.value),
-                e.rule
-            ))
-        })?;
+        let (params, plausibility) = validated(v, "fmi2ExitInitializationMode").map_err(ModelError::error)?;
         *self = ControllerModel {
             initialized: true,
             ..ControllerModel::from_params(params, plausibility, ctx.time)
         };
         // Outputs at t0: the preview of sample 0 with the inputs set during initialization.
-        let (_, _, out) = self.compute(&measurements(v));
+        let (_, _, out) = self.compute(&inputs(v));
         report(v, &out, 0);
         Ok(Status::Ok)
     }
@@ -329,6 +347,14 @@ impl Model for ControllerModel {
             Some(s) => s.check(p).map_err(String::from),
             None => Ok(()),
         }
+    }
+
+    fn validate_tunable(values: &Values) -> Result<(), String> {
+        validated(values, "tunable parameter").map(|_| ())
+    }
+
+    fn tuned(&mut self, values: &Values) {
+        self.retune(values);
     }
 
     fn do_step(&mut self, v: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError> {

@@ -3,7 +3,7 @@
 //! keeps them equal).
 
 use ims_control::plausibility::Plausibility;
-use ims_control::{ControllerParams, Outputs};
+use ims_control::{ControllerParams, Measurements, Outputs};
 
 use ims_control::bounds::MassAndLoad;
 
@@ -18,6 +18,22 @@ pub struct Parameters {
     pub bounds_from_mass_and_load: bool,
 }
 
+/// What a sample reads: the measurements and the reference, and the machine's enable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inputs {
+    pub m: Measurements,
+    pub enable: bool,
+}
+
+impl Default for Inputs {
+    fn default() -> Self {
+        Inputs {
+            m: Measurements::default(),
+            enable: true,
+        }
+    }
+}
+
 /// What a sample reports: the control law's outputs, the fault code and the number of updates.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Report {
@@ -29,7 +45,7 @@ pub struct Report {
 }
 
 ims_fmu::variables! {
-    inputs: ims_control::Measurements;
+    inputs: Inputs;
     outputs: Report;
     parameters: Parameters;
 
@@ -40,15 +56,15 @@ ims_fmu::variables! {
     let THETA_P_UNITS = ["Pa", "Pa.m3/s"];
 
     /// Measured piston position x1 (0 = fully retracted)
-    input x: Real = 0.1, unit "m";
+    input x => m.x: Real = 0.1, unit "m";
     /// Measured piston velocity x2
-    input x_dot: Real = 0.0, unit "m/s";
+    input x_dot => m.x_dot: Real = 0.0, unit "m/s";
     /// Measured head-side chamber pressure x3, absolute
-    input P1 => p1: Real = 2e6, unit "Pa", display "bar";
+    input P1 => m.p1: Real = 2e6, unit "Pa", display "bar";
     /// Measured rod-side chamber pressure x4, absolute
-    input P2 => p2: Real = 2e6, unit "Pa", display "bar";
+    input P2 => m.p2: Real = 2e6, unit "Pa", display "bar";
     /// Operator reference position x_d; its derivatives are estimated by backward differences
-    input x_d: Real = 0.1, unit "m";
+    input x_d => m.x_d: Real = 0.1, unit "m";
     // Every output depends directly on every input: a sample's outputs are computed from the inputs set
     // at that instant.
     /// Valve 1 (head side) spool command in [-1, 1]; > 0 connects chamber 1 to supply; eq. (36)
@@ -82,13 +98,13 @@ ims_fmu::variables! {
     /// Sampling time T of the control law; updates happen at t0 + k*T_s; eq. (7)
     parameter T_s => control.T_s: Real = 0.005, unit "s", range 1e-4..=0.1;
     /// Lower velocity constraint of the planner; eq. (37)
-    parameter v_min => control.v_min: Real = -0.5, unit "m/s", range -10.0..=-1e-6;
+    parameter v_min => control.v_min: Real tunable = -0.5, unit "m/s", range -10.0..=-1e-6;
     /// Upper velocity constraint of the planner; eq. (37)
-    parameter v_max => control.v_max: Real = 0.5, unit "m/s", range 1e-6..=10.0;
+    parameter v_max => control.v_max: Real tunable = 0.5, unit "m/s", range 1e-6..=10.0;
     /// Lower acceleration constraint of the planner; eq. (37)
-    parameter a_min => control.a_min: Real = -1.0, unit "m/s2", range -100.0..=-1e-6;
+    parameter a_min => control.a_min: Real tunable = -1.0, unit "m/s2", range -100.0..=-1e-6;
     /// Upper acceleration constraint of the planner; eq. (37)
-    parameter a_max => control.a_max: Real = 1.0, unit "m/s2", range 1e-6..=100.0;
+    parameter a_max => control.a_max: Real tunable = 1.0, unit "m/s2", range 1e-6..=100.0;
     /// Planner feedforward guard: the reference acceleration fed forward is clamped to (1 - ff_guard) times
     /// the limits; eq. (18)
     parameter ff_guard => control.ff_guard: Real = 0.03, unit "1", range 0.0..=0.5;
@@ -111,41 +127,41 @@ ims_fmu::variables! {
     /// Flow gain of valve 2 (rod side) used to invert its orifice law; eqs. (3), (36)
     parameter kv2 => control.kv2: Real = 1.78e-6, unit "m3/(s.Pa0.5)", range 1e-9..=1e-3;
     /// Minimum working pressure kept in chamber 1 by valve 2, absolute; eq. (31)
-    parameter P_eps => control.P_eps: Real = 1.5e6, unit "Pa", display "bar", range 1e5..=1e8;
+    parameter P_eps => control.P_eps: Real tunable = 1.5e6, unit "Pa", display "bar", range 1e5..=1e8;
     /// Floor of the pressure drop (a difference) under the square root of the valve inversion; eq. (36)
     parameter dP_min => control.dP_min: Real = 2e5, unit "Pa", display "bar", range 1e3..=1e7;
     /// Margin (a difference): measured absolute pressures outside [-P_margin, Ps + P_margin] are
     /// implausible: both valves close and the step returns fmi2Warning
     parameter P_margin => plausibility.p_margin: Real = 5e6, unit "Pa", display "bar", range 0.0..=1e8;
     /// Position-error gain; eq. (20)
-    parameter k1 => control.arc.k1: Real = 25.0, unit "1/s", range 0.0..=1e3;
+    parameter k1 => control.arc.k1: Real tunable = 25.0, unit "1/s", range 0.0..=1e3;
     /// Velocity-error gain, F_Lds1 = -k2*z2/theta1_min; eq. (23)
-    parameter k2 => control.arc.k2: Real = 20.0, unit "1/s", range 0.0..=1e3;
+    parameter k2 => control.arc.k2: Real tunable = 20.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of F_Lds2 = -ks2*z2; eq. (24)
-    parameter ks2 => control.arc.ks2: Real = 0.0, unit "N.s/m", range 0.0..=1e6;
+    parameter ks2 => control.arc.ks2: Real tunable = 0.0, unit "N.s/m", range 0.0..=1e6;
     /// Force-error gain; eq. (27)
-    parameter k3 => control.arc.k3: Real = 14.0, unit "1/s", range 0.0..=1e3;
+    parameter k3 => control.arc.k3: Real tunable = 14.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of Q_v1ds2 = -ks3*z3; eq. (28)
-    parameter ks3 => control.arc.ks3: Real = 0.0, unit "m3/(s.N)", range 0.0..=1e-3;
+    parameter ks3 => control.arc.ks3: Real tunable = 0.0, unit "m3/(s.N)", range 0.0..=1e-3;
     /// Pressure-error gain of valve 2; eq. (33)
-    parameter kp2 => control.arc.kp2: Real = 20.0, unit "1/s", range 0.0..=1e3;
+    parameter kp2 => control.arc.kp2: Real tunable = 20.0, unit "1/s", range 0.0..=1e3;
     /// Linear robust gain of Q_v2ds2; eq. (34)
-    parameter ksp2 => control.arc.ksp2: Real = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-6;
+    parameter ksp2 => control.arc.ksp2: Real tunable = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-6;
     /// Weight of phi3*z3 in tau3 = tau2 + w3*phi3*z3 (printed structure only); eq. (29)
-    parameter w3 => control.arc.w3: Real = 0.0, unit "m/(s.N)", range 0.0..=1.0;
+    parameter w3 => control.arc.w3: Real tunable = 0.0, unit "m/(s.N)", range 0.0..=1.0;
     /// Delay-robust structure: share of the measured velocity in valve 1's flow compensation (the rest is
     /// the planned velocity)
-    parameter blend_x2 => control.arc.blend_x2: Real = 0.3, unit "1", range 0.0..=1.0;
+    parameter blend_x2 => control.arc.blend_x2: Real tunable = 0.3, unit "1", range 0.0..=1.0;
     /// Delay-robust structure: position-error term in valve 1's flow-compensation velocity
-    parameter kz1_comp => control.arc.kz1_comp: Real = 16.0, unit "1/s", range 0.0..=1e3;
+    parameter kz1_comp => control.arc.kz1_comp: Real tunable = 16.0, unit "1/s", range 0.0..=1e3;
     /// Delay-robust structure: lead of the compensated velocity, in samples (lead*T_s*x_r_ddot)
-    parameter lead => control.arc.lead: Real = 0.82, unit "1", range 0.0..=5.0;
+    parameter lead => control.arc.lead: Real tunable = 0.82, unit "1", range 0.0..=5.0;
     /// Adaptation rate Gamma_{i} of theta{i}; 0 freezes it; eq. (19)
-    parameter gamma => control.arc.gamma: Real[6] = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0],
+    parameter gamma => control.arc.gamma: Real[6] tunable = [0.0, 0.0, 4500.0, 0.0, 0.0, 0.0],
         unit ["s2/(kg2.m2)", "1/m2", "1/s2", "Pa.s/m3", "Pa.m3/s", "Pa.m3/s"],
         range 0.0..=1e12;
     /// Adaptation rate of the pressure loop's theta_p{i}; eqs. (19), (35)
-    parameter gamma_p => control.arc.gamma_p: Real[2] = [0.0, 0.0], unit ["1", "m6/s2"], range 0.0..=1e12;
+    parameter gamma_p => control.arc.gamma_p: Real[2] tunable = [0.0, 0.0], unit ["1", "m6/s2"], range 0.0..=1e12;
     /// Lower bound of {THETA}; eq. (19)
     parameter theta_min => control.theta_min: Real[6] = [1.0 / 600.0, 0.0, -250.0, 0.5e9, -2e6, -2e6],
         unit THETA_UNITS,
@@ -175,7 +191,7 @@ ims_fmu::variables! {
     /// without the planner, 4 = practitioner's baseline (planner, P position feedback base_kx with
     /// planned-velocity feedforward through the orifice inversion, valve 2 holding base_p2 with a P loop
     /// base_kp2; for commissioning and as a fallback)
-    parameter mode => control.mode: Integer = 1, range 1..=4;
+    parameter mode => control.mode: Integer tunable = 1, range 1..=4;
     /// Loop structure of modes 1-3: 1 = delay-robust backstepping (stable with one sample of loop delay), 2
     /// = the paper as printed (needs same-instant measurements, i.e. a Gauss-Seidel master, and the gains
     /// listed in the documentation), 3 = observer-based flow control (default: load from the measured
@@ -221,32 +237,32 @@ ims_fmu::variables! {
     parameter obs_w => control.obs_w: Real = 100.0, unit "rad/s", range 1.0..=1e3;
     /// Structure 3: position gain of valve 1's velocity command x_r_dot + lead_ff*T_s*x_r_ddot - kx*(x -
     /// x_r)
-    parameter kx => control.flow.kx: Real = 25.0, unit "1/s", range 0.0..=1e3;
+    parameter kx => control.flow.kx: Real tunable = 25.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: lead of the planned velocity, in samples, offsetting the sample-and-hold and loop delay
-    parameter lead_ff => control.flow.lead_ff: Real = 1.0, unit "1", range 0.0..=5.0;
+    parameter lead_ff => control.flow.lead_ff: Real tunable = 1.0, unit "1", range 0.0..=5.0;
     /// Structure 3: force-error gain; valve 1 adds V1/(beta*A1)*kf*(F_Ld - F_L) with F_Ld = m*x_r_ddot +
     /// b*x_r_dot - F_hat
-    parameter kf => control.flow.kf: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kf => control.flow.kf: Real tunable = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: rod-pressure loop gain of valve 2 (outflow kp_p2*V2/beta*(P2 - P2_d) plus A2*x_r_dot)
-    parameter kp_p2 => control.flow.kp_p2: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kp_p2 => control.flow.kp_p2: Real tunable = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: rod pressure held by valve 2, absolute, raised when chamber 1 would fall below P_eps
-    parameter p2_hold => control.flow.p2_hold: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
+    parameter p2_hold => control.flow.p2_hold: Real tunable = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
     /// Structure 3, C1/C3: adaptation rate of valve 1's flow-gain correction psi1 (d psi1/dt =
     /// -gamma_kv1*z1*v_ff); 0 freezes it at 1
-    parameter gamma_kv1 => control.flow.gamma_kv1: Real = 1000.0, unit "1/m2", range 0.0..=1e6;
+    parameter gamma_kv1 => control.flow.gamma_kv1: Real tunable = 1000.0, unit "1/m2", range 0.0..=1e6;
     /// Structure 3, C1/C3: adaptation rate of valve 2's flow-gain correction psi2 (d psi2/dt =
     /// gamma_kv2*e_p2*v_ff); 0 freezes it at 1
-    parameter gamma_kv2 => control.flow.gamma_kv2: Real = 1e-6, unit "1/(Pa.m)", range 0.0..=1e-3;
+    parameter gamma_kv2 => control.flow.gamma_kv2: Real tunable = 1e-6, unit "1/(Pa.m)", range 0.0..=1e-3;
     /// Lower bound of the flow-gain corrections psi = kv_assumed/kv_true
     parameter psi_min => control.flow.psi_min: Real = 0.5, unit "1", range 0.01..=1.0;
     /// Upper bound of the flow-gain corrections psi = kv_assumed/kv_true
     parameter psi_max => control.flow.psi_max: Real = 2.0, unit "1", range 1.0..=100.0;
     /// Mode 4 baseline: position gain of valve 1's velocity command x_r_dot - base_kx*(x - x_r)
-    parameter base_kx => control.baseline.kx: Real = 16.0, unit "1/s", range 0.0..=1e3;
+    parameter base_kx => control.baseline.kx: Real tunable = 16.0, unit "1/s", range 0.0..=1e3;
     /// Mode 4 baseline: rod-pressure loop gain of valve 2
-    parameter base_kp2 => control.baseline.kp2: Real = 50.0, unit "1/s", range 0.0..=1e3;
+    parameter base_kp2 => control.baseline.kp2: Real tunable = 50.0, unit "1/s", range 0.0..=1e3;
     /// Mode 4 baseline: fixed rod-pressure reference, absolute
-    parameter base_p2 => control.baseline.p2: Real = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
+    parameter base_p2 => control.baseline.p2: Real tunable = 3.1e6, unit "Pa", display "bar", range 1e5..=1e8;
     /// Piston velocity: 1 = the x_dot input, 2 = estimated inside the controller from x and the measured
     /// pressure force (the x_dot input is then ignored)
     parameter velocity_source => control.velocity_source: Integer = 1, range 1..=2;
@@ -255,55 +271,59 @@ ims_fmu::variables! {
     parameter meas_delay => control.meas_delay: Integer = 0, range 0..=8;
     /// Structure 3: position gain at rest; the gain blends from kx_hold (planned speed 0) to kx (planned
     /// speed >= v_sched), because closed valves give the hydraulic mode no damping
-    parameter kx_hold => control.flow.kx_hold: Real = 10.0, unit "1/s", range 0.0..=1e3;
+    parameter kx_hold => control.flow.kx_hold: Real tunable = 10.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: planned speed from which the full position gain kx applies
-    parameter v_sched => control.flow.v_sched: Real = 0.05, unit "m/s", range 1e-4..=10.0;
+    parameter v_sched => control.flow.v_sched: Real tunable = 0.05, unit "m/s", range 1e-4..=10.0;
     /// Structure 3: share of the load-change compressibility volume fed forward,
     /// c_load*V1/(beta*A1)*dF_hat/dt
-    parameter c_load => control.flow.c_load: Real = 0.0, unit "1", range 0.0..=2.0;
+    parameter c_load => control.flow.c_load: Real tunable = 0.0, unit "1", range 0.0..=2.0;
     /// Structure 3: lead of the force-error term in samples, kf*(z3 + kf_lead*(F_L(k) - F_L(k-1)))
-    parameter kf_lead => control.flow.kf_lead: Real = 0.25, unit "1", range 0.0..=5.0;
+    parameter kf_lead => control.flow.kf_lead: Real tunable = 0.25, unit "1", range 0.0..=5.0;
     /// Structure 3: rod-pressure error (a difference) at which the pressure gain has doubled; the gain is
     /// kp_p2*(1 + |P2 - P2_d|/p2_band), soft for noise, stiff near cavitation or supply
-    parameter p2_band => control.flow.p2_band: Real = 3e5, unit "Pa", display "bar", range 1e3..=1e8;
+    parameter p2_band => control.flow.p2_band: Real tunable = 3e5, unit "Pa", display "bar", range 1e3..=1e8;
     /// Structure 3: force-error gain at rest; blends to kf with the planned speed like kx_hold
-    parameter kf_hold => control.flow.kf_hold: Real = 2.0, unit "1/s", range 0.0..=1e3;
+    parameter kf_hold => control.flow.kf_hold: Real tunable = 2.0, unit "1/s", range 0.0..=1e3;
     /// Structure 3: corner of a first-order low-pass on the fed-back position error (0 = none); lowers the
     /// position loop's gain at the hydraulic mode of a soft (low beta_e, heavy) plant
-    parameter z1_lp => control.flow.z1_lp: Real = 100.0, unit "rad/s", range 0.0..=1e4;
+    parameter z1_lp => control.flow.z1_lp: Real tunable = 100.0, unit "rad/s", range 0.0..=1e4;
     /// Structure 3: pressure margin (a difference) of the meter-out chamber above what its fully open valve
     /// needs to pass the planned flow to tank; P2_d rises until chamber 1 (retracting) or chamber 2
     /// (extending) holds Pt + (Q_out/kv)^2 + dp_meter_out, so either direction works whatever the load's sign
-    parameter dp_meter_out => control.flow.dp_meter_out: Real = 0.5e6, unit "Pa", display "bar", range 0.0..=1e8;
+    parameter dp_meter_out => control.flow.dp_meter_out: Real tunable = 0.5e6, unit "Pa", display "bar", range 0.0..=1e8;
     /// Structure 3: fastest fall of the rod-pressure reference P2_d (0 = no limit): a sudden drop would let
     /// the rod chamber bleed faster than valve 1 can refill chamber 1
-    parameter p2_fall => control.flow.p2_fall: Real = 20e6, unit "Pa/s", range 0.0..=1e12;
+    parameter p2_fall => control.flow.p2_fall: Real tunable = 20e6, unit "Pa/s", range 0.0..=1e12;
     /// Known spool overlap of both valves (datasheet), a dead band as a share of the stroke: every command is
     /// passed through its inverse, so the overlapped valves open as far as the law asks (0 = zero-lapped)
     parameter overlap => control.overlap: Real = 0.0, unit "1", range 0.0..=0.5;
     /// Structure 3: integral gain at rest: while the plan is at rest and the piston stuck (|x_dot| <
     /// v_stuck), valve 1 adds the velocity command v_i, dv_i/dt = -ki_hold*z1 (|z1| > z_i), against what a
     /// leak or a residual dead band leaves (0 = none)
-    parameter ki_hold => control.flow.ki_hold: Real = 50.0, unit "1/s2", range 0.0..=1e4;
+    parameter ki_hold => control.flow.ki_hold: Real tunable = 50.0, unit "1/s2", range 0.0..=1e4;
     /// Structure 3: position error below which the integral at rest holds its value
-    parameter z_i => control.flow.z_i: Real = 20e-6, unit "m", range 0.0..=1.0;
+    parameter z_i => control.flow.z_i: Real tunable = 20e-6, unit "m", range 0.0..=1.0;
     /// Structure 3: bound of the integral velocity command at rest (a trim: it does not push through a dead
     /// band the controller is not told of)
     parameter v_i_max => control.flow.v_i_max: Real = 2e-3, unit "m/s", range 0.0..=1.0;
     /// Structure 3: speed below which the piston counts as stuck for the integral at rest
-    parameter v_stuck => control.flow.v_stuck: Real = 0.3e-3, unit "m/s", range 0.0..=1.0;
+    parameter v_stuck => control.flow.v_stuck: Real tunable = 0.3e-3, unit "m/s", range 0.0..=1.0;
     /// Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 =
     /// the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)
-    parameter gamma_ov1 => control.flow.gamma_ov1: Real = 0.0, unit "1/(m.s)", range 0.0..=1e6;
+    parameter gamma_ov1 => control.flow.gamma_ov1: Real tunable = 0.0, unit "1/(m.s)", range 0.0..=1e6;
     /// Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion
-    parameter gamma_ov2 => control.flow.gamma_ov2: Real = 0.0, unit "1/(Pa.s)", range 0.0..=1e-3;
+    parameter gamma_ov2 => control.flow.gamma_ov2: Real tunable = 0.0, unit "1/(Pa.s)", range 0.0..=1e-3;
     /// Structure 3: upper bound of the overlap estimates (>= overlap)
     parameter ov_max => control.flow.ov_max: Real = 0.1, unit "1", range 0.0..=0.5;
     /// Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt
-    parameter z_ov => control.flow.z_ov: Real = 0.15e-3, unit "m", range 0.0..=1.0;
+    parameter z_ov => control.flow.z_ov: Real tunable = 0.15e-3, unit "m", range 0.0..=1.0;
     /// Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the
     /// pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)
-    parameter base_p1 => control.baseline.p1: Real = 3.5e6, unit "Pa", display "bar", range 0.0..=1e8;
+    parameter base_p1 => control.baseline.p1: Real tunable = 3.5e6, unit "Pa", display "bar", range 0.0..=1e8;
     /// Mode 4: corner of the low-pass on the measured load
-    parameter base_w_load => control.baseline.w_load: Real = 20.0, unit "rad/s", range 1e-3..=1e4;
+    parameter base_w_load => control.baseline.w_load: Real tunable = 20.0, unit "rad/s", range 1e-3..=1e4;
+    /// The machine's enable: while false both valves are closed, the plan follows the measured position at
+    /// rest and the estimates and adaptations are frozen; when it turns true the plan starts from the measured
+    /// position at rest, so the commands change no faster than the planner's limits allow
+    input enable: Boolean = true;
 }

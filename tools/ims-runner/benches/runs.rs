@@ -49,6 +49,7 @@ fn main() {
         plant: Default::default(),
         controller: [("mode".to_owned(), ims_runner::fmu::Value::Number(1.0))].into(),
         sensor: None,
+        events: vec![],
         seed: 0,
         record: vec![],
     };

@@ -38,6 +38,7 @@ fn cfg(case: i32, tol: f64) -> RunConfig {
         plant: [("tolerance".to_owned(), Value::Number(tol))].into(),
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,
+        events: vec![],
         seed: 0,
         record: ["x", "x_d", "P1", "P2"].iter().map(|s| s.to_string()).collect(),
     }

@@ -71,6 +71,14 @@ impl SensorConfig {
     }
 }
 
+/// Controller variables set at time `t` \[s\], before the sample at t.
+#[derive(Clone, Debug, PartialEq, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Event {
+    pub t: f64,
+    pub controller: BTreeMap<String, Value>,
+}
+
 fn default_step() -> f64 {
     0.005
 }
@@ -95,6 +103,10 @@ pub struct RunConfig {
     pub plant: BTreeMap<String, Value>,
     #[serde(default)]
     pub controller: BTreeMap<String, Value>,
+    /// What the machine changes while running: controller parameters (tunable ones) and inputs (`enable`)
+    /// set before the controller's sample at each event's time.
+    #[serde(default)]
+    pub events: Vec<Event>,
     /// The sensor; absent = the controller reads the plant's outputs as they are.
     #[serde(default)]
     pub sensor: Option<SensorConfig>,

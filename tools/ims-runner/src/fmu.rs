@@ -27,6 +27,7 @@ pub struct Var {
     pub vr: u32,
     pub kind: Kind,
     pub parameter: bool,
+    pub input: bool,
 }
 
 /// A parameter value from a run config: numbers for Real and Integer, numbers or booleans for Boolean.
@@ -81,6 +82,7 @@ impl Fmu {
                         vr: v.value_reference,
                         kind,
                         parameter: v.causality == Causality::Parameter,
+                        input: v.causality == Causality::Input,
                     },
                 )
             })
@@ -140,9 +142,19 @@ impl Fmu {
 
     /// Sets one parameter by name, converting the value to the variable's type.
     pub fn set_parameter(&mut self, name: &str, value: Value) -> Result<(), RunError> {
+        self.set(name, value, false)
+    }
+
+    /// Sets a parameter, or an input too when `inputs` (a run's events: `enable`, say), by name.
+    pub fn set(&mut self, name: &str, value: Value, inputs: bool) -> Result<(), RunError> {
         let v = self.var(name)?;
-        if !v.parameter {
-            return Err(RunError::new(format!("{}: '{name}' is not a parameter", self.model)));
+        if !(v.parameter || (inputs && v.input)) {
+            let what = if inputs {
+                "a parameter or an input"
+            } else {
+                "a parameter"
+            };
+            return Err(RunError::new(format!("{}: '{name}' is not {what}", self.model)));
         }
         let model = self.model.clone();
         let bad = |what: &str| RunError::new(format!("{model}: parameter '{name}' = {value:?}: {what}"));
@@ -160,7 +172,7 @@ impl Fmu {
             (_, Value::Bool(_)) => return Err(bad("must be a number")),
             (Kind::Other, _) => return Err(bad("String/Enumeration parameters are not supported")),
         };
-        self.check(status, &format!("setting parameter '{name}'"))
+        self.check(status, &format!("setting '{name}'"))
     }
 
     /// Turns an FMI status into an error naming the model and the call.

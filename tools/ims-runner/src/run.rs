@@ -156,6 +156,9 @@ impl Runner {
         self.ctrl.get_real(&w.c_out, &mut c)?;
         self.plant.get_real(&w.p_out, &mut y)?;
         let jacobi = cfg.master == Master::Jacobi;
+        let mut due = cfg.events.clone();
+        due.sort_by(|a, b| a.t.total_cmp(&b.t));
+        let mut events = due.iter().peekable();
         let mut t = 0.0;
         for k in 0..=n {
             if jacobi || k == 0 {
@@ -186,6 +189,13 @@ impl Runner {
                 break;
             }
             u_in = [c[0], c[1], s[2]];
+            // The events due at the instant whose inputs are set now (t under Jacobi, t + h otherwise).
+            let at = if jacobi { t } else { t + h };
+            while let Some(e) = events.next_if(|e| e.t <= at + 1e-9 * h) {
+                for (name, v) in &e.controller {
+                    self.ctrl.set(name, *v, true)?;
+                }
+            }
             if jacobi {
                 self.plant.set_real(&w.p_in, &u_in)?;
                 c_inp[..4].copy_from_slice(&m);

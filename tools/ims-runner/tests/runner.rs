@@ -22,6 +22,7 @@ fn config(case: i32, master: Master, record: &[&str]) -> RunConfig {
         plant: Default::default(),
         controller: [("mode".to_owned(), Value::Number(1.0))].into(),
         sensor: None,
+        events: vec![],
         seed: 0,
         record: record.iter().map(|s| s.to_string()).collect(),
     }
