@@ -51,6 +51,7 @@ def test_the_sample_covers_the_sets():
         "margins",
         "quadrants",
         "realism",
+        "interface",
         "references",
         "master_steps",
     }

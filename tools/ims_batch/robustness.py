@@ -69,6 +69,7 @@ MARGINS = {
 }
 QUADRANTS = SETS["quadrants"]
 REALISM = SETS["realism"]
+INTERFACE = SETS["interface"]
 
 
 def config(
@@ -84,6 +85,7 @@ def config(
     keep=True,
     plant_index=None,
     scenario=None,
+    events=None,
     step=H,
     step_range=None,
     reference=None,
@@ -97,6 +99,7 @@ def config(
         "step": step,
         "stop": STOP[case],
         "scenario": dict(scenario or {}),
+        "events": list(events or []),
         "plant": dict(plant or {}),
         "controller": dict(controller or {}),
         "sensor": dict(sensor or {}),
@@ -177,6 +180,12 @@ def campaign(quick=False, seed=1, n_plants=None):
                 for mode in MODES:
                     out.append(config("margins", group, case, mode, master, plant=plant))
     out += quadrant_configs()
+    for group, i in INTERFACE.items():
+        # Switching the mode is C1's own test; the other events run under every controller.
+        modes = (1,) if any("mode" in e["controller"] for e in i["events"]) else MODES
+        for master in MASTERS:
+            for mode in modes:
+                out.append(config("interface", group, 1, mode, master, events=i["events"]))
     for group, r in REALISM.items():
         for case in (1, 3):
             for master in MASTERS:
@@ -283,6 +292,7 @@ def runner_config(cfg, spec):
         "step": cfg["step"],
         "stop": cfg["stop"],
         "scenario": cfg.get("scenario", {}),
+        "events": cfg.get("events", []),
         "plant": cfg["plant"],
         "controller": {"mode": cfg["mode"], **cfg["controller"]},
         "sensor": None if spec.ideal else spec.to_dict(),
@@ -295,10 +305,10 @@ def runner_config(cfg, spec):
 
 def record(runs, index, result):
     """The campaign's reducer on the engine's workers: run `index`'s result (backends.py) as its record, with
-    the metrics of its case (`runs[index]` = (case, keep the signals, the reference's perturbation)). The
-    signals of a run that keeps none stay on the worker. A run that failed, or whose metrics fail, is a record
-    with status "error"."""
-    case, keep, reference = runs[index]
+    the metrics of its case (`runs[index]` = (case, keep the signals, the events, the reference's perturbation)).
+    The signals of a run that keeps none stay on the worker. A run that failed, or whose metrics fail, is a
+    record with status "error"."""
+    case, keep, events, reference = runs[index]
     rec = {
         "status": result["status"],
         "error": result["error"] or "",
@@ -309,7 +319,7 @@ def record(runs, index, result):
     }
     if rec["status"] == "ok":
         try:
-            rec["metrics"] = RM.run_metrics(result["signals"], case, reference)
+            rec["metrics"] = RM.run_metrics(result["signals"], case, events, reference)
             rec["signals"] = result["signals"] if keep else None
         except Exception as e:  # noqa: BLE001 - a run whose metrics fail is a failed run
             rec["status"], rec["error"] = "error", f"metrics: {type(e).__name__}: {e}"
@@ -324,7 +334,7 @@ def simulate(cfg, fmu_dir=FMU_DIR, runner="native"):
     `x_dot_meas`, `P1_meas`, `P2_meas`; NaN where no reading was fed)."""
     spec = check(cfg, fmu_dir)
     (res,) = backends.run_batch(runner, [runner_config(cfg, spec)], fmu_dir)
-    rec = record([(cfg["case"], True, cfg.get("reference"))], 0, res)
+    rec = record([(cfg["case"], True, cfg.get("events", []), cfg.get("reference"))], 0, res)
     if rec["status"] != "ok":
         raise RuntimeError(rec["error"])
     return rec["metrics"], rec["signals"], rec["messages"]
@@ -363,7 +373,7 @@ def run_all(configs, workers=None, progress=True, runner="native", fmu_dir=FMU_D
             out[i].update(seconds=0.0, messages="")
             continue
         submit.append((i, runner_config(cfg, spec)))
-        runs.append((cfg["case"], cfg["keep"], cfg.get("reference")))
+        runs.append((cfg["case"], cfg["keep"], cfg.get("events", []), cfg.get("reference")))
     if submit:
         recs, _ = engine.distribute(
             [rc for _, rc in submit],

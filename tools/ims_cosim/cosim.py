@@ -289,6 +289,7 @@ def run(
     F_ext=None,
     scenario=None,
     reference=None,
+    events=None,
 ):
     """Runs one closed loop; returns a dict of numpy arrays (one sample per communication point).
     case: the paper's 1, 2 or 3 (or 4 with `scenario` giving the move); mode: controller mode (1 = C1,
@@ -304,6 +305,8 @@ def run(
     h: the communication step [s], or a sequence of steps (then `stop` is their sum);
     reference: callable (t, x_d) -> the x_d the controller receives (e.g. ims_cosim.reference.Reference),
     called once per communication point in order; the recorded x_d stays the scenario's.
+    events: what the machine changes while running, [{"t": s, "controller": {name: value}}, ...]: controller
+    parameters (tunable ones) and inputs (`enable`) set before the controller's sample at t.
     """
     if master not in MASTERS:
         raise ValueError(f"master must be one of {MASTERS}, not {master!r}")
@@ -334,6 +337,7 @@ def run(
             ssv.parameters(plant),
             progress,
             sensor,
+            sorted(events or [], key=lambda e: e["t"]),
             reference,
         )
     except BaseException:
@@ -344,7 +348,7 @@ def run(
     return data
 
 
-def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor, reference=None):
+def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sensor, events, reference=None):
     ctrl, pl = loop.ctrl, loop.pl
     for f in (ctrl, pl):
         f.begin()
@@ -399,9 +403,14 @@ def _run(loop, scen_table, mode, master, h, n, controller, plant, progress, sens
     t = 0.0
     times = [0.0] * (n + 1)
     jacobi = master == "jacobi"
+    pending = list(events)
     for k in range(n):
         h_k = _h(h, k)
         yk, uk = y0 + k * ys, u0 + k * us
+        # The events due at the instant whose inputs are set now (t under Jacobi, t + h otherwise).
+        at = t if jacobi else t + h_k
+        while pending and pending[0]["t"] <= at + 1e-9 * h_k:
+            ctrl.set_params(pending.pop(0)["controller"])
         if jacobi:
             if sensor is not None:
                 if k > 0:  # t_0's reading was taken at initialization
