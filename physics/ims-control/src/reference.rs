@@ -10,23 +10,27 @@
 //!   timestamp as the previous one (an update inside a long communication step) brings no new value: the
 //!   estimate is only carried forward to the sample instant.
 //! * *Trusted differences.* Over the last four new samples the divided differences give the velocity,
-//!   the acceleration and the jerk. When the jerk is within `ref_jerk` (a smooth reference, sampled
-//!   exactly) the differences are used as before (bit for bit, on T_s's grid): the paper's backward
-//!   differences.
+//!   the acceleration and the jerk; a sample whose jerk exceeds `ref_jerk` is rough. With at most
+//!   [`ROUGH_MAX`] rough samples among the last 64 (a piecewise-smooth reference: one kink or jump at a
+//!   time) and no hold, the differences are used as before (bit for bit on T_s's grid: the paper's).
 //! * *Estimate.* Otherwise a tracking filter on the samples takes over: a discrete current estimator of a
 //!   triple integrator (position, velocity, acceleration of the reference), every pole at
 //!   exp(-ref_w*dt) for the time dt between new samples, so it is exact for references of constant
-//!   acceleration and lags only with their jerk. While the differences are trusted its state is set from
-//!   them, so switching between the two creates no jump.
-//! * *Holds.* When the value changes every n new samples three times in a row (n >= 2), the reference is
-//!   held by its writer: the filter is fed the mean of the last n samples (which removes the staircase's
-//!   sawtooth exactly) and its output is carried (n - 2)/2 samples forward, so the plan follows the
-//!   reference half a hold late, the mean age of a value held over n samples written at an unknown
-//!   instant between two of them.
-//! * *Missing updates.* A single repetition of a value outside a hold is taken as a missed update and not
-//!   fed to the filter; a value repeated twice or more is a constant reference and fed as such.
-//! * *Set-points.* A reference at rest is constant: its differences are zero and trusted, so the planner
-//!   stops on it exactly and never passes it.
+//!   acceleration and lags only with their jerk. While the differences are trusted and smooth its state
+//!   is set from them, so switching between the two creates no jump.
+//! * *Holds.* When the value changes every n new samples twice in a row (2 <= n <= [`HOLD_MAX`]), or once
+//!   after a rest, and the changes are not those of a quantized reference (three equal steps, the value a
+//!   multiple of them), the reference is held by its writer: the filter is fed the mean of the last n
+//!   samples (which removes the staircase's sawtooth exactly) and its output is carried (n - 2)/2 samples
+//!   forward, so the plan follows the reference half a hold late, the mean age of a value held over n
+//!   samples by a writer not synchronized with the controller.
+//! * *Missed updates.* The first repetition of a value that changed at every sample before, outside a
+//!   hold, is not fed to the filter; a value repeated twice or more is a constant reference and fed as such.
+//! * *Set-points.* A constant value is a rest once it outlasts twice the run before it (at once after values
+//!   that changed at every sample, or after a rest): its differences are zero and trusted, so the planner
+//!   stops on it. Until then, a value the estimate has passed in the direction of motion is given to the
+//!   planner at rest. A noisy reference at rest (no significant slope over the last [`HOLD_MAX`] samples)
+//!   holds one position.
 
 use serde::{Deserialize, Serialize};
 
@@ -36,7 +40,7 @@ pub const HOLD_MAX: usize = 16;
 
 /// Most rough samples (differenced jerk beyond `ref_jerk`) among the last 64 for the reference to
 /// still count as exact: one kink of a piecewise-smooth reference makes three, one jump four.
-const ROUGH_MAX: u32 = 8;
+pub const ROUGH_MAX: u32 = 8;
 
 /// Two timestamps closer than this fraction of T_s are the same communication point.
 const SAME_TIME: f64 = 1e-6;
