@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{5b372087-db7b-3067-5171-a83fa21344ab}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsPlant" guid="{944c7d4f-54fd-5218-5ac9-5734b099bb8b}" description="Nonlinear hydraulic cylinder driven by two 3/3 proportional valves (independent metering)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ImsPlant" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsPlant" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -48,6 +49,12 @@
     <Unit name="m3/(s.Pa)">
       <BaseUnit kg="-1" m="4" s="1"/>
     </Unit>
+    <Unit name="Pa/s">
+      <BaseUnit kg="1" m="-1" s="-3"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logStatusWarning" description="Warnings: the simulation continues, but something needs attention"/>
@@ -56,7 +63,7 @@
     <Category name="logCalls" description="Debug trace of every FMI function call"/>
     <Category name="logEvents" description="Debug messages of the model: samples, solver statistics, parameter summaries"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="7" stepSize="0.005"/>
+  <DefaultExperiment startTime="0" stopTime="5" stepSize="0.005"/>
   <ModelVariables>
     <ScalarVariable name="u_v1" valueReference="0" description="Spool command of valve 1 (head side), normalized; &gt; 0 connects chamber 1 to supply, &lt; 0 to tank; saturated to [-1, 1]; eq. (3)" causality="input" variability="continuous">
       <Real unit="1" min="-1" max="1" start="0"/>
@@ -68,19 +75,19 @@
       <Real unit="N" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="x" valueReference="3" description="Piston position, 0 = fully retracted; x_L of eq. (1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+      <Real unit="m" nominal="0.6"/>
     </ScalarVariable>
     <ScalarVariable name="x_dot" valueReference="4" description="Piston velocity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="1" derivative="4"/>
     </ScalarVariable>
     <ScalarVariable name="P1" valueReference="5" description="Head-side chamber pressure, absolute; eq. (2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+      <Real unit="Pa" displayUnit="bar" nominal="20000000"/>
     </ScalarVariable>
     <ScalarVariable name="P2" valueReference="6" description="Rod-side chamber pressure, absolute; eq. (2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="Pa" displayUnit="bar"/>
+      <Real unit="Pa" displayUnit="bar" nominal="20000000"/>
     </ScalarVariable>
     <ScalarVariable name="x_ddot" valueReference="7" description="Piston acceleration at the current state and inputs; eq. (1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+      <Real unit="m/s2" derivative="5"/>
     </ScalarVariable>
     <ScalarVariable name="Q1" valueReference="8" description="Flow into chamber 1 through valve 1 (signed); eq. (3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m3/s" displayUnit="l/min"/>
@@ -184,20 +191,52 @@
     <ScalarVariable name="C_leak" valueReference="41" description="Internal leakage across the piston from chamber 1 to chamber 2, C_leak*(P1 - P2); 0 = none" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m3/(s.Pa)" min="0" max="0.000000001" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="s1" valueReference="42" description="Spool position of valve 1, a state when tau_spool &gt; 0. With tau_spool = 0 (static valve) the valve follows u_v1: co-simulation reports the saturated command, model exchange an inert state (derivative 0) the equations do not use" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="s2" valueReference="43" description="Spool position of valve 2, as s1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="der_P1" valueReference="44" description="Time derivative of P1 at the current state and inputs; eq. (2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der_P2" valueReference="45" description="Time derivative of P2 at the current state and inputs; eq. (2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="Pa/s" derivative="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="der_s1" valueReference="46" description="Time derivative of s1: (u_v1 - s1)/tau_spool, 0 when tau_spool = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="43"/>
+    </ScalarVariable>
+    <ScalarVariable name="der_s2" valueReference="47" description="Time derivative of s2: (u_v2 - s2)/tau_spool, 0 when tau_spool = 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s" derivative="44"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies="3"/>
-      <Unknown index="9" dependencies="1"/>
-      <Unknown index="10" dependencies="2"/>
+      <Unknown index="4" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="5" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="6" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="7" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="8" dependencies="3 4 5 6 7 43 44"/>
+      <Unknown index="9" dependencies="1 4 5 6 7 43 44"/>
+      <Unknown index="10" dependencies="2 4 5 6 7 43 44"/>
       <Unknown index="34" dependencies=""/>
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
+      <Unknown index="43" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="44" dependencies="4 5 6 7 43 44"/>
+      <Unknown index="45" dependencies="1 4 5 6 7 43 44"/>
+      <Unknown index="46" dependencies="2 4 5 6 7 43 44"/>
+      <Unknown index="47" dependencies="1 4 5 6 7 43 44"/>
+      <Unknown index="48" dependencies="2 4 5 6 7 43 44"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="5"/>
+      <Unknown index="8"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="4"/>
       <Unknown index="5"/>
@@ -209,6 +248,12 @@
       <Unknown index="34"/>
       <Unknown index="35"/>
       <Unknown index="36"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{3ca18abb-3cd8-266b-ffef-e2f1d702feff}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{27a27770-ff7f-169f-2ed6-d722ee4ee99f}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="ImsScenario" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -25,7 +26,7 @@
     <Category name="logCalls" description="Debug trace of every FMI function call"/>
     <Category name="logEvents" description="Debug messages of the model: samples, solver statistics, parameter summaries"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="7" stepSize="0.005"/>
+  <DefaultExperiment startTime="0" stopTime="5" stepSize="0.005"/>
   <ModelVariables>
     <ScalarVariable name="case" valueReference="0" description="Which case: the paper's 1 = load step and forth-and-back move (C1 vs C2), 2 = velocity jumps with dithers (C1 vs C3), 3 = point-to-point move above the velocity limit (C1 vs C3); 4 = your own trapezoidal move x_start -&gt; x_end from t_start (v_move, a_move) with the load F_load from t_load" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>

@@ -1,13 +1,14 @@
-//! One FMU instance in safe Rust: the FMI 2.0 co-simulation state machine, get/set by value reference
-//! with the causality and variability rules, stepping and FMU state. `ffi` only translates C to this.
+//! One FMU instance in safe Rust: the FMI 2.0 state machines of co-simulation and model exchange, get/set
+//! by value reference with the causality and variability rules, stepping, events, continuous states and
+//! FMU state. `ffi` only translates C to this.
 
 use crate::core::Core;
 use crate::fmt::G;
 use crate::log::{category_index, Filter, Log, LogSink, COMMON_LOG_CATEGORIES, LOG_CALLS, LOG_ERROR, LOG_WARNING};
-use crate::machine::{Call, Phase};
-use crate::model::{Context, Model, ModelError, Status};
+use crate::machine::{Call, Interface, Phase};
+use crate::model::{Context, EventInfo, Model, ModelError, Status};
 use crate::values::{check_parameter_ranges, Incoming, Values};
-use crate::variables::{Causality, VarType, Variability, Variable};
+use crate::variables::{continuous_states, Causality, VarType, Variability, Variable};
 
 /// Relative tolerance on currentCommunicationPoint: masters that accumulate `t += h` or convert through
 /// integer nanoseconds land a few ulps away from the FMU's own time.
@@ -20,19 +21,39 @@ pub struct Instance<M: Model> {
     logging_on: bool,
     /// Debug categories enabled, parallel to [`Instance::categories`].
     enabled: Vec<bool>,
+    /// The interface fmi2Instantiate was asked for.
+    interface: Interface,
+    /// Model exchange: (state, derivative) value references, from the table.
+    states: Vec<(u32, u32)>,
     pub(crate) core: Core<M>,
 }
 
 impl<M: Model> Instance<M> {
     pub fn new(name: &str, sink: Box<dyn LogSink>, logging_on: bool) -> Self {
+        Self::with_interface(name, sink, logging_on, Interface::CoSimulation)
+    }
+
+    /// An instance for `interface` (model exchange only for a model that offers it: checked by the caller).
+    pub fn with_interface(name: &str, sink: Box<dyn LogSink>, logging_on: bool, interface: Interface) -> Self {
         let n = Self::categories().len();
         Instance {
             name: name.to_owned(),
             sink,
             logging_on,
             enabled: vec![logging_on; n],
+            interface,
+            states: continuous_states(M::info().variables),
             core: Core::fresh(),
         }
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.interface
+    }
+
+    /// Number of continuous states (model exchange).
+    pub fn n_states(&self) -> usize {
+        self.states.len()
     }
 
     pub fn name(&self) -> &str {
@@ -86,6 +107,16 @@ impl<M: Model> Instance<M> {
 
     /// Checks the state machine; logs "illegal call sequence" when the call is not allowed now.
     pub fn allow(&mut self, call: Call) -> bool {
+        if let Some(other) = call.interface().filter(|&i| i != self.interface) {
+            let msg = format!(
+                "{}: illegal call sequence (a {} function; the instance was instantiated for {})",
+                call.fmi_name(),
+                other.name(),
+                self.interface.name()
+            );
+            self.log(Status::Error, LOG_ERROR, &msg);
+            return false;
+        }
         if call.allowed_in(self.core.phase) {
             self.log(Status::Ok, LOG_CALLS, call.fmi_name());
             return true;
@@ -197,11 +228,16 @@ impl<M: Model> Instance<M> {
         if let Err(msg) = check_parameter_ranges(M::info().variables, &self.core.values, |_| true) {
             return self.fail(&format!("fmi2ExitInitializationMode: {msg}"));
         }
+        let running = match self.interface {
+            Interface::CoSimulation => Phase::StepComplete,
+            Interface::ModelExchange => Phase::EventMode,
+        };
         let (mut log, core) = self.split_log();
         let mut ctx = Context {
             time: core.time,
             start_time: core.start_time,
             tolerance: core.tolerance,
+            continuous_time: false,
             log: &mut log,
         };
         let mut model = core.model.clone();
@@ -211,7 +247,7 @@ impl<M: Model> Instance<M> {
             core.model = model;
             core.values = values;
             core.dirty = false;
-            core.phase = Phase::StepComplete;
+            core.phase = running;
         }
         // A parameter problem leaves the instance in initialization mode so the master can fix it.
         self.report(result.map(|_| Status::Ok))
@@ -253,6 +289,7 @@ impl<M: Model> Instance<M> {
             time: core.time,
             start_time: core.start_time,
             tolerance: core.tolerance,
+            continuous_time: core.phase == Phase::ContinuousTimeMode,
             log: &mut log,
         };
         let r = core.model.calculate(&mut core.values, &mut ctx);
@@ -318,7 +355,9 @@ impl<M: Model> Instance<M> {
             VarType::Boolean => "fmi2SetBoolean",
             VarType::String => "fmi2SetString",
         };
-        if !self.allow(Call::Set) {
+        // Only Reals can be set in continuous-time mode (model exchange).
+        let call = if vt == VarType::Real { Call::Set } else { Call::SetDiscrete };
+        if !self.allow(call) {
             return Status::Error;
         }
         if let Err(s) = self.check_vrs(vt, vrs, what) {
@@ -346,7 +385,7 @@ impl<M: Model> Instance<M> {
         }
         // Only a tunable parameter changed while stepping needs a check after the write, and so a copy
         // to restore; inputs are written in place without allocating.
-        let check_after = phase == Phase::StepComplete
+        let check_after = matches!(phase, Phase::StepComplete | Phase::EventMode)
             && vrs
                 .iter()
                 .any(|&vr| Self::variable(vt, vr).is_some_and(|v| v.causality == Causality::Parameter));
@@ -418,6 +457,7 @@ impl<M: Model> Instance<M> {
             time: t,
             start_time: core.start_time,
             tolerance: core.tolerance,
+            continuous_time: false,
             log: &mut log,
         };
         let r = core.model.do_step(&mut core.values, &mut ctx, h);
@@ -446,6 +486,182 @@ impl<M: Model> Instance<M> {
         Ok(self.core.time)
     }
 
+
+    // ----- model exchange -----
+
+    /// fmi2SetTime. The same rules as a communication point: a finite time, never before the start time
+    /// (a time within the tolerance before it counts as the start time). Times beyond a defined stop time
+    /// are accepted: solvers probe past the end of the interval they integrate and interpolate back.
+    pub fn set_time(&mut self, t: f64) -> Status {
+        if !self.allow(Call::SetTime) {
+            return Status::Error;
+        }
+        const F: &str = "fmi2SetTime";
+        if !t.is_finite() {
+            return self.invalid_argument(F, &format!("time {} is not a finite number", G(t)));
+        }
+        let start = self.core.start_time;
+        if t < start - TIME_TOLERANCE * start.abs().max(1.0) {
+            return self.invalid_argument(F, &format!("time {} lies before startTime {}", G(t), G(start)));
+        }
+        let t = t.max(start);
+        if t != self.core.time {
+            self.core.time = t;
+            self.core.dirty = true;
+        }
+        Status::Ok
+    }
+
+    /// Checks `nx` of an ME function against the number of continuous states.
+    fn check_nx(&mut self, func: &str, nx: usize) -> Result<(), Status> {
+        let n = self.states.len();
+        if nx != n {
+            return Err(self.invalid_argument(
+                func,
+                &format!("nx = {nx}, but the FMU has {n} continuous states"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// fmi2SetContinuousStates: every state finite, or nothing changes.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        const F: &str = "fmi2SetContinuousStates";
+        if !self.allow(Call::SetContinuousStates) {
+            return Status::Error;
+        }
+        if let Err(s) = self.check_nx(F, x.len()) {
+            return s;
+        }
+        if let Some((i, v)) = x.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+            let name = M::info().variables[self.states[i].0 as usize].name;
+            return self.invalid_argument(F, &format!("x[{i}] ('{name}') = {} is not a finite number", G(*v)));
+        }
+        self.core.model.set_continuous_states(x);
+        self.core.dirty = true;
+        Status::Ok
+    }
+
+    /// fmi2GetContinuousStates.
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetContinuousStates";
+        if !self.allow(Call::GetContinuousStates) {
+            return Status::Error;
+        }
+        if let Err(s) = self.check_nx(F, out.len()) {
+            return s;
+        }
+        // Before initialization ends the model shows the state its current parameters give.
+        let status = if out.is_empty() { Status::Ok } else { self.refresh() };
+        self.core.model.continuous_states(out);
+        status
+    }
+
+    /// fmi2GetDerivatives: the derivative variables after the calculated values are brought up to date.
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetDerivatives";
+        if !self.allow(Call::GetDerivatives) {
+            return Status::Error;
+        }
+        if let Err(s) = self.check_nx(F, out.len()) {
+            return s;
+        }
+        let status = if out.is_empty() { Status::Ok } else { self.refresh() };
+        for (o, &(_, der)) in out.iter_mut().zip(&self.states) {
+            *o = self.core.values.r(der);
+        }
+        status
+    }
+
+    /// fmi2GetNominalsOfContinuousStates.
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> Status {
+        const F: &str = "fmi2GetNominalsOfContinuousStates";
+        if !self.allow(Call::GetNominalsOfContinuousStates) {
+            return Status::Error;
+        }
+        if let Err(s) = self.check_nx(F, out.len()) {
+            return s;
+        }
+        self.core.model.nominals(&self.core.values, out);
+        Status::Ok
+    }
+
+    /// fmi2GetEventIndicators: the models have none (numberOfEventIndicators = 0).
+    pub fn get_event_indicators(&mut self, out: &mut [f64]) -> Status {
+        if !self.allow(Call::GetEventIndicators) {
+            return Status::Error;
+        }
+        if !out.is_empty() {
+            return self.invalid_argument(
+                "fmi2GetEventIndicators",
+                &format!("ni = {}, but the FMU has 0 event indicators", out.len()),
+            );
+        }
+        Status::Ok
+    }
+
+    pub fn enter_event_mode(&mut self) -> Status {
+        if !self.allow(Call::EnterEventMode) {
+            return Status::Error;
+        }
+        self.core.phase = Phase::EventMode;
+        self.core.dirty = true;
+        Status::Ok
+    }
+
+    pub fn enter_continuous_time_mode(&mut self) -> Status {
+        if !self.allow(Call::EnterContinuousTimeMode) {
+            return Status::Error;
+        }
+        self.core.phase = Phase::ContinuousTimeMode;
+        self.core.dirty = true;
+        Status::Ok
+    }
+
+    /// fmi2NewDiscreteStates: the model's event update at the current time. On an error the instance is
+    /// in the error state, as after a failed step.
+    pub fn new_discrete_states(&mut self) -> (Status, EventInfo) {
+        if !self.allow(Call::NewDiscreteStates) {
+            return (Status::Error, EventInfo::default());
+        }
+        let (mut log, core) = self.split_log();
+        let mut ctx = Context {
+            time: core.time,
+            start_time: core.start_time,
+            tolerance: core.tolerance,
+            continuous_time: false,
+            log: &mut log,
+        };
+        let r = core.model.event_update(&mut core.values, &mut ctx);
+        let info = match &r {
+            Ok((info, _)) => {
+                core.dirty = true;
+                if info.terminate_simulation {
+                    core.terminate_requested = true;
+                }
+                *info
+            }
+            Err(e) => {
+                core.phase = match e.status {
+                    Status::Ok | Status::Warning | Status::Discard => core.phase,
+                    Status::Error => Phase::Error,
+                    Status::Fatal => Phase::Fatal,
+                };
+                EventInfo::default()
+            }
+        };
+        (self.report(r.map(|(_, s)| s)), info)
+    }
+
+    /// fmi2CompletedIntegratorStep: no model needs it (completedIntegratorStepNotNeeded); returns
+    /// (enterEventMode, terminateSimulation).
+    pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {
+        if !self.allow(Call::CompletedIntegratorStep) {
+            return Err(Status::Error);
+        }
+        Ok((false, self.core.terminate_requested))
+    }
+
     // ----- FMU state -----
 
     pub fn get_state(&mut self) -> Result<Core<M>, Status> {
@@ -459,6 +675,13 @@ impl<M: Model> Instance<M> {
         if !self.allow(Call::FmuState) {
             return Status::Error;
         }
+        if !state.phase.belongs_to(self.interface) {
+            return self.fail(&format!(
+                "fmi2SetFMUstate: restored FMU state refused: it was taken in state {:?}, which an instance for {} never enters",
+                state.phase,
+                self.interface.name()
+            ));
+        }
         // States handed out by this instance are valid; the check costs little and keeps one rule for
         // every way a state comes in.
         if let Err(e) = crate::state::validate(state) {
@@ -471,12 +694,20 @@ impl<M: Model> Instance<M> {
 
 /// Whether the standard lets `var` be set in `phase`; the reason when not.
 fn settable(var: &Variable, phase: Phase) -> Result<(), &'static str> {
+    let continuous_time = phase == Phase::ContinuousTimeMode;
     match (var.causality, var.variability) {
         (_, Variability::Constant) => Err("is a constant and cannot be set"),
+        (Causality::Input, Variability::Continuous) => Ok(()),
+        (Causality::Input, _) if continuous_time => {
+            Err("is a discrete input: it can be set in event mode, not in continuous-time mode")
+        }
         (Causality::Input, _) => Ok(()),
+        (Causality::Parameter, Variability::Tunable) if continuous_time => {
+            Err("is a tunable parameter: it can be set in event mode, not in continuous-time mode")
+        }
         (Causality::Parameter, Variability::Tunable) => Ok(()),
         (Causality::Parameter, _) => {
-            if phase == Phase::StepComplete {
+            if matches!(phase, Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode) {
                 Err("is a fixed parameter: it can be set only before fmi2ExitInitializationMode")
             } else {
                 Ok(())

@@ -60,7 +60,24 @@ pub struct Context<'a> {
     pub start_time: f64,
     /// Tolerance given by fmi2SetupExperiment, if any.
     pub tolerance: Option<f64>,
+    /// Model exchange's continuous-time mode: the importer's solver is integrating, so discrete states
+    /// and piecewise-constant outputs must keep the values of the last event (times may lie beyond the
+    /// next time event while the solver probes ahead).
+    pub continuous_time: bool,
     pub log: &'a mut dyn Log,
+}
+
+/// What fmi2NewDiscreteStates reports (fmi2EventInfo).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EventInfo {
+    /// Another event iteration is needed at this time.
+    pub new_discrete_states_needed: bool,
+    /// The model asks the importer to stop.
+    pub terminate_simulation: bool,
+    pub nominals_of_continuous_states_changed: bool,
+    pub values_of_continuous_states_changed: bool,
+    /// The next time event, if any \[s\].
+    pub next_event_time: Option<f64>,
 }
 
 /// A model plugged into the generic FMI layer.
@@ -103,6 +120,37 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
     /// after initialization ended. The message says what is wrong.
     fn validate_restored(&self, _values: &Values, _time: f64, _initialized: bool) -> Result<(), String> {
         Ok(())
+    }
+
+    // ----- model exchange (FMI 2.0 chapter 3): a model opts in with `MODEL_EXCHANGE = true` -----
+
+    /// Whether the FMU offers model exchange beside co-simulation (one binary): `<ModelExchange>` in the
+    /// description and fmuType fmi2ModelExchange accepted. Its continuous states are the variables the
+    /// table's derivatives name (`derivative x`), in the order of the derivatives; their derivatives are
+    /// read from the values after [`Model::calculate`].
+    const MODEL_EXCHANGE: bool = false;
+
+    /// The continuous states, in the order of [`crate::variables::continuous_states`] (fmi2GetContinuousStates).
+    fn continuous_states(&self, _x: &mut [f64]) {}
+
+    /// Takes new continuous states from the importer's solver (fmi2SetContinuousStates); the layer has
+    /// checked their number and that they are finite. Calculated values are refreshed afterwards.
+    fn set_continuous_states(&mut self, _x: &[f64]) {}
+
+    /// Nominal values of the continuous states for the current parameters
+    /// (fmi2GetNominalsOfContinuousStates). The default: the table's `nominal` attributes, else 1.
+    fn nominals(&self, _values: &Values, out: &mut [f64]) {
+        let vars = Self::info().variables;
+        for (o, (state, _)) in out.iter_mut().zip(crate::variables::continuous_states(vars)) {
+            *o = vars[state as usize].nominal.unwrap_or(1.0);
+        }
+    }
+
+    /// fmi2NewDiscreteStates at `ctx.time` with the inputs in `values`: the discrete update of an event
+    /// (time events of sampled-data models, steps of references) and when the next time event is due.
+    /// The default: nothing changes and no time event is planned.
+    fn event_update(&mut self, _values: &mut Values, _ctx: &mut Context) -> Result<(EventInfo, Status), ModelError> {
+        Ok((EventInfo::default(), Status::Ok))
     }
 
     /// Extra log categories of this model (name, description), declared after the common ones.

@@ -14,8 +14,9 @@ use crate::values::check_parameter_ranges;
 
 const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// Bumped whenever the layout of any model's state changes (3: one value slot per value reference; 4: the
-/// controller's state split into the shared part and the state of the law in use).
-pub const FORMAT_VERSION: u16 = 4;
+/// controller's state split into the shared part and the state of the law in use; 5: model exchange's
+/// event and continuous-time modes, the scenario's next time event).
+pub const FORMAT_VERSION: u16 = 5;
 const CHECK_LEN: usize = 8;
 
 fn checksum(bytes: &[u8]) -> [u8; CHECK_LEN] {

@@ -141,6 +141,11 @@ pub struct Variable {
     pub description: &'static str,
     /// For outputs: direct dependencies on inputs.
     pub dependencies: Dependencies,
+    /// Model exchange: this variable is the time derivative of the named continuous state (the
+    /// `derivative` attribute); the table's derivatives, in table order, define the state vector.
+    pub derivative_of: Option<&'static str>,
+    /// Nominal value for scaling (the `nominal` attribute; 1 when absent).
+    pub nominal: Option<f64>,
 }
 
 impl Variable {
@@ -183,6 +188,8 @@ impl Variable {
             max: None,
             description: "",
             dependencies: Dependencies::None,
+            derivative_of: None,
+            nominal: None,
         }
     }
 
@@ -287,6 +294,27 @@ impl Variable {
         self.dependencies = Dependencies::On(inputs);
         self
     }
+
+    pub const fn derivative_of(mut self, state: &'static str) -> Self {
+        self.derivative_of = Some(state);
+        self
+    }
+
+    pub const fn nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+}
+
+/// Model exchange's continuous states of a table: (state, derivative) value references, in the order
+/// of the derivatives in the table (the order of `<Derivatives>` and of the state vector).
+pub fn continuous_states(vars: &[Variable]) -> Vec<(u32, u32)> {
+    vars.iter()
+        .filter_map(|d| {
+            let state = d.derivative_of?;
+            vars.iter().find(|s| s.name == state).map(|s| (s.vr, d.vr))
+        })
+        .collect()
 }
 
 /// A table error found by [`check_table`].
@@ -381,6 +409,25 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
         if let Some(s) = start {
             if v.min.is_some_and(|lo| s < lo) || v.max.is_some_and(|hi| s > hi) {
                 return err(format!("'{}': start value {} lies outside [min, max]", v.name, s));
+            }
+        }
+        if let Some(state) = v.derivative_of {
+            let ok = vars
+                .iter()
+                .any(|w| w.name == state && w.var_type() == VarType::Real && w.variability == Variability::Continuous);
+            if !ok || v.var_type() != VarType::Real || v.variability != Variability::Continuous {
+                return err(format!(
+                    "'{}' is declared the derivative of '{state}': both must be continuous Real variables",
+                    v.name
+                ));
+            }
+            if vars[..i].iter().any(|w| w.derivative_of == Some(state)) {
+                return err(format!("'{state}' has two derivatives"));
+            }
+        }
+        if let Some(n) = v.nominal {
+            if !(n > 0.0 && n.is_finite()) || v.var_type() != VarType::Real {
+                return err(format!("'{}': a nominal value must be a positive number on a Real", v.name));
             }
         }
         if let Dependencies::On(deps) = v.dependencies {

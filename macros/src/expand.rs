@@ -201,6 +201,14 @@ fn scalar_entry(s: &Scalar, lists: &[List], inputs: &[String]) -> syn::Result<To
     } else {
         quote!(Dependencies::On(&[#(#deps),*]))
     };
+    let derivative_of = match &var.derivative {
+        Some(state) => {
+            let state = state.to_string();
+            quote!(::core::option::Option::Some(#state))
+        }
+        None => quote!(::core::option::Option::None),
+    };
+    let nominal = opt_num(&var.nominal);
     Ok(quote! {
         Variable {
             name: #name,
@@ -214,6 +222,8 @@ fn scalar_entry(s: &Scalar, lists: &[List], inputs: &[String]) -> syn::Result<To
             max: #max,
             description: #description,
             dependencies: #dependencies,
+            derivative_of: #derivative_of,
+            nominal: #nominal,
         }
     })
 }

@@ -72,6 +72,10 @@ pub struct Var {
     pub min: Option<Expr>,
     pub max: Option<Expr>,
     pub depends: Depends,
+    /// `derivative x`: this variable is the time derivative of state `x` (model exchange).
+    pub derivative: Option<Ident>,
+    /// `nominal e`: the nominal value for scaling.
+    pub nominal: Option<Expr>,
 }
 
 /// `inputs: Type;` or `outputs: struct Name;` (a struct generated from the declarations).
@@ -249,6 +253,8 @@ impl Var {
             min: None,
             max: None,
             depends: Depends::Nothing,
+            derivative: None,
+            nominal: None,
         };
         while input.peek(Token![,]) {
             input.parse::<Token![,]>()?;
@@ -272,6 +278,8 @@ impl Var {
                     other => return Err(syn::Error::new_spanned(other, "expected a closed range `lo..=hi`")),
                 },
                 "min" => var.min = Some(input.parse()?),
+                "derivative" => var.derivative = Some(input.parse()?),
+                "nominal" => var.nominal = Some(input.parse()?),
                 "max" => var.max = Some(input.parse()?),
                 "depends" => {
                     var.depends = if input.peek(syn::token::Bracket) {
@@ -293,7 +301,7 @@ impl Var {
                 _ => {
                     return Err(syn::Error::new(
                         key.span(),
-                        "expected one of `unit`, `display`, `range`, `min`, `max`, `depends`",
+                        "expected one of `unit`, `display`, `range`, `min`, `max`, `depends`, `derivative`, `nominal`",
                     ))
                 }
             }

@@ -7,7 +7,7 @@ use super::{legal, BuildStamp};
 use crate::log::COMMON_LOG_CATEGORIES;
 use crate::model::Model;
 use crate::units;
-use crate::variables::{Causality, Dependencies, Start, Variable};
+use crate::variables::{continuous_states, Causality, Dependencies, Start, Variability, Variable};
 
 fn num(x: f64) -> String {
     format!("{x}")
@@ -39,6 +39,8 @@ struct FmiModelDescription {
     naming: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
     event_indicators: u32,
+    #[serde(rename = "ModelExchange", skip_serializing_if = "Option::is_none")]
+    model_exchange: Option<ModelExchange>,
     #[serde(rename = "CoSimulation")]
     co_simulation: CoSimulation,
     #[serde(rename = "UnitDefinitions")]
@@ -51,6 +53,26 @@ struct FmiModelDescription {
     model_variables: ModelVariables,
     #[serde(rename = "ModelStructure")]
     model_structure: ModelStructure,
+}
+
+#[derive(Serialize)]
+struct ModelExchange {
+    #[serde(rename = "@modelIdentifier")]
+    model_identifier: &'static str,
+    #[serde(rename = "@needsExecutionTool")]
+    needs_execution_tool: bool,
+    #[serde(rename = "@completedIntegratorStepNotNeeded")]
+    completed_integrator_step_not_needed: bool,
+    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess")]
+    only_once: bool,
+    #[serde(rename = "@canNotUseMemoryManagementFunctions")]
+    no_memory_functions: bool,
+    #[serde(rename = "@canGetAndSetFMUstate")]
+    get_set_state: bool,
+    #[serde(rename = "@canSerializeFMUstate")]
+    serialize_state: bool,
+    #[serde(rename = "@providesDirectionalDerivative")]
+    directional_derivative: bool,
 }
 
 #[derive(Serialize)]
@@ -185,8 +207,13 @@ struct RealAttrs {
     min: Option<String>,
     #[serde(rename = "@max", skip_serializing_if = "Option::is_none")]
     max: Option<String>,
+    #[serde(rename = "@nominal", skip_serializing_if = "Option::is_none")]
+    nominal: Option<String>,
     #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
     start: Option<String>,
+    /// Index (from 1) of the state this variable is the derivative of.
+    #[serde(rename = "@derivative", skip_serializing_if = "Option::is_none")]
+    derivative: Option<usize>,
 }
 
 #[derive(Serialize)]
@@ -215,6 +242,8 @@ struct StringAttrs {
 struct ModelStructure {
     #[serde(rename = "Outputs", skip_serializing_if = "Option::is_none")]
     outputs: Option<Unknowns>,
+    #[serde(rename = "Derivatives", skip_serializing_if = "Option::is_none")]
+    derivatives: Option<Unknowns>,
     #[serde(rename = "InitialUnknowns", skip_serializing_if = "Option::is_none")]
     initial_unknowns: Option<Unknowns>,
 }
@@ -233,18 +262,23 @@ struct Unknown {
     dependencies: Option<String>,
 }
 
-fn typed(v: &Variable) -> Typed {
+fn typed(v: &Variable, vars: &[Variable]) -> Typed {
     match v.start {
         Start::Real(_) | Start::NoneReal => Typed::Real(RealAttrs {
             unit: v.unit,
             display_unit: v.display_unit,
             min: v.min.map(num),
             max: v.max.map(num),
+            nominal: v.nominal.map(num),
             start: if let Start::Real(x) = v.start {
                 Some(num(x))
             } else {
                 None
             },
+            derivative: v
+                .derivative_of
+                .and_then(|state| vars.iter().position(|w| w.name == state))
+                .map(|i| i + 1),
         }),
         Start::Integer(_) | Start::NoneInteger => Typed::Integer(IntegerAttrs {
             min: v.min.map(|x| x as i64),
@@ -291,29 +325,51 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
             .collect(),
     };
     let index_of = |name: &str| vars.iter().position(|v| v.name == name).map(|i| i + 1);
+    let states = if M::MODEL_EXCHANGE {
+        continuous_states(vars)
+    } else {
+        Vec::new()
+    };
+    // In model exchange the continuous states are knowns too: a continuous output may depend on any of
+    // them (listed as a superset), besides its direct dependencies on inputs.
+    let state_indices: Vec<usize> = states.iter().map(|&(x, _)| x as usize + 1).collect();
     let outputs: Vec<Unknown> = vars
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, v)| Unknown {
             index: i + 1,
-            dependencies: Some(match v.dependencies {
-                Dependencies::None => String::new(),
-                Dependencies::On(names) => {
-                    let mut idx: Vec<usize> = names.iter().filter_map(|n| index_of(n)).collect();
-                    idx.sort_unstable();
-                    idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
+            dependencies: Some({
+                let mut idx: Vec<usize> = match v.dependencies {
+                    Dependencies::None => Vec::new(),
+                    Dependencies::On(names) => names.iter().filter_map(|n| index_of(n)).collect(),
+                };
+                if v.variability == Variability::Continuous {
+                    idx.extend(&state_indices);
                 }
+                idx.sort_unstable();
+                idx.dedup();
+                idx.iter().map(|i| i.to_string()).collect::<Vec<_>>().join(" ")
             }),
         })
         .collect();
-    // Required initial unknowns in co-simulation: outputs and calculated parameters whose initial is
-    // approx or calculated. Their dependencies are left to the default (all knowns).
+    // Model exchange: the derivatives, in the order of the state vector; they depend on every known.
+    let derivatives: Vec<Unknown> = states
+        .iter()
+        .map(|&(_, der)| Unknown {
+            index: der as usize + 1,
+            dependencies: None,
+        })
+        .collect();
+    // Required initial unknowns: outputs and calculated parameters whose initial is approx or calculated,
+    // in model exchange also such continuous states and state derivatives. Their dependencies are left
+    // to the default (all knowns).
+    let is_state_or_derivative = |i: usize| states.iter().any(|&(x, d)| x as usize == i || d as usize == i);
     let initial: Vec<Unknown> = vars
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            matches!(v.causality, Causality::Output | Causality::CalculatedParameter)
+        .filter(|(i, v)| {
+            (matches!(v.causality, Causality::Output | Causality::CalculatedParameter) || is_state_or_derivative(*i))
                 && v.initial().is_some_and(|i| i != crate::variables::Initial::Exact)
         })
         .map(|(i, _)| Unknown {
@@ -337,6 +393,16 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
         generation_date_and_time: stamp.and_then(|s| s.date.clone()),
         naming: "flat",
         event_indicators: 0,
+        model_exchange: M::MODEL_EXCHANGE.then_some(ModelExchange {
+            model_identifier: info.identifier,
+            needs_execution_tool: false,
+            completed_integrator_step_not_needed: true,
+            only_once: false,
+            no_memory_functions: true,
+            get_set_state: true,
+            serialize_state: true,
+            directional_derivative: false,
+        }),
         co_simulation: CoSimulation {
             model_identifier: info.identifier,
             needs_execution_tool: false,
@@ -377,12 +443,13 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
                         .initial()
                         .filter(|_| v.causality != Causality::Input)
                         .map(|i| i.name()),
-                    typed: typed(v),
+                    typed: typed(v, vars),
                 })
                 .collect(),
         },
         model_structure: ModelStructure {
             outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
+            derivatives: (!derivatives.is_empty()).then_some(Unknowns { unknowns: derivatives }),
             initial_unknowns: (!initial.is_empty()).then_some(Unknowns { unknowns: initial }),
         },
     }

@@ -1,4 +1,4 @@
-//! The C ABI: every FMI 2.0 common and co-simulation function, generic over the model, plus the
+//! The C ABI: every FMI 2.0 common, co-simulation and model-exchange function, generic over the model, plus the
 //! `export_fmi2!` macro that instantiates them with unmangled names in an FMU's cdylib.
 //!
 //! Each entry point checks its pointers, catches panics (a panic never unwinds into the importer: it
@@ -21,7 +21,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use crate::core::Core;
 use crate::instance::Instance;
 use crate::log::{LOG_ERROR, LOG_FATAL};
-use crate::machine::{Call, Phase};
+use crate::machine::{Call, Interface, Phase};
 use crate::model::Model;
 use crate::status::Status;
 use crate::values::Incoming;
@@ -204,12 +204,21 @@ pub unsafe fn instantiate<M: Model>(
         if instance_name.is_null() {
             return refuse("instanceName is NULL");
         }
-        if fmu_type != FMI2_CO_SIMULATION {
-            return refuse(&format!(
-                "{} is a co-simulation FMU; fmuType {fmu_type} (model exchange) is not supported",
-                M::info().identifier
-            ));
-        }
+        let interface = match fmu_type {
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            FMI2_MODEL_EXCHANGE if M::MODEL_EXCHANGE => Interface::ModelExchange,
+            FMI2_MODEL_EXCHANGE => {
+                return refuse(&format!(
+                    "{} is a co-simulation FMU; fmuType {fmu_type} (model exchange) is not supported",
+                    M::info().identifier
+                ))
+            }
+            _ => {
+                return refuse(&format!(
+                    "fmuType {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                ))
+            }
+        };
         let guid = match crate::description::guid::<M>() {
             Ok(g) => g,
             Err(e) => return refuse(&e),
@@ -228,7 +237,7 @@ pub unsafe fn instantiate<M: Model>(
             let msg = format!("fmi2Instantiate: instanceName is not valid UTF-8; messages show it as '{name}'");
             clog.call(Status::Warning, crate::log::LOG_WARNING, &msg);
         }
-        let inst = Instance::<M>::new(&name, Box::new(clog), logging_on != 0);
+        let inst = Instance::<M>::with_interface(&name, Box::new(clog), logging_on != 0, interface);
         let slot = Box::new(Slot {
             magic: MAGIC,
             guid,
@@ -671,6 +680,125 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, why: &str) -> 
     }
 }
 
+
+// ---------------------------------------------------------------- model exchange
+
+pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.enter_event_mode())) }
+}
+
+pub unsafe fn enter_continuous_time_mode<M: Model>(c: fmi2Component) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.enter_continuous_time_mode())) }
+}
+
+pub unsafe fn new_discrete_states<M: Model>(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if info.is_null() {
+                return null_arg(s, "fmi2NewDiscreteStates", "fmi2eventInfo");
+            }
+            let (st, e) = s.inst.new_discrete_states();
+            *info = fmi2EventInfo {
+                newDiscreteStatesNeeded: e.new_discrete_states_needed as fmi2Boolean,
+                terminateSimulation: e.terminate_simulation as fmi2Boolean,
+                nominalsOfContinuousStatesChanged: e.nominals_of_continuous_states_changed as fmi2Boolean,
+                valuesOfContinuousStatesChanged: e.values_of_continuous_states_changed as fmi2Boolean,
+                nextEventTimeDefined: e.next_event_time.is_some() as fmi2Boolean,
+                nextEventTime: e.next_event_time.unwrap_or(0.0),
+            };
+            status_of(st)
+        })
+    }
+}
+
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    _no_set_prior: fmi2Boolean,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            if enter_event_mode.is_null() {
+                return null_arg(s, "fmi2CompletedIntegratorStep", "enterEventMode");
+            }
+            if terminate.is_null() {
+                return null_arg(s, "fmi2CompletedIntegratorStep", "terminateSimulation");
+            }
+            match s.inst.completed_integrator_step() {
+                Ok((e, t)) => {
+                    *enter_event_mode = e as fmi2Boolean;
+                    *terminate = t as fmi2Boolean;
+                    FMI2_OK
+                }
+                Err(st) => status_of(st),
+            }
+        })
+    }
+}
+
+pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    unsafe { guard::<M>(c, |s| status_of(s.inst.set_time(t))) }
+}
+
+pub unsafe fn set_continuous_states<M: Model>(c: fmi2Component, x: *const fmi2Real, nx: usize) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(x) = slice(x, nx) else {
+                return null_arg(s, "fmi2SetContinuousStates", "x");
+            };
+            status_of(s.inst.set_continuous_states(x))
+        })
+    }
+}
+
+/// The ME getters of a vector of Reals: NULL check, then `get` fills it.
+unsafe fn get_vector<M: Model>(
+    c: fmi2Component,
+    func: &'static str,
+    arg: &'static str,
+    p: *mut fmi2Real,
+    n: usize,
+    get: impl FnOnce(&mut Instance<M>, &mut [f64]) -> Status,
+) -> fmi2Status {
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(out) = slice_mut(p, n) else {
+                return null_arg(s, func, arg);
+            };
+            status_of(get(&mut s.inst, out))
+        })
+    }
+}
+
+pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status {
+    unsafe { get_vector::<M>(c, "fmi2GetDerivatives", "derivatives", dx, nx, |i, o| i.get_derivatives(o)) }
+}
+
+pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status {
+    unsafe {
+        get_vector::<M>(c, "fmi2GetEventIndicators", "eventIndicators", z, ni, |i, o| {
+            i.get_event_indicators(o)
+        })
+    }
+}
+
+pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+    unsafe { get_vector::<M>(c, "fmi2GetContinuousStates", "x", x, nx, |i, o| i.get_continuous_states(o)) }
+}
+
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *mut fmi2Real,
+    nx: usize,
+) -> fmi2Status {
+    unsafe {
+        get_vector::<M>(c, "fmi2GetNominalsOfContinuousStates", "x_nominal", x, nx, |i, o| {
+            i.get_nominals(o)
+        })
+    }
+}
+
 // ---------------------------------------------------------------- stepping and status
 
 pub unsafe fn do_step<M: Model>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
@@ -763,7 +891,7 @@ pub unsafe fn get_string_status<M: Model>(
     }
 }
 
-/// Exports every FMI 2.0 common and co-simulation function for model type `$model` from the cdylib
+/// Exports every FMI 2.0 common, co-simulation and model-exchange function for model type `$model` from the cdylib
 /// this macro is expanded in.
 #[macro_export]
 macro_rules! export_fmi2 {
@@ -995,6 +1123,63 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
                 f::unsupported::<M>(c, Call::CancelStep, "steps are never asynchronous")
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                f::enter_event_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(c: fmi2Component, info: *mut fmi2EventInfo) -> fmi2Status {
+                f::new_discrete_states::<M>(c, info)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                f::enter_continuous_time_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                nsp: fmi2Boolean,
+                enter: *mut fmi2Boolean,
+                term: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                f::completed_integrator_step::<M>(c, nsp, enter, term)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+                f::set_time::<M>(c, t)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                f::set_continuous_states::<M>(c, x, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status {
+                f::get_derivatives::<M>(c, dx, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                f::get_event_indicators::<M>(c, z, ni)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+                f::get_continuous_states::<M>(c, x, nx)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                f::get_nominals_of_continuous_states::<M>(c, x, nx)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(

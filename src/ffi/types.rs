@@ -1,5 +1,5 @@
 //! The C types of the FMI 2.0 headers (fmi2TypesPlatform.h, fmi2FunctionTypes.h).
-#![allow(non_camel_case_types)]
+#![allow(non_camel_case_types, non_snake_case)]
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
@@ -24,6 +24,7 @@ pub const FMI2_WARNING: fmi2Status = 1;
 pub const FMI2_DISCARD: fmi2Status = 2;
 pub const FMI2_ERROR: fmi2Status = 3;
 pub const FMI2_FATAL: fmi2Status = 4;
+pub const FMI2_MODEL_EXCHANGE: fmi2Type = 0;
 pub const FMI2_CO_SIMULATION: fmi2Type = 1;
 pub const FMI2_DO_STEP_STATUS: fmi2StatusKind = 0;
 pub const FMI2_PENDING_STATUS: fmi2StatusKind = 1;
@@ -48,3 +49,15 @@ pub struct fmi2CallbackFunctions {
 
 pub const TYPES_PLATFORM: &std::ffi::CStr = c"default";
 pub const VERSION: &std::ffi::CStr = c"2.0";
+
+/// fmi2EventInfo, filled by fmi2NewDiscreteStates.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}

@@ -10,12 +10,17 @@
 //!
 //! Bounded work: a step that would need more than [`MAX_UPDATES_PER_STEP`] updates is refused with
 //! fmi2Discard before anything is computed.
+//!
+//! Model exchange: the same samples as time events. fmi2NewDiscreteStates at t0 + k*T_s commits sample k
+//! from the inputs set at the event (the code path of a co-simulation step starting there, so the samples
+//! are bit-identical) and plans the next event at t0 + (k+1)*T_s; in continuous-time mode the outputs
+//! are held, whatever time the importer's solver probes.
 
 use ims_control::plausibility::{self, Monitor, Plausibility};
 use ims_control::{update, ControllerParams, ControllerState, Measurements, Outputs, VelocitySource};
 use ims_fmu::instance::TIME_TOLERANCE;
 use ims_fmu::log::{LOG_EVENTS, LOG_WARNING};
-use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values, G};
+use ims_fmu::{Context, EventInfo, Model, ModelError, ModelInfo, Status, Values, G};
 use serde::{Deserialize, Serialize};
 
 use crate::variables::{read_inputs, read_parameters, write_outputs, Report, VARIABLES};
@@ -66,6 +71,8 @@ pub struct ControllerModel {
     fault: Option<i32>,
     warned_long_step: bool,
     warned_misaligned: bool,
+    /// Model exchange: a time event was passed without an event (logged once).
+    warned_missed_event: bool,
     /// x_d lies outside the usable stroke (clamped; logged once per excursion).
     clamping: bool,
     /// Parameters were validated by fmi2ExitInitializationMode.
@@ -126,6 +133,7 @@ impl ControllerModel {
             fault: None,
             warned_long_step: false,
             warned_misaligned: false,
+            warned_missed_event: false,
             clamping: false,
             initialized: false,
         }
@@ -239,7 +247,8 @@ impl Model for ControllerModel {
 
     fn calculate(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), ModelError> {
         // Before initialization ends there is no validated parameter set: outputs stay as they are.
-        if !self.initialized {
+        // Nor between the events of model exchange: the outputs are those of the last sample.
+        if !self.initialized || ctx.continuous_time {
             return Ok(());
         }
         if self.is_sample_instant(ctx.time) {
@@ -329,6 +338,45 @@ impl Model for ControllerModel {
             Some(s) => s.check(p).map_err(String::from),
             None => Ok(()),
         }
+    }
+
+    const MODEL_EXCHANGE: bool = true;
+
+    fn event_update(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(EventInfo, Status), ModelError> {
+        let t = ctx.time;
+        // Samples due now: those at or (when the importer passed a time event) before `t`.
+        let n_needed = self.updates_until(t + 2.0 * self.eps(t));
+        if n_needed > MAX_UPDATES_PER_STEP as f64 {
+            return Err(ModelError::discard(format!(
+                "the event at t = {} s would need {} control updates (T_s = {} s), more than the limit of {}: nothing was computed, the state is unchanged; the importer must stop at the time events",
+                G(t),
+                G(n_needed),
+                G(self.params.T_s),
+                MAX_UPDATES_PER_STEP
+            )));
+        }
+        let mut status = Status::Ok;
+        let mut n = 0u64;
+        while self.is_sample_instant(t) || (self.instant(self.next) < t && n <= MAX_UPDATES_PER_STEP) {
+            status = status.max(self.commit(v, ctx));
+            n += 1;
+        }
+        if n > 1 && !self.warned_missed_event {
+            self.warned_missed_event = true;
+            status = status.max(Status::Warning);
+            let msg = format!(
+                "the event at t = {} s came after {} sample instants (T_s = {} s): they ran on the inputs at t (logged once); stop at every time event",
+                G(t),
+                n,
+                G(self.params.T_s)
+            );
+            ctx.log.log(Status::Warning, LOG_WARNING, &msg);
+        }
+        let info = EventInfo {
+            next_event_time: Some(self.instant(self.next)),
+            ..EventInfo::default()
+        };
+        Ok((info, status))
     }
 
     fn do_step(&mut self, v: &mut Values, ctx: &mut Context, h: f64) -> Result<Status, ModelError> {

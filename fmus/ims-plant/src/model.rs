@@ -2,6 +2,7 @@
 
 use ims_fmu::variables::Variable;
 use ims_fmu::{Context, Incoming, Model, ModelError, ModelInfo, Status, Values, G};
+use ims_hydraulics::equations::derivatives;
 use ims_hydraulics::integrator::{Limits, SolverError};
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance};
 use serde::{Deserialize, Serialize};
@@ -14,12 +15,13 @@ static INFO: ModelInfo = ModelInfo {
     version: env!("CARGO_PKG_VERSION"),
     variables: &VARIABLES,
     start_time: 0.0,
-    stop_time: 7.0,
+    stop_time: 5.0,
     step_size: 0.005,
     tolerance: None,
     variable_step_size: true,
     documentation: "The paper's cylinder model, eqs. (1)-(4): m*x_ddot = P1*A1 - P2*A2 - b*x_dot + F_ext; V1/beta_e*dP1/dt = -A1*x_dot + Q1; V2/beta_e*dP2/dt = A2*x_dot + Q2; V1 = V01 + A1*x, V2 = V02 + A2*(x_max - x). Both valves follow one convention: u > 0 connects the chamber to supply (dP = Ps - P), u < 0 to tank (dP = P - Pt), and Q1, Q2 are the flows into the chambers.\n\n\
 Made numerically robust: a regularized orifice q_i = kv_i*u_i*dP/(dP^2 + p_cr^2)^(1/4) with dP kept signed, so a chamber above supply pushes oil back; a smooth cavitation floor p_min; chamber volumes floored at V_min; end stops at 0 and x_max (spring k_stop plus damper c_stop); an optional first-order spool lag tau_spool.\n\n\
+Model exchange (the same binary): the continuous states are x, x_dot, P1, P2, s1, s2 with the derivatives x_dot, x_ddot, der_P1, der_P2, der_s1, der_s2, and nominal values x_max, 1 m/s, Ps, Ps, 1, 1 for scaling; with tau_spool = 0 the spool states are inert (derivative 0). The importer's solver integrates them; the parameter tolerance and the solver statistics belong to co-simulation. There are no events: the end stops and the cavitation barrier are smooth.\n\n\
 Inside each fmi2DoStep an error-controlled Dormand-Prince 5(4) integrator advances the state with the inputs held over the step; the internal step size is carried over from step to step and is part of the FMU state (a very short step does not shrink it for the next one). A step that needs more than 200000 internal steps, or internal steps shorter than 1e-12 times the communication step (the documented limits, met e.g. by a communication step of hours), is not taken: fmi2DoStep returns fmi2Discard with a message, the state stays as it was, and fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the step's start.\n\n\
 Inputs the plant cannot take are refused when they are set: NaN or infinite values and an F_ext beyond the plausibility bound F_ext_max make fmi2SetReal return fmi2Discard with a message naming the input and its value; the previous value is kept and the instance stays usable. Impossible parameters (e.g. P2_0 above Ps, an initial load that P2_0 cannot hold at rest) make fmi2ExitInitializationMode fail with a message naming the culprit and its value.",
 };
@@ -105,7 +107,8 @@ fn solver_error(e: &SolverError, h: f64) -> ModelError {
 impl PlantModel {
     fn write_outputs(&self, v: &mut Values, inputs: &PlantInputs) {
         let s = &self.plant.state;
-        let aux = self.plant.aux(&self.params, inputs);
+        // One evaluation of eqs. (1)-(4) gives the algebraic outputs and the state derivatives.
+        let (d, aux) = derivatives(&self.params, s, inputs);
         let t = &self.plant.totals;
         let count = |n: u64| i32::try_from(n).unwrap_or(i32::MAX);
         let out = Outputs {
@@ -119,6 +122,12 @@ impl PlantModel {
             solver_steps: count(t.accepted),
             solver_rejected: count(t.rejected),
             rhs_evals: count(t.rhs_evals),
+            s1: s.s1,
+            s2: s.s2,
+            der_P1: d.dP1,
+            der_P2: d.dP2,
+            der_s1: d.ds1,
+            der_s2: d.ds2,
         };
         write_outputs(v, &out);
     }
@@ -247,6 +256,26 @@ impl Model for PlantModel {
         };
         self.write_outputs(v, &inputs);
         Ok(Status::Ok)
+    }
+
+    const MODEL_EXCHANGE: bool = true;
+
+    fn continuous_states(&self, x: &mut [f64]) {
+        // The table's derivatives name the states x, x_dot, P1, P2, s1, s2: the integrator's order.
+        x.copy_from_slice(&self.plant.state.to_array()[..x.len()]);
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        let mut y = self.plant.state.to_array();
+        y[..x.len()].copy_from_slice(x);
+        self.plant.state = PlantState::from_array(&y);
+    }
+
+    fn nominals(&self, v: &Values, out: &mut [f64]) {
+        // The scales of the integrator's own tolerance: x_max, 1 m/s, Ps, Ps, 1, 1.
+        let p = read_parameters(v).map_or(self.params, |p| p.plant);
+        let n = [p.x_max, 1.0, p.Ps, p.Ps, 1.0, 1.0];
+        out.copy_from_slice(&n[..out.len()]);
     }
 
     fn do_step(&mut self, v: &mut Values, _ctx: &mut Context, h: f64) -> Result<Status, ModelError> {

@@ -33,15 +33,15 @@ ims_fmu::variables! {
     /// External force on the piston in +x (a load resisting extension is negative); F of eq. (1)
     input F_ext: Real = 0.0, unit "N";
     /// Piston position, 0 = fully retracted; x_L of eq. (1)
-    output x: Real, unit "m";
+    output x: Real, unit "m", nominal 0.6;
     /// Piston velocity
-    output x_dot: Real, unit "m/s";
+    output x_dot: Real, unit "m/s", derivative x, nominal 1.0;
     /// Head-side chamber pressure, absolute; eq. (2)
-    output P1: Real, unit "Pa", display "bar";
+    output P1: Real, unit "Pa", display "bar", nominal 20e6;
     /// Rod-side chamber pressure, absolute; eq. (2)
-    output P2: Real, unit "Pa", display "bar";
+    output P2: Real, unit "Pa", display "bar", nominal 20e6;
     /// Piston acceleration at the current state and inputs; eq. (1)
-    output x_ddot: Real, unit "m/s2", depends [F_ext];
+    output x_ddot: Real, unit "m/s2", depends [F_ext], derivative x_dot;
     /// Flow into chamber 1 through valve 1 (signed); eq. (3)
     output Q1: Real, unit "m3/s", display "l/min", depends [u_v1];
     /// Flow into chamber 2 through valve 2 (signed); eq. (3)
@@ -116,4 +116,18 @@ ims_fmu::variables! {
     parameter overlap => plant.overlap: Real = 0.0, unit "1", range 0.0..=0.49;
     /// Internal leakage across the piston from chamber 1 to chamber 2, C_leak*(P1 - P2); 0 = none
     parameter C_leak => plant.C_leak: Real = 0.0, unit "m3/(s.Pa)", range 0.0..=1e-9;
+    /// Spool position of valve 1, a state when tau_spool > 0. With tau_spool = 0 (static valve) the
+    /// valve follows u_v1: co-simulation reports the saturated command, model exchange an inert state
+    /// (derivative 0) the equations do not use
+    output s1: Real, unit "1";
+    /// Spool position of valve 2, as s1
+    output s2: Real, unit "1";
+    /// Time derivative of P1 at the current state and inputs; eq. (2)
+    output der_P1: Real, unit "Pa/s", depends [u_v1], derivative P1;
+    /// Time derivative of P2 at the current state and inputs; eq. (2)
+    output der_P2: Real, unit "Pa/s", depends [u_v2], derivative P2;
+    /// Time derivative of s1: (u_v1 - s1)/tau_spool, 0 when tau_spool = 0
+    output der_s1: Real, unit "1/s", depends [u_v1], derivative s1;
+    /// Time derivative of s2: (u_v2 - s2)/tau_spool, 0 when tau_spool = 0
+    output der_s2: Real, unit "1/s", depends [u_v2], derivative s2;
 }

@@ -1,7 +1,7 @@
 //! ImsScenario's equations: outputs are pure functions of time (crate `ims-cases`).
 
 use ims_cases::{Case, Move};
-use ims_fmu::{Context, Model, ModelError, ModelInfo, Status, Values};
+use ims_fmu::{Context, EventInfo, Model, ModelError, ModelInfo, Status, Values};
 use serde::{Deserialize, Serialize};
 
 use crate::variables::{read_parameters, write_outputs, VARIABLES};
@@ -12,11 +12,12 @@ static INFO: ModelInfo = ModelInfo {
     version: env!("CARGO_PKG_VERSION"),
     variables: &VARIABLES,
     start_time: 0.0,
-    stop_time: 7.0,
+    stop_time: 5.0,
     step_size: 0.005,
     tolerance: None,
     variable_step_size: true,
     documentation: "Outputs depend on time only and are exact at every communication point, whatever the step size. \
+In model exchange the breakpoints of the case (load steps, dither jumps, the joins of the reference) are time events: between two events the outputs follow the segment of the last one.\n\n\
 Case 1: x_d = 0.1 m until 2.0 s, a minimum-jerk (quintic) rise to 0.5 m over [2.0, 3.6] s, a quintic return to 0.1 m over [3.6, 5.2] s, then hold; F_ext = 0 before 2.0 s and -32 kN from 2.0 s. Run it to 7 s.\n\n\
 Case 2: F_ext = -10 kN; x_d = 0.1 m until 1.8 s, a +0.3 m/s ramp to 0.52 m at 3.2 s, hold, a -0.3 m/s ramp from 4.6 s back to 0.1 m at 6.0 s, hold; a +5/-5 mm square-wave dither at 10 Hz lasting 0.2 s is added from 1.8 s and from 4.6 s (positive half first). Run it to 7.5 s.\n\n\
 Case 3: F_ext = -10 kN; a trapezoidal move from 0.1 m to 0.5 m starting at 1.0 s with 1 m/s2 acceleration and deceleration and a 0.6 m/s cruise (above the 0.5 m/s limit). Run it to 4 s.\n\n\
@@ -40,6 +41,31 @@ pub enum Run {
 }
 
 impl Run {
+    /// Where segments of x_d or F_ext start: the time events of model exchange.
+    fn breakpoints(self) -> Vec<f64> {
+        match self {
+            Run::Paper(n) => Case::from_number(n.into()).map_or_else(Vec::new, Case::breakpoints),
+            Run::Own {
+                x_start,
+                x_end,
+                t_start,
+                v,
+                a,
+                f_load,
+                t_load,
+            } => Move {
+                x_start,
+                x_end,
+                t_start,
+                v,
+                a,
+                f_load,
+                t_load,
+            }
+            .breakpoints(),
+        }
+    }
+
     fn reference(self, t: f64) -> Option<ims_cases::Reference> {
         match self {
             Run::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t)),
@@ -71,6 +97,8 @@ impl Run {
 #[derive(Clone, Debug, Serialize, Deserialize, PartialEq)]
 pub struct Scenario {
     run: Option<Run>,
+    /// Model exchange: the next time event (breakpoint) after the last event, if any \[s\].
+    next_event: Option<f64>,
 }
 
 impl Scenario {
@@ -121,15 +149,40 @@ impl Model for Scenario {
     }
 
     fn new() -> Self {
-        Scenario { run: None }
+        Scenario {
+            run: None,
+            next_event: None,
+        }
     }
 
     fn calculate(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(), ModelError> {
         // Before initialization ends the parameter may still be invalid: show what it would give.
         if let Some(run) = self.run.or_else(|| Self::run_of(v).ok()) {
-            Self::write_outputs(run, ctx.time, v);
+            // Between model exchange's events the segment of the last event holds, even where the
+            // importer's solver probes beyond the next breakpoint: a jump happens only at its event.
+            let t = match (ctx.continuous_time, self.next_event) {
+                (true, Some(b)) => ctx.time.min(b - 2.0 * ims_cases::SNAP),
+                _ => ctx.time,
+            };
+            Self::write_outputs(run, t, v);
         }
         Ok(())
+    }
+
+    const MODEL_EXCHANGE: bool = true;
+
+    fn event_update(&mut self, v: &mut Values, ctx: &mut Context) -> Result<(EventInfo, Status), ModelError> {
+        let run = self
+            .run
+            .ok_or_else(|| ModelError::error("the scenario has no valid case"))?;
+        let t = ctx.time;
+        self.next_event = run.breakpoints().into_iter().find(|&b| b > t + ims_cases::SNAP);
+        Self::write_outputs(run, t, v);
+        let info = EventInfo {
+            next_event_time: self.next_event,
+            ..EventInfo::default()
+        };
+        Ok((info, Status::Ok))
     }
 
     fn exit_initialization(&mut self, v: &mut Values, ctx: &mut Context) -> Result<Status, ModelError> {

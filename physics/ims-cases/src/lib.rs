@@ -64,6 +64,24 @@ impl Case {
         }
     }
 
+    /// The breakpoints of the case, ascending \[s\]: where a segment of x_d or F_ext starts (jumps of
+    /// the load and of the dither, kinks and joins of the reference). Model exchange's time events.
+    pub fn breakpoints(self) -> Vec<f64> {
+        match self {
+            Case::One => vec![2.0, 3.6, 5.2],
+            Case::Two => {
+                let mut b = Vec::new();
+                for (t0, t1) in [(1.8, 3.2), (4.6, 6.0)] {
+                    // The dither's half periods of 0.05 s over 0.2 s, then the end of the ramp.
+                    b.extend((0..=4).map(|k| t0 + 0.05 * k as f64));
+                    b.push(t1);
+                }
+                b
+            }
+            Case::Three => Move::CASE3.breakpoints(),
+        }
+    }
+
     /// Reference and load at time `t` \[s\].
     pub fn reference(self, t: f64) -> Reference {
         match self {
@@ -216,6 +234,17 @@ impl Move {
         (self.t_start + self.duration()).max(self.t_load)
     }
 
+    /// The breakpoints of the move, ascending \[s\]: its start, the ends of acceleration, cruise and
+    /// deceleration, and the time the load is applied.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        let t_acc = self.peak_speed() / self.a;
+        let t3 = self.t_start + self.duration();
+        let mut b = vec![self.t_start, self.t_start + t_acc, t3 - t_acc, t3, self.t_load];
+        b.sort_by(f64::total_cmp);
+        b.dedup_by(|a, b| (*a - *b).abs() <= SNAP);
+        b
+    }
+
     pub fn reference(&self, t: f64) -> Reference {
         let dir = if self.x_end >= self.x_start { 1.0 } else { -1.0 };
         let a = self.a;
@@ -259,6 +288,45 @@ mod tests {
 
     fn close(a: f64, b: f64, tol: f64) -> bool {
         (a - b).abs() <= tol
+    }
+
+    /// Every jump of x_d or F_ext lies at a breakpoint (dense sampling of each case and of a move).
+    #[test]
+    fn every_jump_lies_at_a_breakpoint() {
+        let m = Move {
+            x_start: 0.4,
+            x_end: 0.1,
+            t_start: 0.5,
+            v: 0.2,
+            a: 2.0,
+            f_load: 5e3,
+            t_load: 1.3,
+        };
+        let runs: [(Vec<f64>, Box<dyn Fn(f64) -> Reference>, f64); 4] = [
+            (Case::One.breakpoints(), Box::new(case1), 7.0),
+            (Case::Two.breakpoints(), Box::new(case2), 7.5),
+            (Case::Three.breakpoints(), Box::new(case3), 4.0),
+            (m.breakpoints(), Box::new(move |t| m.reference(t)), 3.0),
+        ];
+        let mut jumps = 0;
+        for (bps, r, stop) in runs {
+            assert!(bps.windows(2).all(|w| w[0] < w[1]), "{bps:?}");
+            let dt = 1e-4;
+            let n = (stop / dt) as usize;
+            for k in 0..n {
+                let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+                let (a, b) = (r(t0), r(t1));
+                if (b.x_d - a.x_d).abs() > 1e-3 || b.f_ext != a.f_ext {
+                    jumps += 1;
+                    assert!(
+                        bps.iter().any(|&bp| bp > t0 - SNAP && bp <= t1 + SNAP),
+                        "a jump in ({t0}, {t1}] without a breakpoint: {bps:?}"
+                    );
+                }
+            }
+        }
+        // Case 1's load step, Case 2's 2 x 5 dither jumps, the move's load step (Case 3 has none).
+        assert_eq!(jumps, 12);
     }
 
     #[test]
