@@ -356,7 +356,11 @@ impl<M: Model> Instance<M> {
             VarType::String => "fmi2SetString",
         };
         // Only Reals can be set in continuous-time mode (model exchange).
-        let call = if vt == VarType::Real { Call::Set } else { Call::SetDiscrete };
+        let call = if vt == VarType::Real {
+            Call::Set
+        } else {
+            Call::SetDiscrete
+        };
         if !self.allow(call) {
             return Status::Error;
         }
@@ -486,7 +490,6 @@ impl<M: Model> Instance<M> {
         Ok(self.core.time)
     }
 
-
     // ----- model exchange -----
 
     /// fmi2SetTime. The same rules as a communication point: a finite time, never before the start time
@@ -516,10 +519,7 @@ impl<M: Model> Instance<M> {
     fn check_nx(&mut self, func: &str, nx: usize) -> Result<(), Status> {
         let n = self.states.len();
         if nx != n {
-            return Err(self.invalid_argument(
-                func,
-                &format!("nx = {nx}, but the FMU has {n} continuous states"),
-            ));
+            return Err(self.invalid_argument(func, &format!("nx = {nx}, but the FMU has {n} continuous states")));
         }
         Ok(())
     }
@@ -707,7 +707,10 @@ fn settable(var: &Variable, phase: Phase) -> Result<(), &'static str> {
         }
         (Causality::Parameter, Variability::Tunable) => Ok(()),
         (Causality::Parameter, _) => {
-            if matches!(phase, Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode) {
+            if matches!(
+                phase,
+                Phase::StepComplete | Phase::EventMode | Phase::ContinuousTimeMode
+            ) {
                 Err("is a fixed parameter: it can be set only before fmi2ExitInitializationMode")
             } else {
                 Ok(())

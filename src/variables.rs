@@ -427,7 +427,10 @@ pub fn check_table(vars: &[Variable]) -> Result<(), TableError> {
         }
         if let Some(n) = v.nominal {
             if !(n > 0.0 && n.is_finite()) || v.var_type() != VarType::Real {
-                return err(format!("'{}': a nominal value must be a positive number on a Real", v.name));
+                return err(format!(
+                    "'{}': a nominal value must be a positive number on a Real",
+                    v.name
+                ));
             }
         }
         if let Dependencies::On(deps) = v.dependencies {

@@ -680,7 +680,6 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, call: Call, why: &str) -> 
     }
 }
 
-
 // ---------------------------------------------------------------- model exchange
 
 pub unsafe fn enter_event_mode<M: Model>(c: fmi2Component) -> fmi2Status {
@@ -772,7 +771,11 @@ unsafe fn get_vector<M: Model>(
 }
 
 pub unsafe fn get_derivatives<M: Model>(c: fmi2Component, dx: *mut fmi2Real, nx: usize) -> fmi2Status {
-    unsafe { get_vector::<M>(c, "fmi2GetDerivatives", "derivatives", dx, nx, |i, o| i.get_derivatives(o)) }
+    unsafe {
+        get_vector::<M>(c, "fmi2GetDerivatives", "derivatives", dx, nx, |i, o| {
+            i.get_derivatives(o)
+        })
+    }
 }
 
 pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real, ni: usize) -> fmi2Status {
@@ -784,14 +787,14 @@ pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, z: *mut fmi2Real,
 }
 
 pub unsafe fn get_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
-    unsafe { get_vector::<M>(c, "fmi2GetContinuousStates", "x", x, nx, |i, o| i.get_continuous_states(o)) }
+    unsafe {
+        get_vector::<M>(c, "fmi2GetContinuousStates", "x", x, nx, |i, o| {
+            i.get_continuous_states(o)
+        })
+    }
 }
 
-pub unsafe fn get_nominals_of_continuous_states<M: Model>(
-    c: fmi2Component,
-    x: *mut fmi2Real,
-    nx: usize,
-) -> fmi2Status {
+pub unsafe fn get_nominals_of_continuous_states<M: Model>(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
     unsafe {
         get_vector::<M>(c, "fmi2GetNominalsOfContinuousStates", "x_nominal", x, nx, |i, o| {
             i.get_nominals(o)
@@ -1170,7 +1173,11 @@ macro_rules! export_fmi2 {
                 f::get_event_indicators::<M>(c, z, ni)
             }
             #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetContinuousStates(c: fmi2Component, x: *mut fmi2Real, nx: usize) -> fmi2Status {
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
                 f::get_continuous_states::<M>(c, x, nx)
             }
             #[no_mangle]

@@ -1,4 +1,5 @@
-"""The paper's claims on its three cases, through fmpy, under both co-simulation masters.
+"""The paper's claims on its three cases, through fmpy, under both co-simulation masters and in model
+exchange (tools/ims_cosim/me.py: fmpy's FMU2Model, the plant integrated by CVode).
 
 Closed loop ImsScenario -> ImsController <-> ImsPlant with the controller's default parameters (only `mode`
 is set). Metrics and targets: tools/ims_cosim/metrics.py (shared with tools/reproduce.py).
@@ -9,21 +10,24 @@ import pytest
 
 from ims_cosim import MASTERS, run
 from ims_cosim import metrics as M
+from ims_cosim.me import run_me
 
 _CACHE = {}
 
 
-@pytest.fixture(scope="session", params=MASTERS)
+@pytest.fixture(scope="session", params=(*MASTERS, "model-exchange"))
 def runs(request, scenario_fmu, plant_fmu, controller_fmu):
     """{(case, mode): run dict} of one master, computed once per session."""
     master = request.param
     if master not in _CACHE:
         fmu_dir = controller_fmu.parent
-        _CACHE[master] = {
-            (case, mode): run(case, mode=mode, master=master, fmu_dir=fmu_dir)
-            for case, modes in M.RUNS.items()
-            for mode in modes
-        }
+
+        def one(case, mode):
+            if master == "model-exchange":
+                return run_me(case, mode=mode, fmu_dir=fmu_dir)
+            return run(case, mode=mode, master=master, fmu_dir=fmu_dir)
+
+        _CACHE[master] = {(case, mode): one(case, mode) for case, modes in M.RUNS.items() for mode in modes}
     return _CACHE[master]
 
 

@@ -302,7 +302,8 @@ mod tests {
             f_load: 5e3,
             t_load: 1.3,
         };
-        let runs: [(Vec<f64>, Box<dyn Fn(f64) -> Reference>, f64); 4] = [
+        type Run = (Vec<f64>, Box<dyn Fn(f64) -> Reference>, f64);
+        let runs: [Run; 4] = [
             (Case::One.breakpoints(), Box::new(case1), 7.0),
             (Case::Two.breakpoints(), Box::new(case2), 7.5),
             (Case::Three.breakpoints(), Box::new(case3), 4.0),
