@@ -1,5 +1,5 @@
 /*
- * The part of the FMI 2.0 co-simulation C interface that closed_loop.c calls: the standard's base types
+ * The part of the FMI 2.0 co-simulation and model-exchange C interface that closed_loop.c calls: the standard's base types
  * for the "default" platform, its status and type enumerations, the callback structure, and the
  * function types of the calls the harness looks up in each library. Written for this harness; a
  * plain C importer needs nothing more to drive the FMUs.
@@ -48,5 +48,23 @@ typedef fmi2Status fmi2SetIntegerTYPE(fmi2Component c, const fmi2ValueReference 
                                       const fmi2Integer value[]);
 typedef fmi2Status fmi2DoStepTYPE(fmi2Component c, fmi2Real currentCommunicationPoint, fmi2Real communicationStepSize,
                                   fmi2Boolean noSetFMUStatePriorToCurrentPoint);
+
+/* Model exchange. */
+typedef struct {
+    fmi2Boolean newDiscreteStatesNeeded;
+    fmi2Boolean terminateSimulation;
+    fmi2Boolean nominalsOfContinuousStatesChanged;
+    fmi2Boolean valuesOfContinuousStatesChanged;
+    fmi2Boolean nextEventTimeDefined;
+    fmi2Real nextEventTime;
+} fmi2EventInfo;
+
+typedef fmi2Status fmi2EnterEventModeTYPE(fmi2Component c);
+typedef fmi2Status fmi2NewDiscreteStatesTYPE(fmi2Component c, fmi2EventInfo *eventInfo);
+typedef fmi2Status fmi2EnterContinuousTimeModeTYPE(fmi2Component c);
+typedef fmi2Status fmi2SetTimeTYPE(fmi2Component c, fmi2Real time);
+typedef fmi2Status fmi2SetContinuousStatesTYPE(fmi2Component c, const fmi2Real x[], size_t nx);
+typedef fmi2Status fmi2GetContinuousStatesTYPE(fmi2Component c, fmi2Real x[], size_t nx);
+typedef fmi2Status fmi2GetDerivativesTYPE(fmi2Component c, fmi2Real derivatives[], size_t nx);
 
 #endif

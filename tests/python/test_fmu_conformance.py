@@ -23,6 +23,8 @@ SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate Ser
 SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative""".split()
 COSIM = """SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus
 GetIntegerStatus GetBooleanStatus GetStringStatus""".split()
+MODEL_EXCHANGE = """EnterEventMode NewDiscreteStates EnterContinuousTimeMode CompletedIntegratorStep SetTime
+SetContinuousStates GetEventIndicators GetContinuousStates GetDerivatives GetNominalsOfContinuousStates""".split()
 
 
 def packaged():
@@ -132,7 +134,7 @@ def test_every_fmi2_function_is_exported(fmu, tmp_path):
         [require("nm"), "-D", "--defined-only", str(so)], capture_output=True, text=True, check=True
     ).stdout
     exported = {line.split()[-1] for line in out.splitlines() if " T " in line}
-    missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]
+    missing = [f"fmi2{n}" for n in COMMON + COSIM + MODEL_EXCHANGE if f"fmi2{n}" not in exported]
     assert missing == []
 
 

@@ -10,6 +10,11 @@ bit, and the adaptive loop carries a last-bit difference along; 1e-9 is a thousa
 measured here (docs/platforms.md) and a million times below anything that would change a result of the
 paper's table. The native harness itself must agree with fmpy's run of the same loop bit for bit.
 
+The same harness runs each platform's binaries in model exchange as well (`interface=me`: the harness
+integrates the plant's states by RK4 between the time events); the native run agrees with the
+co-simulation loop of the same sampling (ims_cosim.me.run_cs_sampled) to 1e-6 m, the others with the
+native one to REL_TOL.
+
 The cross-platform parts need `cargo run --release -p fmu-build -- --all-platforms` (scripts/test.sh does);
 after a host-only build they are skipped, unless IMS_REQUIRE_ALL_PLATFORMS=1 (set by scripts/test.sh), which
 turns a missing platform into a failure.
@@ -27,7 +32,7 @@ import pytest
 from conftest import FMU_DIR, ROOT
 from external import require
 from fmpy import read_model_description
-from test_fmu_conformance import COMMON, COSIM
+from test_fmu_conformance import COMMON, COSIM, MODEL_EXCHANGE
 
 REL_TOL = 1e-9
 IDENTS = {"scenario": "ImsScenario", "controller": "ImsController", "plant": "ImsPlant"}
@@ -83,10 +88,10 @@ def _compile(platform):
     return out
 
 
-def _config(work, platform, path, stop=7.0):
+def _config(work, platform, path, stop=7.0, interface="cs"):
     """Writes the harness configuration: library paths (relative to `work`), GUIDs, value references."""
     ext = PLATFORMS[platform][3]
-    lines = ["case=1", "mode=1", f"stop={stop}", "step=0.005"]
+    lines = ["case=1", "mode=1", f"stop={stop}", "step=0.005", f"interface={interface}"]
     for role, ident in IDENTS.items():
         lib = work / ident / "binaries" / platform / f"{ident}.{ext}"
         if not lib.exists():
@@ -171,6 +176,33 @@ def test_native_harness_reproduces_fmpy_bit_for_bit(linux_trajectory):
     assert np.all(linux_trajectory["fault"] == 0)
 
 
+@pytest.fixture(scope="module")
+def linux_me_trajectory(unpacked):
+    exe = _compile("linux64")
+    cfg = _config(unpacked, "linux64", unpacked / "linux64-me.cfg", interface="me")
+    out = unpacked / "linux64-me.csv"
+    _run([str(exe), str(cfg), str(out)], unpacked)
+    return _read(out)
+
+
+def test_native_harness_in_model_exchange_agrees_with_co_simulation(linux_me_trajectory):
+    """The C importer as the solver (RK4 at 0.1 ms between the time events) against the co-simulation loop
+    with the same sampling, whose plant integrates itself (Dormand-Prince at 1e-11)."""
+    from ims_cosim.me import run_cs_sampled
+
+    ref = run_cs_sampled(case=1, mode=1, fmu_dir=FMU_DIR)
+    me = linux_me_trajectory
+    assert me["t"].shape == ref["t"].shape
+    assert np.max(np.abs(me["t"] - ref["t"])) <= 1e-9
+    dx = np.max(np.abs(me["x"] - ref["x"]))
+    print(f"C harness in model exchange: max |x_ME - x_CS| = {dx:.3g} m")
+    assert dx <= 1e-6
+    assert dx > 0.0, "two integrators never agree to the last bit"
+    late = me["t"] > 6.0
+    assert np.all(np.abs(me["F_hat"][late] + 32e3) < 0.1 * 32e3)
+    assert np.all(me["fault"] == 0)
+
+
 def _wine_env():
     prefix = ROOT / "target" / "wine-prefix"
     env = dict(
@@ -186,7 +218,8 @@ def _wine_env():
     return env
 
 
-def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory):
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory, linux_me_trajectory, interface):
     wine = _tool("wine")
     exe = _compile("win64")
     # The ProcessPrng stand-in, beside the harness only (see tests/acceptance/wine/bcryptprimitives.c).
@@ -202,24 +235,27 @@ def test_win64_binaries_under_wine_match_linux(unpacked, linux_trajectory):
         check=True,
     )
     shutil.copy(exe, unpacked / exe.name)
-    cfg = _config(unpacked, "win64", unpacked / "win64.cfg")
+    cfg = _config(unpacked, "win64", unpacked / f"win64-{interface}.cfg", interface=interface)
     env = _wine_env()
     try:
-        _run([wine, exe.name, cfg.name, "win64.csv"], unpacked, env=env)
+        _run([wine, exe.name, cfg.name, f"win64-{interface}.csv"], unpacked, env=env)
     finally:
         subprocess.run([_tool("wineserver"), "-k"], env=env, capture_output=True, timeout=60)
-    diffs = _relative_differences(linux_trajectory, _read(unpacked / "win64.csv"))
-    _record("win64 (wine)", diffs)
+    native = linux_trajectory if interface == "cs" else linux_me_trajectory
+    diffs = _relative_differences(native, _read(unpacked / f"win64-{interface}.csv"))
+    _record(f"win64 (wine, {interface})", diffs)
     assert all(d < REL_TOL for d in diffs.values()), diffs
 
 
-def test_aarch64_binaries_under_qemu_match_linux(unpacked, linux_trajectory):
+@pytest.mark.parametrize("interface", ["cs", "me"])
+def test_aarch64_binaries_under_qemu_match_linux(unpacked, linux_trajectory, linux_me_trajectory, interface):
     qemu = _tool("qemu-aarch64")
     exe = _compile("aarch64-linux")
-    cfg = _config(unpacked, "aarch64-linux", unpacked / "aarch64.cfg")
-    _run([qemu, "-L", "/usr/aarch64-linux-gnu", str(exe), str(cfg), "aarch64.csv"], unpacked)
-    diffs = _relative_differences(linux_trajectory, _read(unpacked / "aarch64.csv"))
-    _record("aarch64-linux (qemu-user)", diffs)
+    cfg = _config(unpacked, "aarch64-linux", unpacked / f"aarch64-{interface}.cfg", interface=interface)
+    _run([qemu, "-L", "/usr/aarch64-linux-gnu", str(exe), str(cfg), f"aarch64-{interface}.csv"], unpacked)
+    native = linux_trajectory if interface == "cs" else linux_me_trajectory
+    diffs = _relative_differences(native, _read(unpacked / f"aarch64-{interface}.csv"))
+    _record(f"aarch64-linux (qemu-user, {interface})", diffs)
     assert all(d < REL_TOL for d in diffs.values()), diffs
 
 
@@ -276,7 +312,7 @@ def test_win64_dll_needs_only_system_dlls_and_exports_fmi2(unpacked, ident):
     }
     assert dlls <= system, dlls - system
     exported = set(re.findall(r"\bfmi2\w+", dump))
-    missing = [f"fmi2{n}" for n in COMMON + COSIM if f"fmi2{n}" not in exported]
+    missing = [f"fmi2{n}" for n in COMMON + COSIM + MODEL_EXCHANGE if f"fmi2{n}" not in exported]
     assert missing == []
     # PE header time stamp 0: the DLL is byte-identical on every build.
     stamp = [line for line in dump.splitlines() if line.startswith("Time/Date")]
