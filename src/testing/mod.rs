@@ -8,6 +8,7 @@ use crate::ffi::{self, types::*};
 use crate::model::Model;
 
 pub mod fuzz;
+pub mod fuzz_me;
 
 /// One message received by the recording logger.
 #[derive(Debug, Clone)]
@@ -83,6 +84,11 @@ pub struct Fmu<M: Model> {
 
 impl<M: Model> Fmu<M> {
     pub fn new(logging_on: bool) -> Self {
+        Self::new_for(logging_on, FMI2_CO_SIMULATION)
+    }
+
+    /// An instance for `fmu_type` (fmi2ModelExchange = 0, fmi2CoSimulation = 1).
+    pub fn new_for(logging_on: bool, fmu_type: fmi2Type) -> Self {
         let env = Box::new(Env {
             log: Mutex::new(Vec::new()),
         });
@@ -91,7 +97,7 @@ impl<M: Model> Fmu<M> {
         let c = unsafe {
             ffi::instantiate::<M>(
                 c"inst".as_ptr(),
-                FMI2_CO_SIMULATION,
+                fmu_type,
                 guid.as_ptr(),
                 c"file:///tmp".as_ptr(),
                 &*cb,

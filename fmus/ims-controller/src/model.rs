@@ -307,10 +307,11 @@ impl Model for ControllerModel {
                 G(time)
             ));
         }
-        // The next sample is the first one not before `time`, and every earlier one was committed.
+        // The next sample is the first one not before `time` (or, in model exchange's event mode, the one
+        // after the sample at `time` just committed), and every earlier one was committed.
         let at = self.instant(self.next);
         let eps = self.eps(time);
-        let prev_ok = self.next == 0 || self.instant(self.next - 1) < time - eps;
+        let prev_ok = self.next == 0 || self.instant(self.next - 1) <= time + eps;
         // Written so that a NaN instant fails the check.
         let at_ok = at >= time - eps;
         if !at_ok || !prev_ok {

@@ -59,3 +59,20 @@ fn state_table_holds_whatever_the_master_sends() {
         "{rep:?}"
     );
 }
+
+/// The same master in model exchange, against the model-exchange state table (the fuzzer's second oracle).
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "slow in debug builds: scripts/test.sh runs it in release"
+)]
+fn model_exchange_state_table_holds_whatever_the_importer_sends() {
+    let calls = calls_from_env(100_000);
+    let rep = ims_fmu::testing::fuzz_me::run::<PlantModel>(0x9754, calls, &mut Master);
+    eprintln!("ImsPlant (model exchange): {rep:?}");
+    assert_eq!(rep.calls, calls);
+    assert!(
+        rep.illegal > calls / 20 && rep.bad_arguments > calls / 100 && rep.steps_ok > calls / 100 && rep.restores > 100,
+        "{rep:?}"
+    );
+}
