@@ -170,7 +170,7 @@ fn plant_in_model_exchange_follows_co_simulation_in_the_fmi_crate_importer() {
     assert_eq!(nominal, [0.6, 1.0, 20e6, 20e6, 1.0, 1.0]);
     let mut x = [0.0; 6];
     me.get_continuous_states(&mut x).expect("states");
-    let mut f = |me: &mut fmi::fmi2::instance::InstanceME, t: f64, y: &[f64; 6]| {
+    let f = |me: &mut fmi::fmi2::instance::InstanceME, t: f64, y: &[f64; 6]| {
         let mut d = [0.0; 6];
         me.set_time(t).expect("set time");
         me.set_continuous_states(y).expect("set states");

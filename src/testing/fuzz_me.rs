@@ -113,6 +113,9 @@ fn set_forbidden(var: &Variable, s: S) -> bool {
     }
 }
 
+/// What a saved FMU state holds for the oracle: state, start time, time, the window of the time.
+type Saved = (S, f64, f64, (f64, f64));
+
 #[derive(Debug)]
 enum Expect {
     Illegal,
@@ -156,7 +159,7 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
         // The window a solver moves the time in: from the last event to the next time event the FMUs
         // announced (a time past it would mean the importer skipped an event).
         let mut window = (0.0, 0.0);
-        let mut states: Vec<(fmi2FMUstate, S, f64, f64, (f64, f64))> = Vec::new();
+        let mut states: Vec<(fmi2FMUstate, Saved)> = Vec::new();
         let life = 50 + rng.below(2000) as u64;
         for _ in 0..life {
             if rep.calls >= calls {
@@ -319,7 +322,7 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                             let mut p: fmi2FMUstate = std::ptr::null_mut();
                             let st = ffi::get_fmu_state::<M>(c, &mut p);
                             if st == FMI2_OK {
-                                states.push((p, s, start, time, window));
+                                states.push((p, (s, start, time, window)));
                             }
                             Ok(st)
                         }
@@ -329,7 +332,7 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                                 let mut dummy = 0u8;
                                 Ok(ffi::set_fmu_state::<M>(c, &mut dummy as *mut u8 as fmi2FMUstate))
                             } else {
-                                let (p, s0, st0, t0, w0) = states[rng.below(states.len())];
+                                let (p, (s0, st0, t0, w0)) = states[rng.below(states.len())];
                                 let st = ffi::set_fmu_state::<M>(c, p);
                                 if ok && st != FMI2_OK {
                                     return Err(format!("restoring a state returned {st}: {}", text(&fmu)));
@@ -350,7 +353,9 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                                 match st {
                                     FMI2_OK | FMI2_WARNING => {
                                         rep.steps_ok += 1;
-                                        if info.nextEventTimeDefined != 0 && !(info.nextEventTime >= time - 1e-9) {
+                                        if info.nextEventTimeDefined != 0
+                                            && (info.nextEventTime.is_nan() || info.nextEventTime < time - 1e-9)
+                                        {
                                             return Err(format!(
                                                 "the next time event {} lies before the time {time}",
                                                 info.nextEventTime
