@@ -246,4 +246,41 @@ mod tests {
         );
         assert_eq!(unsafe { ims_fmu::ffi::set_fmu_state::<Scenario>(fmu.c, s) }, FMI2_ERROR);
     }
+
+    /// fmi2SetTime obeys the rules of a communication point: finite, never before the start time, a time
+    /// within the tolerance before it counts as the start time (a state taken then restores).
+    #[test]
+    fn set_time_follows_the_rules_of_a_communication_point() {
+        use ims_fmu::ffi::types::FMI2_MODEL_EXCHANGE;
+        let fmu = Fmu::<Scenario>::new_for(false, FMI2_MODEL_EXCHANGE);
+        assert_eq!(
+            unsafe { ims_fmu::ffi::setup_experiment::<Scenario>(fmu.c, 0, 0.0, 2.0, 0, 0.0) },
+            FMI2_OK
+        );
+        assert_eq!(fmu.enter(), FMI2_OK);
+        assert_eq!(fmu.exit(), FMI2_OK);
+        let set_time = |t: f64| unsafe { ims_fmu::ffi::set_time::<Scenario>(fmu.c, t) };
+        for (t, why) in [
+            (f64::NAN, "time NaN is not a finite number"),
+            (f64::INFINITY, "time inf is not a finite number"),
+            (1.9, "time 1.9 lies before startTime 2"),
+        ] {
+            assert_eq!(set_time(t), FMI2_ERROR);
+            assert!(
+                fmu.last_error()
+                    .contains(&format!("fmi2SetTime: invalid argument: {why}")),
+                "{}",
+                fmu.last_error()
+            );
+        }
+        // A few ulps before the start (a master's accumulated time) is the start: the state is valid.
+        assert_eq!(set_time(2.0 - 1e-12), FMI2_OK);
+        let s = fmu.get_state();
+        assert_eq!(fmu.deserialize(&fmu.serialize(s)).0, FMI2_OK, "{}", fmu.last_error());
+        // A co-simulation function is an illegal call in model exchange.
+        assert_eq!(fmu.step(2.0, 0.005), FMI2_ERROR);
+        assert!(fmu
+            .last_error()
+            .contains("fmi2DoStep: illegal call sequence (a co-simulation function"));
+    }
 }
