@@ -653,6 +653,49 @@ impl<M: Model> Instance<M> {
         (self.report(r.map(|(_, s)| s)), info)
     }
 
+    /// fmi2GetDirectionalDerivative (model exchange, where the model offers it).
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if !self.allow(Call::DirectionalDerivative) {
+            return Status::Error;
+        }
+        if self.interface != Interface::ModelExchange || !M::DIRECTIONAL_DERIVATIVES {
+            return self.fail(&format!(
+                "{F}: not supported by this FMU (providesDirectionalDerivative is false{})",
+                if M::DIRECTIONAL_DERIVATIVES {
+                    " in co-simulation"
+                } else {
+                    ""
+                }
+            ));
+        }
+        if let Err(s) = self
+            .check_vrs(VarType::Real, unknowns, F)
+            .and_then(|_| self.check_vrs(VarType::Real, knowns, F))
+        {
+            return s;
+        }
+        let status = self.refresh();
+        if status > Status::Warning {
+            return status;
+        }
+        let vals = &self.core.values;
+        match self
+            .core
+            .model
+            .directional_derivative(vals, unknowns, knowns, dv_known, out)
+        {
+            Ok(()) => status,
+            Err(why) => self.invalid_argument(F, &why),
+        }
+    }
+
     /// fmi2CompletedIntegratorStep: no model needs it (completedIntegratorStepNotNeeded); returns
     /// (enterEventMode, terminateSimulation).
     pub fn completed_integrator_step(&mut self) -> Result<(bool, bool), Status> {

@@ -153,6 +153,25 @@ pub trait Model: Clone + Serialize + DeserializeOwned + Send + 'static {
         Ok((EventInfo::default(), Status::Ok))
     }
 
+    /// Model exchange: fmi2GetDirectionalDerivative is offered (`providesDirectionalDerivative` of
+    /// `<ModelExchange>`; co-simulation does not offer it).
+    const DIRECTIONAL_DERIVATIVES: bool = false;
+
+    /// `dv_unknown = J * dv_known` with J the partial derivatives of the Real variables `unknowns` with
+    /// respect to the Real variables `knowns` (continuous states and inputs) at the current point, the
+    /// calculated values up to date. The layer has checked the value references and the lengths; the
+    /// message says which variable cannot be differentiated.
+    fn directional_derivative(
+        &self,
+        _values: &Values,
+        _unknowns: &[u32],
+        _knowns: &[u32],
+        _dv_known: &[f64],
+        _dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        Err("not supported by this FMU (providesDirectionalDerivative is false)".into())
+    }
+
     /// Extra log categories of this model (name, description), declared after the common ones.
     fn log_categories() -> &'static [(&'static str, &'static str)] {
         &[]

@@ -57,8 +57,13 @@ pub fn documentation_html<M: Model>(guid: &str) -> String {
     for para in info.documentation.split("\n\n").filter(|p| !p.trim().is_empty()) {
         h.push_str(&format!("<p>{}</p>\n", esc(para.trim())));
     }
+    let interfaces = if M::MODEL_EXCHANGE {
+        "model exchange and co-simulation"
+    } else {
+        "co-simulation"
+    };
     h.push_str(&format!(
-        "<p>FMI 2.0 co-simulation, version {}, GUID <code>{}</code>. Default experiment: {} s to {} s, step {} s.</p>\n",
+        "<p>FMI 2.0 {interfaces}, version {}, GUID <code>{}</code>. Default experiment: {} s to {} s, step {} s.</p>\n",
         esc(info.version),
         esc(guid),
         info.start_time,

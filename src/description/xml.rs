@@ -401,7 +401,7 @@ fn describe<M: Model>(guid: String, stamp: Option<&BuildStamp>) -> FmiModelDescr
             no_memory_functions: true,
             get_set_state: true,
             serialize_state: true,
-            directional_derivative: false,
+            directional_derivative: M::DIRECTIONAL_DERIVATIVES,
         }),
         co_simulation: CoSimulation {
             model_identifier: info.identifier,

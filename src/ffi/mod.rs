@@ -736,6 +736,35 @@ pub unsafe fn completed_integrator_step<M: Model>(
     }
 }
 
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknown: *const fmi2ValueReference,
+    n_unknown: usize,
+    known: *const fmi2ValueReference,
+    n_known: usize,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    unsafe {
+        guard::<M>(c, |s| {
+            let Some(u) = slice(unknown, n_unknown) else {
+                return null_arg(s, F, "vUnknown_ref");
+            };
+            let Some(k) = slice(known, n_known) else {
+                return null_arg(s, F, "vKnown_ref");
+            };
+            let Some(dk) = slice(dv_known, n_known) else {
+                return null_arg(s, F, "dvKnown");
+            };
+            let Some(du) = slice_mut(dv_unknown, n_unknown) else {
+                return null_arg(s, F, "dvUnknown");
+            };
+            status_of(s.inst.directional_derivative(u, k, dk, du))
+        })
+    }
+}
+
 pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
     unsafe { guard::<M>(c, |s| status_of(s.inst.set_time(t))) }
 }
@@ -1081,18 +1110,14 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _k: *const fmi2ValueReference,
-                _nk: usize,
-                _dk: *const fmi2Real,
-                _du: *mut fmi2Real,
+                u: *const fmi2ValueReference,
+                nu: usize,
+                k: *const fmi2ValueReference,
+                nk: usize,
+                dk: *const fmi2Real,
+                du: *mut fmi2Real,
             ) -> fmi2Status {
-                f::unsupported::<M>(
-                    c,
-                    Call::DirectionalDerivative,
-                    "providesDirectionalDerivative is false",
-                )
+                f::get_directional_derivative::<M>(c, u, nu, k, nk, dk, du)
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(

@@ -49,9 +49,10 @@ enum F {
     GetDerivatives,
     GetNominals,
     GetEventIndicators,
+    GetDirectionalDerivative,
 }
 
-const ALL: [F; 21] = [
+const ALL: [F; 22] = [
     F::SetupExperiment,
     F::EnterInitializationMode,
     F::ExitInitializationMode,
@@ -73,6 +74,7 @@ const ALL: [F; 21] = [
     F::GetDerivatives,
     F::GetNominals,
     F::GetEventIndicators,
+    F::GetDirectionalDerivative,
 ];
 
 /// The FMI 2.0 model-exchange table: in which states each call is legal (`Error` allows what
@@ -96,6 +98,7 @@ fn legal(f: F, s: S) -> bool {
         }
         F::GetDerivatives => matches!(s, EventMode | ContinuousTimeMode | Terminated),
         F::GetNominals => matches!(s, Instantiated | EventMode | ContinuousTimeMode | Terminated),
+        F::GetDirectionalDerivative => s != Instantiated,
     }
 }
 
@@ -195,7 +198,7 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                     | F::EnterContinuousTimeMode
                     | F::GetFMUstate
                     | F::DoStep
-            );
+            ) && (f != F::GetDirectionalDerivative || M::DIRECTIONAL_DERIVATIVES);
             let bad = ok && has_arguments && rng.chance(0.1);
             let mut expect = if !ok {
                 rep.illegal += 1;
@@ -437,6 +440,44 @@ pub fn run<M: Model>(seed: u64, calls: u64, stim: &mut dyn Stimulus) -> Report {
                                 }
                                 if f == F::GetNominals && x.iter().any(|&v| v <= 0.0) {
                                     return Err(format!("a nominal value <= 0: {x:?}"));
+                                }
+                            }
+                            Ok(st)
+                        }
+                        F::GetDirectionalDerivative => {
+                            // The Jacobian column of the derivatives for one state (a model without them:
+                            // the refusal names the capability flag); a value reference past the table
+                            // when bad.
+                            let pairs = continuous_states(vars);
+                            let unknowns: Vec<u32> = pairs.iter().map(|&(_, d)| d).collect();
+                            let known = if bad {
+                                vars.len() as u32 + 7
+                            } else {
+                                pairs.get(rng.below(pairs.len())).map_or(0, |&(x, _)| x)
+                            };
+                            let mut out = vec![0.0; unknowns.len()];
+                            let st = ffi::get_directional_derivative::<M>(
+                                c,
+                                unknowns.as_ptr(),
+                                unknowns.len(),
+                                &known,
+                                1,
+                                &1.0,
+                                out.as_mut_ptr(),
+                            );
+                            if ok && !bad {
+                                let t = text(&fmu);
+                                if !M::DIRECTIONAL_DERIVATIVES {
+                                    if st != FMI2_ERROR || !t.contains("providesDirectionalDerivative is false") {
+                                        return Err(format!("fmi2GetDirectionalDerivative returned {st}: {t}"));
+                                    }
+                                    return Ok(FMI2_OK);
+                                }
+                                if st > FMI2_WARNING {
+                                    return Err(format!("fmi2GetDirectionalDerivative returned {st}: {t}"));
+                                }
+                                if let Some(v) = out.iter().find(|v| !v.is_finite()) {
+                                    return Err(format!("a directional derivative {v}"));
                                 }
                             }
                             Ok(st)

@@ -30,6 +30,8 @@ def test_both_interfaces_are_in_one_description_with_one_binary(ident, request):
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == ident
     assert md.numberOfEventIndicators == 0
+    assert md.modelExchange.providesDirectionalDerivative == (ident == "ImsPlant")
+    assert not md.coSimulation.providesDirectionalDerivative
     n = {"ImsScenario": 0, "ImsController": 0, "ImsPlant": 6}[ident]
     assert md.numberOfContinuousStates == n
     if ident == "ImsPlant":

@@ -1,5 +1,5 @@
 //! ImsController.fmu: the constrained adaptive robust controller (crate `ims-control`) as a sampled-data
-//! FMI 2.0 co-simulation slave.
+//! FMI 2.0 FMU (model exchange and co-simulation).
 
 mod model;
 pub mod variables;

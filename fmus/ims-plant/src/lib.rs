@@ -1,5 +1,5 @@
 //! ImsPlant.fmu: the nonlinear cylinder-and-valves model of the IMS (crate `ims-hydraulics`) as an FMI 2.0
-//! co-simulation slave.
+//! FMU (model exchange and co-simulation).
 
 mod model;
 pub mod variables;

@@ -4,6 +4,7 @@ use ims_fmu::variables::Variable;
 use ims_fmu::{Context, Incoming, Model, ModelError, ModelInfo, Status, Values, G};
 use ims_hydraulics::equations::derivatives;
 use ims_hydraulics::integrator::{Limits, SolverError};
+use ims_hydraulics::jacobian::directional_derivative;
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance};
 use serde::{Deserialize, Serialize};
 
@@ -21,7 +22,7 @@ static INFO: ModelInfo = ModelInfo {
     variable_step_size: true,
     documentation: "The paper's cylinder model, eqs. (1)-(4): m*x_ddot = P1*A1 - P2*A2 - b*x_dot + F_ext; V1/beta_e*dP1/dt = -A1*x_dot + Q1; V2/beta_e*dP2/dt = A2*x_dot + Q2; V1 = V01 + A1*x, V2 = V02 + A2*(x_max - x). Both valves follow one convention: u > 0 connects the chamber to supply (dP = Ps - P), u < 0 to tank (dP = P - Pt), and Q1, Q2 are the flows into the chambers.\n\n\
 Made numerically robust: a regularized orifice q_i = kv_i*u_i*dP/(dP^2 + p_cr^2)^(1/4) with dP kept signed, so a chamber above supply pushes oil back; a smooth cavitation floor p_min; chamber volumes floored at V_min; end stops at 0 and x_max (spring k_stop plus damper c_stop); an optional first-order spool lag tau_spool.\n\n\
-Model exchange (the same binary): the continuous states are x, x_dot, P1, P2, s1, s2 with the derivatives x_dot, x_ddot, der_P1, der_P2, der_s1, der_s2, and nominal values x_max, 1 m/s, Ps, Ps, 1, 1 for scaling; with tau_spool = 0 the spool states are inert (derivative 0). The importer's solver integrates them; the parameter tolerance and the solver statistics belong to co-simulation. There are no events: the end stops and the cavitation barrier are smooth.\n\n\
+Model exchange (the same binary): the continuous states are x, x_dot, P1, P2, s1, s2 with the derivatives x_dot, x_ddot, der_P1, der_P2, der_s1, der_s2, and nominal values x_max, 1 m/s, Ps, Ps, 1, 1 for scaling; with tau_spool = 0 the spool states are inert (derivative 0). fmi2GetDirectionalDerivative gives the Jacobian of the derivatives (and of Q1, Q2) with respect to the states and the inputs, analytic (forward mode), for the importer's stiff solver. The importer's solver integrates them; the parameter tolerance and the solver statistics belong to co-simulation. There are no events: the end stops and the cavitation barrier are smooth.\n\n\
 Inside each fmi2DoStep an error-controlled Dormand-Prince 5(4) integrator advances the state with the inputs held over the step; the internal step size is carried over from step to step and is part of the FMU state (a very short step does not shrink it for the next one). A step that needs more than 200000 internal steps, or internal steps shorter than 1e-12 times the communication step (the documented limits, met e.g. by a communication step of hours), is not taken: fmi2DoStep returns fmi2Discard with a message, the state stays as it was, and fmi2GetRealStatus(fmi2LastSuccessfulTime) gives the step's start.\n\n\
 Inputs the plant cannot take are refused when they are set: NaN or infinite values and an F_ext beyond the plausibility bound F_ext_max make fmi2SetReal return fmi2Discard with a message naming the input and its value; the previous value is kept and the instance stays usable. Impossible parameters (e.g. P2_0 above Ps, an initial load that P2_0 cannot hold at rest) make fmi2ExitInitializationMode fail with a message naming the culprit and its value.",
 };
@@ -271,6 +272,61 @@ impl Model for PlantModel {
         self.plant.state = PlantState::from_array(&y);
     }
 
+    const DIRECTIONAL_DERIVATIVES: bool = true;
+
+    fn directional_derivative(
+        &self,
+        v: &Values,
+        unknowns: &[u32],
+        knowns: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        const STATES: [u32; 6] = [vr::X, vr::X_DOT, vr::P1, vr::P2, vr::S1, vr::S2];
+        let name = |r: u32| VARIABLES[r as usize].name;
+        let mut dx = [0.0; 6];
+        let mut du = PlantInputs::default();
+        for (&k, &d) in knowns.iter().zip(dv_known) {
+            match k {
+                vr::U_V1 => du.u_v1 += d,
+                vr::U_V2 => du.u_v2 += d,
+                vr::F_EXT => du.F_ext += d,
+                _ => match STATES.iter().position(|&s| s == k) {
+                    Some(i) => dx[i] += d,
+                    None => {
+                        return Err(format!(
+                            "known '{}' is neither a continuous state nor an input",
+                            name(k)
+                        ))
+                    }
+                },
+            }
+        }
+        let inputs = read_inputs(v).map_err(|e| e.to_string())?;
+        let (j, jq) = directional_derivative(&self.params, &self.plant.state, &inputs, &dx, &du);
+        for (&u, out) in unknowns.iter().zip(dv_unknown.iter_mut()) {
+            *out = match u {
+                // x_dot is der(x) and a state: both give the velocity's direction.
+                vr::X_DOT => j[0],
+                vr::X_DDOT => j[1],
+                vr::DER_P1 => j[2],
+                vr::DER_P2 => j[3],
+                vr::DER_S1 => j[4],
+                vr::DER_S2 => j[5],
+                vr::Q1 => jq[0],
+                vr::Q2 => jq[1],
+                vr::X | vr::P1 | vr::P2 | vr::S1 | vr::S2 => STATES.iter().position(|&s| s == u).map_or(0.0, |i| dx[i]),
+                _ => {
+                    return Err(format!(
+                        "unknown '{}' is not a state, a derivative or a flow of the plant",
+                        name(u)
+                    ))
+                }
+            };
+        }
+        Ok(())
+    }
+
     fn nominals(&self, v: &Values, out: &mut [f64]) {
         // The scales of the integrator's own tolerance: x_max, 1 m/s, Ps, Ps, 1, 1.
         let p = read_parameters(v).map_or(self.params, |p| p.plant);
@@ -352,6 +408,95 @@ mod tests {
             "{e}"
         );
         assert_eq!(fmu.get_real(vr::X).1, before, "state unchanged");
+    }
+
+    /// fmi2GetDirectionalDerivative in model exchange: every column of the Jacobian of the derivatives
+    /// with respect to the states and the inputs against central differences of fmi2GetDerivatives,
+    /// through the C ABI; refused in co-simulation and for a parameter as a known.
+    #[test]
+    fn the_jacobian_through_the_c_abi_matches_differences_of_the_derivatives() {
+        use ims_fmu::ffi::types::{fmi2EventInfo, FMI2_MODEL_EXCHANGE};
+        use ims_fmu::ffi::{
+            enter_continuous_time_mode, get_derivatives, get_directional_derivative, new_discrete_states,
+            set_continuous_states,
+        };
+        let fmu = Fmu::<PlantModel>::new_for(false, FMI2_MODEL_EXCHANGE);
+        assert_eq!(fmu.setup(), FMI2_OK);
+        assert_eq!(fmu.enter(), FMI2_OK);
+        assert_eq!(fmu.set_reals(&[vr::TAU_SPOOL, vr::F_C], &[0.01, 200.0]), FMI2_OK);
+        assert_eq!(fmu.exit(), FMI2_OK);
+        let c = fmu.c;
+        let mut info = fmi2EventInfo::default();
+        let u = [vr::U_V1, vr::U_V2, vr::F_EXT];
+        let states = [vr::X, vr::X_DOT, vr::P1, vr::P2, vr::S1, vr::S2];
+        let ders = [vr::X_DOT, vr::X_DDOT, vr::DER_P1, vr::DER_P2, vr::DER_S1, vr::DER_S2];
+        let x = [0.3, 0.12, 7e6, 3e6, 0.2, -0.3];
+        let nominal = [0.6, 1.0, 20e6, 20e6, 1.0, 1.0];
+        unsafe {
+            assert_eq!(new_discrete_states::<PlantModel>(c, &mut info), FMI2_OK);
+            assert_eq!(fmu.set_reals(&u, &[0.4, -0.35, -8e3]), FMI2_OK);
+            assert_eq!(enter_continuous_time_mode::<PlantModel>(c), FMI2_OK);
+            let der_at = |y: &[f64; 6]| {
+                let mut d = [0.0; 6];
+                assert_eq!(set_continuous_states::<PlantModel>(c, y.as_ptr(), 6), FMI2_OK);
+                assert_eq!(get_derivatives::<PlantModel>(c, d.as_mut_ptr(), 6), FMI2_OK);
+                d
+            };
+            for (j, known) in states.iter().chain(&u).enumerate() {
+                let mut col = [0.0; 6];
+                assert_eq!(set_continuous_states::<PlantModel>(c, x.as_ptr(), 6), FMI2_OK);
+                let st =
+                    get_directional_derivative::<PlantModel>(c, ders.as_ptr(), 6, known, 1, &1.0, col.as_mut_ptr());
+                assert_eq!(st, FMI2_OK, "{}", fmu.last_error());
+                let fd: [f64; 6] = if j < 6 {
+                    let h = 1e-7 * nominal[j];
+                    let (mut a, mut b) = (x, x);
+                    a[j] += h;
+                    b[j] -= h;
+                    let (da, db) = (der_at(&a), der_at(&b));
+                    std::array::from_fn(|i| (da[i] - db[i]) / (2.0 * h))
+                } else {
+                    let base = [0.4, -0.35, -8e3];
+                    let h = if j < 8 { 1e-7 } else { 1e-2 };
+                    let (mut a, mut b) = (base, base);
+                    a[j - 6] += h;
+                    b[j - 6] -= h;
+                    assert_eq!(fmu.set_reals(&u, &a), FMI2_OK);
+                    let da = der_at(&x);
+                    assert_eq!(fmu.set_reals(&u, &b), FMI2_OK);
+                    let db = der_at(&x);
+                    assert_eq!(fmu.set_reals(&u, &base), FMI2_OK);
+                    std::array::from_fn(|i| (da[i] - db[i]) / (2.0 * h))
+                };
+                for i in 0..6 {
+                    let scale = fd[i].abs().max(col[i].abs()).max(1e-9);
+                    assert!(
+                        (col[i] - fd[i]).abs() <= 1e-5 * scale + 1e-9,
+                        "d {} / d {}: analytic {} vs differences {}",
+                        VARIABLES[ders[i] as usize].name,
+                        VARIABLES[*known as usize].name,
+                        col[i],
+                        fd[i]
+                    );
+                }
+            }
+            let mut out = [0.0];
+            let st = get_directional_derivative::<PlantModel>(c, ders.as_ptr(), 1, &vr::M, 1, &1.0, out.as_mut_ptr());
+            assert_eq!(st, FMI2_ERROR);
+            assert!(fmu
+                .last_error()
+                .contains("known 'm' is neither a continuous state nor an input"));
+        }
+        let cs = Fmu::<PlantModel>::new(false);
+        cs.init();
+        let mut out = [0.0];
+        let st = unsafe {
+            get_directional_derivative::<PlantModel>(cs.c, &vr::X_DDOT, 1, &vr::F_EXT, 1, &1.0, out.as_mut_ptr())
+        };
+        assert_eq!(st, FMI2_ERROR);
+        assert!(cs
+            .last_error()
+            .contains("providesDirectionalDerivative is false in co-simulation"));
     }
 
     #[test]

@@ -20,6 +20,7 @@
 
 pub mod equations;
 pub mod integrator;
+pub mod jacobian;
 pub mod orifice;
 pub mod params;
 pub mod plant;
@@ -28,6 +29,7 @@ pub mod state;
 
 pub use equations::derivatives;
 pub use integrator::{Limits, SolverError, StepStats};
+pub use jacobian::directional_derivative;
 pub use params::{ParamError, PlantParams};
 pub use plant::{Plant, SolverTotals, Tolerance, DEFAULT_TOLERANCE};
 pub use state::{Aux, PlantInputs, PlantState, StateDerivative};
