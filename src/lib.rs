@@ -1,4 +1,4 @@
-//! ims-fmu: the generic FMI 2.0 co-simulation export layer shared by the project's FMUs.
+//! ims-fmu: the generic FMI 2.0 export layer (co-simulation and model exchange) shared by the project's FMUs.
 //!
 //! A model implements [`model::Model`] (its variable table, initialization, step and state, no C types)
 //! and expands [`export_fmi2!`] in its cdylib. This crate holds the state machine ([`instance`]), the C

@@ -29,8 +29,9 @@
 //! Each declaration is `input`, `output` or `parameter`, the FMI name, optionally `=> path` (the field
 //! in the view, `a.b` for nested structs; default: the name), the type (`Real`, `Real\[N\]`, `Integer`,
 //! `Boolean`, `String`), optionally the variability (`fixed`, `tunable`, `discrete`, `continuous`), the
-//! start value, then `unit`, `display`, `range lo..=hi`, `min`, `max` and `depends` (`inputs`, or a
-//! list). Doc comments are the description.
+//! start value, then `unit`, `display`, `range lo..=hi`, `min`, `max`, `depends` (`inputs`, or a
+//! list), `derivative x` (model exchange: this variable is the time derivative of the continuous state
+//! `x`) and `nominal e` (the nominal value for scaling). Doc comments are the description.
 //!
 //! It generates, in the invoking module: `mod vr` with one `u32` constant per declaration (value
 //! references in declaration order, unique across types), `static VARIABLES` (the table the FMI layer,
