@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{27a27770-ff7f-169f-2ed6-d722ee4ee99f}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsScenario" guid="{10f27aad-381a-cec9-594c-652c4e541e6c}" description="Reference trajectories and external loads of the three cases of the constrained ARC IMS study" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ImsScenario" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsScenario" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -17,6 +17,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -60,6 +63,12 @@
     </ScalarVariable>
     <ScalarVariable name="t_load" valueReference="10" description="Case 4: time the load F_load is applied" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="1000000" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="load" valueReference="11" description="External load in place of the case's: 1 = the case's own (case 4: F_load from t_load); 2 = F_load from t_load on, 0 before, on any case's trajectory; 3 = F_load*sin(2*pi*load_frequency*(t - t_load)) from t_load on, 0 before (a load that changes sign mid-stroke)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="load_frequency" valueReference="12" description="Frequency of the sine load (load = 3), in Hz" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/s" min="0" max="1000" start="0.4"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -34,6 +34,8 @@ from external import require
 from fmpy import read_model_description
 from test_fmu_conformance import COMMON, COSIM, MODEL_EXCHANGE
 
+from ims_cosim.cases import STOP
+
 REL_TOL = 1e-9
 IDENTS = {"scenario": "ImsScenario", "controller": "ImsController", "plant": "ImsPlant"}
 VARS = {
@@ -88,7 +90,7 @@ def _compile(platform):
     return out
 
 
-def _config(work, platform, path, stop=7.0, interface="cs"):
+def _config(work, platform, path, stop=STOP[1], interface="cs"):
     """Writes the harness configuration: library paths (relative to `work`), GUIDs, value references."""
     ext = PLATFORMS[platform][3]
     lines = ["case=1", "mode=1", f"stop={stop}", "step=0.005", f"interface={interface}"]

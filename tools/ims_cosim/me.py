@@ -21,7 +21,8 @@ from fmpy.fmi2 import FMU2Model
 from fmpy.sundials import CVodeSolver
 
 from . import ssv
-from .cosim import COLUMNS, CTRL_OUT, FMU_DIR, PLANT_OUT, SCEN_OUT, STOP
+from .cases import STOP
+from .cosim import COLUMNS, CTRL_OUT, FMU_DIR, PLANT_OUT, SCEN_OUT
 
 #: The solver's relative tolerance; absolute ones are rtol times the plant's nominal values.
 RTOL = 1e-10

@@ -88,7 +88,9 @@ pub struct RunConfig {
     /// Stop time \[s\]; default: the case's own length.
     #[serde(default)]
     pub stop: Option<f64>,
-    /// Parameter overrides by variable name.
+    /// Parameter overrides by variable name (ImsScenario's other than `case`: its `load` on any case, say).
+    #[serde(default)]
+    pub scenario: BTreeMap<String, Value>,
     #[serde(default)]
     pub plant: BTreeMap<String, Value>,
     #[serde(default)]
@@ -104,14 +106,9 @@ pub struct RunConfig {
     pub record: Vec<String>,
 }
 
-/// Each case's length \[s\], as in the paper.
+/// Each case's length \[s\] (crate `ims-cases`).
 pub fn case_stop(case: i32) -> Option<f64> {
-    match case {
-        1 => Some(7.0),
-        2 => Some(7.5),
-        3 => Some(4.0),
-        _ => None,
-    }
+    ims_cases::Case::from_number(case.into()).map(ims_cases::Case::stop_time)
 }
 
 impl RunConfig {

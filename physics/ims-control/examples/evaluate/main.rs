@@ -61,14 +61,31 @@ fn set(cp: &mut ControllerParams, kv: &str) {
         "p2_band" => cp.flow.p2_band = x,
         "kf_hold" => cp.flow.kf_hold = x,
         "z1_lp" => cp.flow.z1_lp = x,
+        "dp_meter_out" => cp.flow.dp_meter_out = x,
+        "p2_fall" => cp.flow.p2_fall = x,
+        "ki_hold" => cp.flow.ki_hold = x,
+        "z_i" => cp.flow.z_i = x,
+        "v_i_max" => cp.flow.v_i_max = x,
+        "v_stuck" => cp.flow.v_stuck = x,
+        "gamma_ov1" => cp.flow.gamma_ov1 = x,
+        "gamma_ov2" => cp.flow.gamma_ov2 = x,
+        "ov_max" => cp.flow.ov_max = x,
+        "z_ov" => cp.flow.z_ov = x,
+        "overlap" => cp.overlap = x,
+        "P_eps" => cp.P_eps = x,
         _ => panic!("unknown parameter {k}"),
     }
 }
 
 fn with_sensing(cp: &ControllerParams, name: &str) -> ControllerParams {
     let mut c = *cp;
-    if name == "S1" {
-        c.velocity_source = VelocitySource::Estimated;
+    for (k, &v) in sets().sensing.get(name).map(|s| &s.controller).into_iter().flatten() {
+        match k.as_str() {
+            "velocity_source" => {
+                c.velocity_source = VelocitySource::try_from(v as i32).expect("sensing: velocity_source code")
+            }
+            other => panic!("sensing.{name}.controller: the harness does not set {other}"),
+        }
     }
     if std::env::var("NO_DELAY_COMP").is_err() {
         c.meas_delay = sensing(name).delay as u32;
