@@ -307,6 +307,41 @@ mod tests {
         assert_eq!(unsafe { ims_fmu::ffi::set_fmu_state::<Scenario>(fmu.c, s) }, FMI2_ERROR);
     }
 
+    /// Model exchange's time events: the case's breakpoints, and the start of a load that replaces the
+    /// case's; between events the segment of the last one holds even where the solver probes beyond.
+    #[test]
+    fn time_events_are_the_breakpoints_and_the_start_of_an_overriding_load() {
+        use crate::variables::vr;
+        use ims_fmu::ffi::types::{fmi2EventInfo, FMI2_MODEL_EXCHANGE};
+        let fmu = Fmu::<Scenario>::new_for(false, FMI2_MODEL_EXCHANGE);
+        assert_eq!(fmu.setup(), FMI2_OK);
+        assert_eq!(fmu.enter(), FMI2_OK);
+        assert_eq!(fmu.set_int(vr::LOAD, 2), FMI2_OK);
+        assert_eq!(fmu.set_reals(&[vr::T_LOAD, vr::F_LOAD], &[1.234, -7e3]), FMI2_OK);
+        assert_eq!(fmu.exit(), FMI2_OK);
+        let mut events = Vec::new();
+        let mut info = fmi2EventInfo::default();
+        unsafe {
+            loop {
+                assert_eq!(ims_fmu::ffi::new_discrete_states::<Scenario>(fmu.c, &mut info), FMI2_OK);
+                if info.nextEventTimeDefined == 0 {
+                    break;
+                }
+                let t = info.nextEventTime;
+                events.push(t);
+                assert_eq!(ims_fmu::ffi::enter_continuous_time_mode::<Scenario>(fmu.c), FMI2_OK);
+                // Probing past the event shows the load of the segment before it.
+                assert_eq!(ims_fmu::ffi::set_time::<Scenario>(fmu.c, t + 0.01), FMI2_OK);
+                let before = fmu.get_real(vr::F_EXT).1;
+                assert_eq!(before, if t <= 1.234 { 0.0 } else { -7e3 }, "probing past {t}");
+                assert_eq!(ims_fmu::ffi::set_time::<Scenario>(fmu.c, t), FMI2_OK);
+                assert_eq!(ims_fmu::ffi::enter_event_mode::<Scenario>(fmu.c), FMI2_OK);
+            }
+        }
+        assert_eq!(events, [1.234, 2.0, 3.6, 5.2]);
+        assert_eq!(fmu.get_real(vr::F_EXT).1, -7e3);
+    }
+
     /// fmi2SetTime obeys the rules of a communication point: finite, never before the start time, a time
     /// within the tolerance before it counts as the start time (a state taken then restores).
     #[test]
