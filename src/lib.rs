@@ -1,4 +1,4 @@
-//! ims-fmu: the generic FMI 2.0 co-simulation export layer shared by the project's FMUs.
+//! ims-fmu: the generic FMI 2.0 export layer (co-simulation and model exchange) shared by the project's FMUs.
 //!
 //! A model implements [`model::Model`] (its variable table, initialization, step and state, no C types)
 //! and expands [`export_fmi2!`] in its cdylib. This crate holds the state machine ([`instance`]), the C
@@ -35,8 +35,9 @@ pub use fmt::G;
 pub use ims_fmu_macros::variables;
 pub use instance::Instance;
 pub use log::{Log, LogSink};
+pub use machine::Interface;
 pub use machine::Phase;
-pub use model::{Context, Model, ModelError, ModelInfo};
+pub use model::{Context, EventInfo, Model, ModelError, ModelInfo};
 pub use status::Status;
 pub use values::Incoming;
 pub use values::Values;
