@@ -44,15 +44,15 @@ def test_every_run_runs(quick):
 
 
 def _param(key):
-    """A target; one the sets document as not met (out_of_reach) is an expected failure, strict: the test
+    """A target; one the sets document as not met (not_met) is an expected failure, strict: the test
     fails once the target is met, so that the documentation is brought up to date."""
-    if key in RM.OUT_OF_REACH:
-        return pytest.param(key, marks=pytest.mark.xfail(reason=RM.OUT_OF_REACH[key], strict=True))
+    if key in RM.NOT_MET:
+        return pytest.param(key, marks=pytest.mark.xfail(reason=RM.NOT_MET[key], strict=True))
     return key
 
 
 def test_every_documented_exception_is_a_target():
-    assert set(RM.OUT_OF_REACH) <= set(KEYS), set(RM.OUT_OF_REACH) - set(KEYS)
+    assert set(RM.NOT_MET) <= set(KEYS), set(RM.NOT_MET) - set(KEYS)
 
 
 @pytest.mark.parametrize("key", [_param(k) for k in KEYS])

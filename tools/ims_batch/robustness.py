@@ -519,8 +519,8 @@ def text_table(rows):
     lines = [head, "-" * len(head)]
     for r in rows:
         cells = "".join(f" {RM.fmt(r.values[k], r.unit) if k in r.values else '-':>{W_VAL}s}" for k in COLS)
-        # A target the sets document as not met reads "out" (docs/robustness.md), any other miss "FAIL".
-        miss = "out" if r.key in RM.OUT_OF_REACH else "FAIL"
+        # A target the sets document as not met reads "open" (docs/robustness.md), any other miss "FAIL".
+        miss = "open" if r.key in RM.NOT_MET else "FAIL"
         verdict = " ".join(("ok" if r.passed[m] else miss) for m in MASTERS if m in r.passed) or "info"
         metric = r.metric + (f" ({r.unit})" if r.unit and r.unit != "plants" else "")
         lines.append(
@@ -538,7 +538,7 @@ def markdown_table(rows):
         for k in COLS:
             v = RM.fmt(r.values[k], r.unit) if k in r.values else "–"
             if k[0] == 1 and k[1] in r.passed:
-                known = "*" if r.key in RM.OUT_OF_REACH else ""
+                known = "*" if r.key in RM.NOT_MET else ""
                 v = f"{v} {'✓' if r.passed[k[1]] else '**✗**' + known}"
             cells.append(v)
         metric = r.metric + (f" ({r.unit})" if r.unit and r.unit != "plants" else "")
@@ -690,12 +690,12 @@ def main(argv=None):
     if len(o.errors) > 10:
         print(f"  ... and {len(o.errors) - 10} more failed runs (runs.csv, column error)")
     n = sum(bool(r.passed) for r in o.rows)
-    known = [r for r in o.failed if r.key in RM.OUT_OF_REACH]
+    known = [r for r in o.failed if r.key in RM.NOT_MET]
     if known:
-        print(f"\n{len(known)} of {n} target rows are not met, as documented ('out'; docs/robustness.md):")
+        print(f"\n{len(known)} of {n} target rows are not met, as documented ('open'; docs/robustness.md):")
         for r in known:
-            print(f"  {r.key} [{', '.join(RM.MASTER_TAG[m] for m in r.failed)}]: {RM.OUT_OF_REACH[r.key]}")
-    unexpected = [r for r in o.failed if r.key not in RM.OUT_OF_REACH]
+            print(f"  {r.key} [{', '.join(RM.MASTER_TAG[m] for m in r.failed)}]: {RM.NOT_MET[r.key]}")
+    unexpected = [r for r in o.failed if r.key not in RM.NOT_MET]
     if unexpected:
         print(f"\n{len(unexpected)} of {n} target rows FAIL for C1:")
         for r in unexpected:

@@ -47,7 +47,7 @@ CASE3_SETTLE_BY, CASE3_FINAL = 2.5, 0.1e-3  # Case 3: within 0.5 mm of the targe
 REAL_RMS, REAL_END = 0.3e-3, 50e-6  # realism: Case 1 RMS over [2, 7] s; |x - x_d| at the end, Cases 1, 3 (m)
 IFACE_JUMP, IFACE_OVERSHOOT, IFACE_MAX_E = 0.1, 1.0e-3, 2.0e-3  # re-enabling step of u_v1; overshoot; mode switch
 V_MAX_LOWERED = SETS["interface"]["v_max"]["events"][0]["controller"]["v_max"]  # m/s
-OUT_OF_REACH = dict(SETS.get("out_of_reach", {}))  # target key -> why the default controller does not meet it
+NOT_MET = dict(SETS.get("not_met", {}))  # target key -> why the default controller does not meet it
 MARGIN_RMS = 2.0e-3
 MARGIN_P_MAX = PS
 MARGIN_LOAD_FINAL = 0.10
@@ -914,7 +914,7 @@ def rows_mc(records):
 
 
 def rows_references(records, idx):
-    """Real references: per group, C1 under both masters (groups listed as reported: the RMS reported)."""
+    """Real references: per group, C1 under both masters."""
     rows = []
     for group, case in _groups(records, "references"):
         ms = _masters(records, "references", group)
@@ -988,8 +988,7 @@ def rows_references(records, idx):
                 lambda v: v == 0,
             ),
         ]
-        reported = REFS["reported"].get(group, [])
-        rows += [reported_only(r) if r.key.rsplit(".", 1)[-1] in reported else r for r in group_rows]
+        rows += group_rows
     return rows
 
 
