@@ -11,7 +11,7 @@ use serde_json::Value;
 /// Values differing from `x` that a field of its JSON shape may take (x*1.5 + 0.3125 is a fixed point
 /// only at -0.625).
 fn changed(x: &Value) -> Vec<Value> {
-    const VARIANTS: [&str; 9] = [
+    const VARIANTS: [&str; 11] = [
         "C1",
         "C2",
         "C3",
@@ -21,6 +21,8 @@ fn changed(x: &Value) -> Vec<Value> {
         "Flow",
         "Input",
         "Estimated",
+        "Position",
+        "Velocity",
     ];
     match x {
         Value::Number(n) if n.is_u64() => vec![Value::from(n.as_u64().unwrap_or(0) + 1)],
