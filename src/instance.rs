@@ -212,13 +212,18 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    pub fn enter_initialization_mode(&mut self) -> Status {
-        if !self.allow(Call::EnterInitializationMode) {
+    /// A call whose only effect is a new phase (once the state table allows it).
+    fn enter(&mut self, call: Call, phase: Phase) -> Status {
+        if !self.allow(call) {
             return Status::Error;
         }
-        self.core.phase = Phase::InitializationMode;
+        self.core.phase = phase;
         self.core.dirty = true;
         Status::Ok
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> Status {
+        self.enter(Call::EnterInitializationMode, Phase::InitializationMode)
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
@@ -602,21 +607,11 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn enter_event_mode(&mut self) -> Status {
-        if !self.allow(Call::EnterEventMode) {
-            return Status::Error;
-        }
-        self.core.phase = Phase::EventMode;
-        self.core.dirty = true;
-        Status::Ok
+        self.enter(Call::EnterEventMode, Phase::EventMode)
     }
 
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        if !self.allow(Call::EnterContinuousTimeMode) {
-            return Status::Error;
-        }
-        self.core.phase = Phase::ContinuousTimeMode;
-        self.core.dirty = true;
-        Status::Ok
+        self.enter(Call::EnterContinuousTimeMode, Phase::ContinuousTimeMode)
     }
 
     /// fmi2NewDiscreteStates: the model's event update at the current time. On an error the instance is

@@ -68,6 +68,21 @@ def _raw(dll, name, proto):
     return proto(ctypes.cast(getattr(dll, name), c_void_p).value)
 
 
+def set_by_name(f, params):
+    """Sets `params` ({name: value}) on `f`, an instance with `md`, `vars` and an fmpy `fmu` (co-simulation or
+    model exchange), each value converted to its variable's type."""
+    for name, value in params.items():
+        if name not in f.vars:
+            raise KeyError(f"{f.md.modelName} has no variable '{name}'")
+        v = f.vars[name]
+        if v.type == "Integer":
+            f.fmu.setInteger([v.valueReference], [int(value)])
+        elif v.type == "Boolean":
+            f.fmu.setBoolean([v.valueReference], [bool(value)])
+        else:
+            f.fmu.setReal([v.valueReference], [float(value)])
+
+
 class _Fmu:
     """One packaged FMU, extracted and instantiated once, reset between runs."""
 
@@ -100,16 +115,7 @@ class _Fmu:
         return arr, ctypes.addressof(arr)
 
     def set_params(self, params):
-        for name, value in params.items():
-            if name not in self.vars:
-                raise KeyError(f"{self.md.modelName} has no variable '{name}'")
-            v = self.vars[name]
-            if v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setReal([v.valueReference], [float(value)])
+        set_by_name(self, params)
 
     def begin(self):
         """The instance as right after instantiation, ready for parameters."""

@@ -22,7 +22,7 @@ from fmpy.sundials import CVodeSolver
 
 from . import ssv
 from .cases import STOP
-from .cosim import COLUMNS, CTRL_OUT, FMU_DIR, PLANT_OUT, SCEN_OUT
+from .cosim import COLUMNS, CTRL_OUT, FMU_DIR, PLANT_OUT, SCEN_OUT, set_by_name
 
 #: The solver's relative tolerance; absolute ones are rtol times the plant's nominal values.
 RTOL = 1e-10
@@ -50,16 +50,7 @@ class _Model:
         return [self.vars[n].valueReference for n in names]
 
     def set_params(self, params):
-        for name, value in params.items():
-            if name not in self.vars:
-                raise KeyError(f"{self.md.modelName} has no variable '{name}'")
-            v = self.vars[name]
-            if v.type == "Integer":
-                self.fmu.setInteger([v.valueReference], [int(value)])
-            elif v.type == "Boolean":
-                self.fmu.setBoolean([v.valueReference], [bool(value)])
-            else:
-                self.fmu.setReal([v.valueReference], [float(value)])
+        set_by_name(self, params)
 
     def event_iteration(self):
         """fmi2NewDiscreteStates until converged; the next time event (inf if none)."""

@@ -74,12 +74,30 @@ impl LoadOverride {
     }
 }
 
-impl Run {
-    /// Where segments of x_d or F_ext start: the time events of model exchange (the case's own, and the
-    /// start of a load that replaces the case's).
-    fn breakpoints(self) -> Vec<f64> {
-        let mut b = match self.motion {
-            Motion::Paper(n) => Case::from_number(n.into()).map_or_else(Vec::new, Case::breakpoints),
+/// What a [`Motion`] runs, as `ims_cases` has it.
+enum Path {
+    Case(Case),
+    Move(Move),
+}
+
+impl Motion {
+    /// The user's own move as the state keeps it.
+    fn own(m: &Move) -> Motion {
+        Motion::Own {
+            x_start: m.x_start,
+            x_end: m.x_end,
+            t_start: m.t_start,
+            v: m.v,
+            a: m.a,
+            f_load: m.f_load,
+            t_load: m.t_load,
+        }
+    }
+
+    /// The paper's case or the move; None for a case number that names none.
+    fn path(self) -> Option<Path> {
+        match self {
+            Motion::Paper(n) => Case::from_number(n.into()).map(Path::Case),
             Motion::Own {
                 x_start,
                 x_end,
@@ -88,7 +106,7 @@ impl Run {
                 a,
                 f_load,
                 t_load,
-            } => Move {
+            } => Some(Path::Move(Move {
                 x_start,
                 x_end,
                 t_start,
@@ -96,8 +114,19 @@ impl Run {
                 a,
                 f_load,
                 t_load,
-            }
-            .breakpoints(),
+            })),
+        }
+    }
+}
+
+impl Run {
+    /// Where segments of x_d or F_ext start: the time events of model exchange (the case's own, and the
+    /// start of a load that replaces the case's).
+    fn breakpoints(self) -> Vec<f64> {
+        let mut b = match self.motion.path() {
+            Some(Path::Case(c)) => c.breakpoints(),
+            Some(Path::Move(m)) => m.breakpoints(),
+            None => Vec::new(),
         };
         if self.load != LoadOverride::Case {
             b.push(self.load.load().start());
@@ -108,26 +137,9 @@ impl Run {
     }
 
     fn reference(self, t: f64) -> Option<ims_cases::Reference> {
-        let r = match self.motion {
-            Motion::Paper(n) => Case::from_number(n.into()).map(|c| c.reference(t))?,
-            Motion::Own {
-                x_start,
-                x_end,
-                t_start,
-                v,
-                a,
-                f_load,
-                t_load,
-            } => Move {
-                x_start,
-                x_end,
-                t_start,
-                v,
-                a,
-                f_load,
-                t_load,
-            }
-            .reference(t),
+        let r = match self.motion.path()? {
+            Path::Case(c) => c.reference(t),
+            Path::Move(m) => m.reference(t),
         };
         Some(self.load.load().apply(r, t))
     }
@@ -177,15 +189,7 @@ impl Scenario {
                 t_load: p.t_load,
             };
             m.check().map_err(|e| format!("case 4: {e}"))?;
-            Motion::Own {
-                x_start: m.x_start,
-                x_end: m.x_end,
-                t_start: m.t_start,
-                v: m.v,
-                a: m.a,
-                f_load: m.f_load,
-                t_load: m.t_load,
-            }
+            Motion::own(&m)
         } else {
             Case::from_number(p.case.into())
                 .map(|c| Motion::Paper(c.number()))
