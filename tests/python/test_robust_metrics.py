@@ -287,3 +287,22 @@ def test_interface_metrics_read_the_events():
     assert m["overshoot_rest"] == pytest.approx(0.002, rel=1e-3)
     assert m["xr_dot_max_after"] == pytest.approx(0.19, abs=1e-12)
     assert "enable_jump_u1" not in RM.run_metrics(d, 1)
+
+
+def test_reference_overshoot_counts_from_the_received_set_point():
+    # x_d ramps down to 0.1 m, reaching it at 5.2 s; quantized to 1 mm it is 0.100 from 5.165 s on (below
+    # 0.1005 m). A plan that dips 0.3 mm below 0.1 m at 5.18 s passes that set-point while the smooth x_d
+    # still moves: it counts for the quantized reference, and not for the exact one (which then still moves).
+    def ramp(t):
+        return np.where(t < 5.0, 0.1025, np.where(t < 5.2, 0.1025 - 0.0125 * (t - 5.0), 0.1))
+
+    def dip(t):
+        return np.where(np.abs(t - 5.18) < 1e-9, 0.0997, ramp(t))
+
+    d = signals(x_d=ramp, x_r=dip, x=ramp)
+    q = RM.reference_metrics(d, {"quant": 1e-3})
+    assert q["ref_over"] == pytest.approx(0.3e-3, abs=1e-12)
+    assert RM.reference_metrics(d, {})["ref_over"] == 0.0
+    # The final hold still starts when the move ends: u_v1 moving before 5.2 s adds no variation.
+    d["u_v1"] = np.where(d["t"] < 5.19, np.sin(d["t"] * 100.0), 0.0)
+    assert RM.reference_metrics(d, {"quant": 1e-3})["ref_tv"] == 0.0

@@ -15,6 +15,7 @@ import numpy as np
 
 from . import metrics as M
 from .cases import STOP
+from .reference import Reference
 from .robust_sets import SETS
 
 RECORDED = ("t", "x", "x_dot", "P1", "P2", "x_d", "x_r", "x_r_dot", "z1", "u_v1", "u_v2", "F_hat", "F_ext", "fault")
@@ -110,22 +111,33 @@ def holds(m):
 def reference_metrics(d, reference=None):
     """The references set's metrics of a Case 1 run whose controller received x_d perturbed by `reference`
     ({"hold", "quant", "noise", "miss"}; the recorded x_d is the smooth one): RMS(x - x_d) over RMS_WINDOW
-    against x_d half a hold late; how far x_r passes the final set-point; the final |x - x_d| (against the
-    quantized target for a quantized reference); TV(u_v1) per second from the end of the move."""
+    against x_d half a hold late; how far x_r passes the final set-point once that is constant as received; the
+    final |x - x_d| (against the quantized target for a quantized reference); TV(u_v1) per second from the end
+    of the move."""
     ref = reference or {}
     t, x_d = d["t"], d["x_d"]
     lag = 0.5 * float(ref.get("hold", 0.0))
     late = np.interp(t - lag, t, x_d)
     w = window(d, *RMS_WINDOW)
-    moving = np.nonzero(np.diff(x_d) != 0.0)[0]
-    i_stop = int(moving[-1]) + 1 if len(moving) else 0
+    # The set-point is constant from the last change of x_d, or of x_d as received where that comes first: a
+    # quantized x_d reaches its final value before the smooth one stops (noise and missed updates are left
+    # out: they never make it constant). The final hold starts when the move ends.
+    seen = Reference({k: v for k, v in ref.items() if k in ("hold", "quant")})
+    received = np.array([seen(tk, xk) for tk, xk in zip(t, x_d)])
+
+    def last_change(x):
+        moving = np.nonzero(np.diff(x) != 0.0)[0]
+        return int(moving[-1]) + 1 if len(moving) else 0
+
+    i_stop = last_change(x_d)
+    i_const = min(i_stop, last_change(received))
     target = x_d[-1]
     q = float(ref.get("quant", 0.0))
     if q > 0.0:
         target = float(np.floor(target / q + 0.5) * q)
     before = x_d[max(i_stop - int(round(0.1 / max(t[1] - t[0], 1e-9))), 0)]
     direction = np.sign(target - before) or 1.0
-    after = slice(i_stop, None)
+    after = slice(i_const, None)
     return {
         "ref_rms": M.rms_of(d["x"][w] - late[w]),
         "ref_over": float(max(0.0, np.max(direction * (d["x_r"][after] - target)))),

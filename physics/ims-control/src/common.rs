@@ -144,7 +144,16 @@ impl Common {
         } else if p.mode.plans() {
             let xr = planner::into_stroke(&p.stroke(), self.x_r);
             let x_ref = p.stroke().clamp(r.x);
-            let st = planner::step_in_stroke(&limits(p), &p.stroke(), xr, x_ref, r.v, r.a, r.catch_up(p.ref_w))?;
+            let st = planner::step_in_stroke(
+                &limits(p),
+                &p.stroke(),
+                xr,
+                x_ref,
+                r.v,
+                r.a,
+                r.catch_up(p.ref_w),
+                r.band(p.ref_w, p.a_max - p.a_min),
+            )?;
             (xr[0], xr[1], st.xr_ddot, st.next)
         } else {
             (m.x_d, xd_dot, xd_ddot, Vector2::new(m.x_d, xd_dot))

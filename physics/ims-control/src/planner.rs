@@ -88,21 +88,61 @@ fn delta(eta: Vector2<f64>, ap: f64, am: f64, d1: f64, d2: f64) -> f64 {
     d1.max(d_mt.min(d2))
 }
 
+/// Where a plan counts as on an estimated reference: within `x` \[m\] and `v` [m/s] of it.
+///
+/// There the filter's acceleration margins above and below the fed-forward reference acceleration are
+/// both the smaller one. An estimate's position and velocity scatter around the reference's, and the
+/// filter answers each deviation at once with its margin. Near an acceleration limit the margins
+/// differ tenfold (0.1 against 1.9 m/s^2 for a reference at 0.9 m/s^2 with limits of +-1 m/s^2), so
+/// the deviations that the large margin corrects in a sample take the small one many samples: the
+/// plan drifts behind while the reference accelerates and ahead while it brakes, by millimetres. With
+/// equal margins the scatter is corrected alike in both directions and averages out. Beyond the band
+/// (catching up after a start, a hold or a jump) the full margins apply.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Band {
+    /// Position band \[m\].
+    pub x: f64,
+    /// Velocity band [m/s].
+    pub v: f64,
+}
+
+impl Band {
+    /// No band: the full margins everywhere (an exact reference).
+    pub const NONE: Band = Band { x: 0.0, v: 0.0 };
+}
+
 /// One step of the constrained filter from state `xr = [x_r(j), xr_dot(j)]` towards the reference
 /// `(x_d(j), xd_dot(j), xd_ddot(j))`.
 ///
 /// Returns `None` only if an intermediate value is not finite.
 pub fn step(lim: &Limits, xr: Vector2<f64>, x_d: f64, xd_dot: f64, xd_ddot: f64) -> Option<PlanStep> {
+    step_banded(lim, xr, x_d, xd_dot, xd_ddot, Band::NONE)
+}
+
+/// [`step`] with equal acceleration margins within `band` of the reference.
+pub fn step_banded(
+    lim: &Limits,
+    xr: Vector2<f64>,
+    x_d: f64,
+    xd_dot: f64,
+    xd_ddot: f64,
+    band: Band,
+) -> Option<PlanStep> {
     let t = lim.t_s;
     let g = 1.0 - lim.ff_guard;
     // Infeasible reference accelerations (e.g. a jump seen through differences) are clamped so the
     // margins ap, am stay strictly positive; the filter absorbs the rest.
     let xd_ddot = xd_ddot.clamp(g * lim.a_min, g * lim.a_max);
-    let ap = lim.a_max - xd_ddot;
-    let am = xd_ddot - lim.a_min;
+    let mut ap = lim.a_max - xd_ddot;
+    let mut am = xd_ddot - lim.a_min;
     // Error of eq. (10) and its transform, eq. (14).
     let r = Vector2::new(x_d, xd_dot);
     let y = xr - r;
+    if libm::fabs(y[0]) < band.x && libm::fabs(y[1]) < band.v {
+        let m = ap.min(am);
+        ap = m;
+        am = m;
+    }
     // Snapping needs the reference's next velocity within the bounds, which near a stroke end shrink
     // below the reference's own speed.
     let v_ref_next = xd_dot + t * xd_ddot;
@@ -220,6 +260,9 @@ const STOP_SLACK: f64 = 1e-9;
 ///   deceleration for a stop point that comes closer: an estimated reference's stop point jitters with
 ///   its velocity, and a plan that followed every forward jitter at full braking could not take the
 ///   backward ones back.
+///
+/// Within `band` of the reference the acceleration margins are equal ([`Band`]).
+#[allow(clippy::too_many_arguments)]
 pub fn step_in_stroke(
     lim: &Limits,
     stroke: &Stroke,
@@ -228,6 +271,7 @@ pub fn step_in_stroke(
     xd_dot: f64,
     xd_ddot: f64,
     catch_up: f64,
+    band: Band,
 ) -> Option<PlanStep> {
     let t = lim.t_s;
     let mut up = v_stop(stroke.hi - xr[0], xr[1], -lim.a_min, t);
@@ -246,7 +290,7 @@ pub fn step_in_stroke(
         v_min: lim.v_min.max(-down),
         ..*lim
     };
-    let mut st = step(&l, xr, x_d, xd_dot, xd_ddot)?;
+    let mut st = step_banded(&l, xr, x_d, xd_dot, xd_ddot, band)?;
     // Braking exactly along the curve can land a rounding error beyond the end.
     st.next[0] = stroke.clamp(st.next[0]);
     Some(st)

@@ -32,10 +32,19 @@
 //! * *Set-points.* A constant value is a rest once it outlasts twice the run before it (at once after values
 //!   that changed at every sample, or after a rest): its differences are zero and trusted, so the planner
 //!   stops on it. Until then, a value the estimate has passed in the direction of motion is given to the
-//!   planner at rest. A noisy reference at rest (no significant slope over the last [`HOLD_MAX`] samples)
-//!   holds one position.
+//!   planner at rest, and so is the value of a quantized reference whose estimate brakes to a stop within
+//!   one quantum past it (it stops there or at the next value, which releases the plan). A noisy reference
+//!   at rest (no significant slope over the last [`HOLD_MAX`] samples) holds one position.
+//! * *Leaving a level.* A value exactly equal over the last [`HOLD_MAX`] samples that changes (a quantized
+//!   reference starting to move, a noise-free set-point stepping) moves from then on: the estimate starts
+//!   at rest half-way between the two values, which the reference crossed during the last interval, and no
+//!   rest is taken before the window has seen [`HOLD_MAX`] samples of the motion.
+//! * *The planner's band.* The tracking filter's estimate of a moving reference scatters; within its
+//!   [`RefSample::band`] the planner corrects the scatter with equal margins ([`crate::planner::Band`]).
 
 use serde::{Deserialize, Serialize};
+
+use crate::planner::Band;
 
 /// Longest hold the moving mean removes, and the window of the rest test [new samples] (80 ms at
 /// T_s = 5 ms).
@@ -62,8 +71,12 @@ pub struct RefSample {
     pub v: f64,
     /// xd_ddot [m/s^2].
     pub a: f64,
-    /// Whether the reference's own differences were used (false: the tracking filter's estimate).
+    /// Whether the reference's own differences were used (false: an estimate).
     pub trusted: bool,
+    /// Whether this is the tracking filter's estimate of a moving reference (not its differences, not a
+    /// held reference's parabola, not a set-point): its velocity carries the estimate's noise, which
+    /// the planner corrects alike in both directions ([`crate::planner::Band`]).
+    pub estimated: bool,
 }
 
 impl RefSample {
@@ -74,6 +87,23 @@ impl RefSample {
     /// error of its velocity: an estimate's, or the step from one held input's extrapolation to the next.
     pub fn catch_up(&self, w: f64) -> f64 {
         libm::fabs(self.v) / w
+    }
+
+    /// Where the planner counts as on this reference ([`Band`]): for the tracking filter's estimate,
+    /// the velocity that the planner's acceleration range `a_span` = a_max - a_min [m/s^2] changes in the
+    /// estimate's time constant 1/w (`w` [rad/s]), and the distance that velocity covers in 1/w, or the
+    /// [`RefSample::catch_up`] distance if that is shorter; no band for any other reference. Wider, a plan
+    /// catching up a reference that brakes into a stop (Case 3's, faster than v_max) would brake with the
+    /// smaller margin and pass the stop.
+    pub fn band(&self, w: f64, a_span: f64) -> Band {
+        if self.estimated {
+            Band {
+                x: self.catch_up(w).min(a_span / (w * w)),
+                v: a_span / w,
+            }
+        } else {
+            Band::NONE
+        }
     }
 }
 
@@ -122,6 +152,9 @@ pub struct RefState {
     pub missed: u32,
     /// A noisy reference at rest: the position it rests at \[m\] (None while it moves).
     pub rest: Option<f64>,
+    /// New samples since the value left an exact level (saturating): it is not at rest again before
+    /// the rest test's window has seen a whole [`HOLD_MAX`] samples of the motion.
+    pub left: u32,
 }
 
 /// Gains [k1, k2, k3] of the current estimator with every pole at l = exp(-w*d): from
@@ -184,6 +217,7 @@ impl RefState {
             rough: 0,
             missed: 0,
             rest: None,
+            left: u32::MAX,
         }
     }
 
@@ -256,13 +290,28 @@ impl RefState {
         }
         // Rest test on the last HOLD_MAX samples: no significant slope. At rest the plan holds one
         // position, moved only when the samples' mean leaves it by more than its own uncertainty.
+        // A value exactly equal over the window that changes (a noise-free set-point stepping, a
+        // quantized reference leaving a level) is moving from now on: no slope test can show that as
+        // soon. The reference crossed the middle of the two values in the last interval, so the estimate
+        // starts there, at rest, and the plan starts at this sample instead of some samples later, which
+        // at the planner's acceleration limit it could not make up.
+        self.left = self.left.saturating_add(1);
+        let level = self.recent[1..].iter().all(|&x| x == self.recent[1]);
+        if self.rest.is_some() && !repeat && level {
+            self.rest = None;
+            self.left = 0;
+            self.est = [0.5 * (x_d + self.recent[1]), 0.0, 0.0];
+            self.t_est = tau - 0.5 * (tau - self.tz[1]);
+            return;
+        }
         let (mean, slope, se, se_mean) = line(&self.recent, &self.recent_t);
         let s = libm::fabs(slope);
+        let settled = self.left as usize >= HOLD_MAX;
         self.rest = match self.rest {
             Some(_) if s > REST_OUT * se || s.is_nan() => None,
             Some(x) if libm::fabs(mean - x) > REST_IN * se_mean => Some(mean),
             Some(x) => Some(x),
-            None if s <= REST_IN * se && self.n >= 4 => Some(mean),
+            None if s <= REST_IN * se && self.n >= 4 && settled => Some(mean),
             None => None,
         };
     }
@@ -283,6 +332,7 @@ impl RefState {
                     v: 0.0,
                     a: 0.0,
                     trusted: true,
+                    estimated: false,
                 };
             }
         }
@@ -333,6 +383,7 @@ impl RefState {
                 v: v + a * d,
                 a,
                 trusted: true,
+                estimated: false,
             };
         }
         if fresh {
@@ -344,6 +395,7 @@ impl RefState {
                 v: 0.0,
                 a: 0.0,
                 trusted: false,
+                estimated: false,
             };
         }
         let n_hold = self.hold();
@@ -359,16 +411,25 @@ impl RefState {
         let e = carry(self.est, t - self.t_est + lead);
         // A value that outlasts the run before it shows a reference slowing down or stopping: the plan
         // does not pass it (a quantized or held set-point is approached, never overshot).
-        if z[0] == z[1]
-            && self.run > 2 * self.runs[0]
-            && (e[0] - z[0]) * e[1] > 0.0
-            && (e[0] - z[0]) * self.changes[0] > 0.0
+        // A quantized reference braking to a stop within one quantum past its value stops at that value
+        // or at the next: the plan is given the value as a set-point, and the next value releases it.
+        let q = libm::fabs(self.changes[0]);
+        let about_to_stop = self.quantized() && e[1] * e[2] < 0.0 && e[1] * self.changes[0] > 0.0 && {
+            let past = (e[0] - z[0] - 0.5 * e[1] * e[1] / e[2]) * libm::copysign(1.0, e[1]);
+            past > 0.0 && past <= q
+        };
+        if about_to_stop
+            || z[0] == z[1]
+                && self.run > 2 * self.runs[0]
+                && (e[0] - z[0]) * e[1] > 0.0
+                && (e[0] - z[0]) * self.changes[0] > 0.0
         {
             return RefSample {
                 x: z[0],
                 v: 0.0,
                 a: 0.0,
                 trusted: false,
+                estimated: false,
             };
         }
         RefSample {
@@ -376,6 +437,7 @@ impl RefState {
             v: e[1],
             a: e[2],
             trusted: false,
+            estimated: true,
         }
     }
 
@@ -393,6 +455,7 @@ impl RefState {
                 v: 0.0,
                 a: 0.0,
                 trusted: false,
+                estimated: false,
             };
         }
         // The new samples' spacing, and the time the current value was first seen.
@@ -415,6 +478,7 @@ impl RefState {
                 v: 0.0,
                 a: 0.0,
                 trusted: false,
+                estimated: false,
             };
         }
         RefSample {
@@ -422,6 +486,7 @@ impl RefState {
             v: v(u),
             a,
             trusted: false,
+            estimated: false,
         }
     }
 

@@ -309,7 +309,7 @@ proptest! {
             let x = r(j as f64 * T);
             let xd = if j == 0 { 0.0 } else { (x - xd_prev) / T };
             let xdd = if j == 0 { 0.0 } else { (xd - xdd_prev) / T };
-            let st = planner::step_in_stroke(&l, &s, xr, x, xd, xdd, 0.0).unwrap();
+            let st = planner::step_in_stroke(&l, &s, xr, x, xd, xdd, 0.0, planner::Band::NONE).unwrap();
             prop_assert!(s.contains(st.next[0]), "x_r {} outside the stroke at sample {j}", st.next[0]);
             prop_assert!(st.xr_ddot >= a_min - 1e-9 && st.xr_ddot <= a_max + 1e-9, "acc {}", st.xr_ddot);
             prop_assert!(st.next[1] >= v_min - 1e-9 && st.next[1] <= v_max + 1e-9, "vel {}", st.next[1]);
@@ -334,11 +334,57 @@ fn a_plan_catching_up_a_braking_reference_does_not_pass_its_set_point() {
     let (mut under, mut end) = (0.0f64, xr);
     for j in 700..1400 {
         let x = r(j as f64 * T);
-        let st = planner::step_in_stroke(&l, &s, xr, x.x_d, x.x_d_dot, x.x_d_ddot, 0.0).unwrap();
+        let st = planner::step_in_stroke(&l, &s, xr, x.x_d, x.x_d_dot, x.x_d_ddot, 0.0, planner::Band::NONE).unwrap();
         xr = st.next;
         under = under.max(0.1 - xr[0]);
         end = xr;
     }
     assert!(under <= 1e-9, "x_r passes the set-point by {:.3} mm", under * 1e3);
     assert!((end[0] - 0.1).abs() < 1e-9 && end[1] == 0.0, "x_r ends at {end:?}");
+}
+
+/// Deterministic pseudo-noise, uniform in [-1, 1].
+fn lcg(seed: &mut u64) -> f64 {
+    *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    (*seed >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+#[test]
+fn equal_margins_keep_a_plan_on_a_noisy_reference_near_the_limit() {
+    // A reference accelerating at 0.9 m/s^2 (limit 1 m/s^2), seen through an estimate whose position
+    // scatters by 0.2 mm and velocity by 10 mm/s: the full margins (0.1 up, 1.9 down) correct every
+    // scatter ahead at once and every one behind slowly, so the plan falls behind; equal margins do not.
+    let l = Limits {
+        t_s: T,
+        v_min: -0.5,
+        v_max: 0.5,
+        a_min: -1.0,
+        a_max: 1.0,
+        ff_guard: 0.03,
+    };
+    let s = planner::Stroke { lo: 0.0, hi: 1.0 };
+    let lag = |band: planner::Band| {
+        let mut seed = 7u64;
+        let mut xr = Vector2::new(0.1, 0.0);
+        let mut sum = 0.0;
+        let n = 100;
+        for k in 0..n {
+            let t = k as f64 * T;
+            let (x, v) = (0.1 + 0.45 * t * t, 0.9 * t);
+            let (xn, vn) = (x + 0.2e-3 * lcg(&mut seed), v + 0.01 * lcg(&mut seed));
+            let st = planner::step_in_stroke(&l, &s, xr, xn, vn, 0.9, 0.0, band).unwrap();
+            sum += xr[0] - x;
+            xr = st.next;
+        }
+        sum / n as f64
+    };
+    let full = lag(planner::Band::NONE);
+    let equal = lag(planner::Band { x: 1e-3, v: 0.05 });
+    println!(
+        "mean error of the plan: full margins {:.3} mm, equal margins {:.3} mm",
+        full * 1e3,
+        equal * 1e3
+    );
+    assert!(full < -0.25e-3, "full margins: {:.3} mm", full * 1e3);
+    assert!(equal.abs() < 0.1e-3, "equal margins: {:.3} mm", equal * 1e3);
 }

@@ -2,7 +2,9 @@
 //! differences bit for bit; a held one is followed half a hold late; a noisy one at rest holds still; a
 //! repeated timestamp brings nothing new.
 
+use ims_control::planner::{self, Limits};
 use ims_control::reference::{RefParams, RefState};
+use nalgebra::Vector2;
 
 const T: f64 = 0.005;
 const P: RefParams = RefParams {
@@ -107,5 +109,127 @@ fn a_repeated_timestamp_brings_nothing_new() {
             assert!((r.v - 0.2).abs() < 1e-9, "t = {t}");
         }
         s = n;
+    }
+}
+
+/// `x` rounded to whole millimetres, as a set-point in mm delivers it.
+fn mm(x: f64) -> f64 {
+    (x * 1e3).round() * 1e-3
+}
+
+#[test]
+fn a_quantized_reference_leaving_a_level_moves_at_once_from_its_edge() {
+    // Up 1 mm every 15 ms to 0.5 m, 150 ms there (a turn-around), then down 1 mm every 15 ms: the first new
+    // value says the reference has just crossed 0.4995 m, and no later sample is taken for a rest at the
+    // old level.
+    let steps = |t: f64| 1e-3 * (1.0 + (t / 0.015 + 1e-9).floor());
+    let x_d = |t: f64| {
+        if t < 0.3 {
+            (0.48 + steps(t)).min(0.5)
+        } else if t < 0.45 {
+            0.5
+        } else {
+            0.5 - steps(t - 0.45)
+        }
+    };
+    let mut s = RefState::new(mm(x_d(0.0)));
+    for k in 0..150 {
+        let t = k as f64 * T;
+        let (n, r) = s.step(&P, t, 0.0, mm(x_d(t)));
+        if (t - 0.45).abs() < 1e-9 {
+            assert!(!r.trusted);
+            assert_eq!((r.x, r.v), (0.4995, 0.0), "the first new value");
+        } else if t > 0.45 {
+            assert!(
+                r.x < 0.4996 && n.rest.is_none_or(|x| x < 0.4996),
+                "t = {t}: {} {:?}",
+                r.x,
+                n.rest
+            );
+        }
+        s = n;
+    }
+}
+
+/// The plan on `x_d` as received (`seen`), from the sample at `t0` \[s\] to `t1`: how far x_r passes
+/// `target` \[m\] (moving towards it in direction `dir`) once the received value is `target`, and the
+/// plan's last state.
+fn plan_past(seen: impl Fn(f64) -> f64, t1: f64, target: f64, dir: f64) -> (f64, Vector2<f64>) {
+    let c = ims_control::ControllerParams::default();
+    let l = Limits {
+        t_s: T,
+        v_min: c.v_min,
+        v_max: c.v_max,
+        a_min: c.a_min,
+        a_max: c.a_max,
+        ff_guard: c.ff_guard,
+    };
+    let a_span = c.a_max - c.a_min;
+    let mut s = RefState::new(seen(0.0));
+    let mut xr = Vector2::new(seen(0.0), 0.0);
+    let (mut arrived, mut worst) = (false, 0.0f64);
+    for k in 0..(t1 / T).round() as usize {
+        let t = k as f64 * T;
+        let x = seen(t);
+        let (n, r) = s.step(&P, t, 0.0, x);
+        let st = planner::step_in_stroke(&l, &c.stroke(), xr, r.x, r.v, r.a, r.catch_up(P.w), r.band(P.w, a_span))
+            .expect("finite");
+        arrived |= x == target;
+        if arrived {
+            worst = worst.max(dir * (xr[0] - target));
+        }
+        xr = st.next;
+        s = n;
+    }
+    (worst, xr)
+}
+
+/// x_d as received, a function of time.
+type Seen = Box<dyn Fn(f64) -> f64>;
+
+const SHIFTS: [f64; 5] = [0.0, 0.0013, 0.0021, 0.0036, 0.0044];
+
+#[test]
+fn a_plan_on_a_millimetre_set_point_never_passes_its_final_value() {
+    // Case 1's return (0.5 m -> 0.1 m, the quintic over 1.6 s) in whole millimetres, for several phases of
+    // the samples against the move: once the received value is the final one, the plan does not pass it
+    // by more than 0.1 mm, and it comes to rest there.
+    for shift in SHIFTS {
+        let (worst, xr) = plan_past(|t| mm(0.6 - quintic(t - 0.5 - shift)), 4.0, 0.1, -1.0);
+        assert!(
+            worst <= 0.1e-3,
+            "shift {shift}: x_r passes 0.1 m by {:.3} mm",
+            worst * 1e3
+        );
+        assert!(
+            (xr[0] - 0.1).abs() < 1e-9 && xr[1].abs() < 1e-9,
+            "shift {shift}: rest at {xr:?}"
+        );
+    }
+}
+
+#[test]
+fn a_plan_catching_up_case_3_stops_on_its_target() {
+    // Case 3 cruises at 0.6 m/s, faster than v_max: the plan runs behind and must brake for the stop at
+    // 0.5 m. Exact, held for 10 ms and quantized to 0.1 mm it does not pass 0.5 m by more than 0.1 mm.
+    let x_d = |t: f64| ims_cases::Case::Three.reference(t).x_d;
+    for shift in SHIFTS {
+        let seen: [(&str, Seen); 3] = [
+            ("exact", Box::new(move |t| x_d(t - shift))),
+            (
+                "held 10 ms",
+                Box::new(move |t| x_d((t / 0.01 + 1e-9).floor() * 0.01 - shift)),
+            ),
+            ("0.1 mm", Box::new(move |t| (x_d(t - shift) * 1e4).round() * 1e-4)),
+        ];
+        for (name, f) in seen {
+            let (worst, xr) = plan_past(f, 4.0, 0.5, 1.0);
+            assert!(
+                worst <= 0.1e-3,
+                "{name}, shift {shift}: x_r passes 0.5 m by {:.3} mm",
+                worst * 1e3
+            );
+            assert!((xr[0] - 0.5).abs() < 1e-6, "{name}, shift {shift}: ends at {xr:?}");
+        }
     }
 }
