@@ -107,7 +107,7 @@ pub struct Band {
 }
 
 impl Band {
-    /// No band: the full margins everywhere (an exact reference).
+    /// No band: the full margins everywhere (an exact reference; an estimated one has `v` > 0).
     pub const NONE: Band = Band { x: 0.0, v: 0.0 };
 }
 
@@ -238,6 +238,14 @@ pub fn stop_point(lim: &Limits, x_d: f64, xd_dot: f64, xd_ddot: f64) -> Option<f
     }
 }
 
+/// Share of the braking limit at which the plan brakes for an estimated reference's stop point. The stop
+/// point x + v^2/(2a) moves by v/a times the estimate's velocity error, about 9 mm each way in Case 3 with x_d
+/// in whole millimetres (0.6 m/s braking at 1 m/s^2, 15 mm/s of scatter). Braking for it at 0.8 of the
+/// limit keeps a fifth of the deceleration to take back a jump towards the plan of a fifth of the braking
+/// distance (11 mm at 0.3 m/s); at (1 - ff_guard) every forward jump is followed and the backward ones are
+/// not, and the plan passed the stop by 5.3 mm.
+pub const ESTIMATE_BRAKE: f64 = 0.8;
+
 /// Slack of the stop-point bound \[m\]: on the reference the bound is met with equality, and rounding must
 /// not make it bind (it lets the plan pass the stop point by at most this much).
 const STOP_SLACK: f64 = 1e-9;
@@ -261,7 +269,8 @@ const STOP_SLACK: f64 = 1e-9;
 ///   its velocity, and a plan that followed every forward jitter at full braking could not take the
 ///   backward ones back.
 ///
-/// Within `band` of the reference the acceleration margins are equal ([`Band`]).
+/// Within `band` of the reference the acceleration margins are equal ([`Band`]); a band other than
+/// [`Band::NONE`] also marks an estimated reference, whose stop point is braked for at [`ESTIMATE_BRAKE`].
 #[allow(clippy::too_many_arguments)]
 pub fn step_in_stroke(
     lim: &Limits,
@@ -281,7 +290,13 @@ pub fn step_in_stroke(
     if let Some(s) = stop_point(lim, x_d, xd_dot, xd_ddot).filter(|_| at_rest || behind > catch_up) {
         let s = stroke.clamp(s);
         // A set-point's stop point is exact: brake for it at the full limit (in minimum time).
-        let k = if at_rest { 1.0 } else { 1.0 - lim.ff_guard };
+        let k = if at_rest {
+            1.0
+        } else if band.v > 0.0 {
+            ESTIMATE_BRAKE.min(1.0 - lim.ff_guard)
+        } else {
+            1.0 - lim.ff_guard
+        };
         up = up.min(v_stop(s - xr[0] + STOP_SLACK, xr[1], -lim.a_min * k, t));
         down = down.min(v_stop(xr[0] - s + STOP_SLACK, -xr[1], lim.a_max * k, t));
     }

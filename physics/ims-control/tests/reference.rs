@@ -211,16 +211,17 @@ fn a_plan_on_a_millimetre_set_point_never_passes_its_final_value() {
 #[test]
 fn a_plan_catching_up_case_3_stops_on_its_target() {
     // Case 3 cruises at 0.6 m/s, faster than v_max: the plan runs behind and must brake for the stop at
-    // 0.5 m. Exact, held for 10 ms and quantized to 0.1 mm it does not pass 0.5 m by more than 0.1 mm.
+    // 0.5 m. Exact, held for 10 ms and quantized to 0.1 mm or 1 mm it does not pass 0.5 m by more than 0.1 mm.
     let x_d = |t: f64| ims_cases::Case::Three.reference(t).x_d;
     for shift in SHIFTS {
-        let seen: [(&str, Seen); 3] = [
+        let seen: [(&str, Seen); 4] = [
             ("exact", Box::new(move |t| x_d(t - shift))),
             (
                 "held 10 ms",
                 Box::new(move |t| x_d((t / 0.01 + 1e-9).floor() * 0.01 - shift)),
             ),
             ("0.1 mm", Box::new(move |t| (x_d(t - shift) * 1e4).round() * 1e-4)),
+            ("1 mm", Box::new(move |t| mm(x_d(t - shift)))),
         ];
         for (name, f) in seen {
             let (worst, xr) = plan_past(f, 4.0, 0.5, 1.0);
