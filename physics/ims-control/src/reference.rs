@@ -288,8 +288,6 @@ impl RefState {
             self.est = [pred[0] + k[0] * r, pred[1] + k[1] * r, pred[2] + k[2] * r];
             self.t_est = tau;
         }
-        // Rest test on the last HOLD_MAX samples: no significant slope. At rest the plan holds one
-        // position, moved only when the samples' mean leaves it by more than its own uncertainty.
         // A value exactly equal over the window that changes (a noise-free set-point stepping, a
         // quantized reference leaving a level) is moving from now on: no slope test can show that as
         // soon. The reference crossed the middle of the two values in the last interval, so the estimate
@@ -304,6 +302,8 @@ impl RefState {
             self.t_est = tau - 0.5 * (tau - self.tz[1]);
             return;
         }
+        // Rest test on the last HOLD_MAX samples: no significant slope. At rest the plan holds one
+        // position, moved only when the samples' mean leaves it by more than its own uncertainty.
         let (mean, slope, se, se_mean) = line(&self.recent, &self.recent_t);
         let s = libm::fabs(slope);
         let settled = self.left as usize >= HOLD_MAX;
