@@ -306,3 +306,18 @@ def test_reference_overshoot_counts_from_the_received_set_point():
     # The final hold still starts when the move ends: u_v1 moving before 5.2 s adds no variation.
     d["u_v1"] = np.where(d["t"] < 5.19, np.sin(d["t"] * 100.0), 0.0)
     assert RM.reference_metrics(d, {"quant": 1e-3})["ref_tv"] == 0.0
+
+
+def test_reference_final_hold_behind_an_infeasible_x_d_starts_when_the_plan_arrives():
+    # x_d stops at 2.2 s; the plan, behind it, arrives (within 0.1 mm of its rest) at 2.4 s, and u_v1
+    # works until then. Behind (Case 3) the hold starts at 2.4 s; otherwise at the end of x_d's move.
+    def x_d(t):
+        return np.where(t < 2.2, 0.1 + 0.4 * (t - 2.0) / 0.2 * (t > 2.0), 0.5)
+
+    def x_r(t):
+        return np.where(t < 2.4, 0.1 + 0.4 * np.clip((t - 2.0) / 0.4, 0.0, 1.0), 0.5)
+
+    d = signals(stop=4.0, x_d=x_d, x_r=x_r, x=x_r)
+    d["u_v1"] = np.where((d["t"] > 2.0) & (d["t"] < 2.39), 0.5 * np.sin(d["t"] * 300.0), 0.0)
+    assert RM.reference_metrics(d, {}, behind=True)["ref_tv"] == 0.0
+    assert RM.reference_metrics(d, {})["ref_tv"] > 1.0

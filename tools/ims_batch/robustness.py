@@ -193,11 +193,12 @@ def campaign(quick=False, seed=1, n_plants=None):
                     out.append(
                         config("realism", group, case, mode, master, plant=r["plant"], controller=r.get("controller"))
                     )
-    # Real references (held, quantized, noisy, missed updates) and master steps other than T_s, Case 1.
-    for i, (group, ref) in enumerate(REFERENCES["groups"].items(), start=1):
-        for master in MASTERS:
-            for mode in MODES:
-                out.append(config("references", group, 1, mode, master, reference=ref, seed=seed * 100 + 50 + i))
+    # Real references (held, quantized, noisy, missed updates), and master steps other than T_s on Case 1.
+    for case in REFERENCES["cases"]:
+        for i, (group, ref) in enumerate(REFERENCES["groups"].items(), start=1):
+            for master in MASTERS:
+                for mode in MODES:
+                    out.append(config("references", group, case, mode, master, reference=ref, seed=seed * 100 + 50 + i))
     for h in STEPS["steps"] + [float(k) for k in STEPS["long"]]:
         for master in MASTERS:
             for mode in MODES:

@@ -108,12 +108,13 @@ def holds(m):
     return bool(m["hold_p2p"] < HOLD_P2P_MAX and m["hold_tv_u1"] < HOLD_TV_MAX)
 
 
-def reference_metrics(d, reference=None):
+def reference_metrics(d, reference=None, behind=False):
     """The references set's metrics of a Case 1 run whose controller received x_d perturbed by `reference`
     ({"hold", "quant", "noise", "miss"}; the recorded x_d is the smooth one): RMS(x - x_d) over RMS_WINDOW
     against x_d half a hold late; how far x_r passes the final set-point once that is constant as received; the
-    final |x - x_d| (against the quantized target for a quantized reference); TV(u_v1) per second from the end
-    of the move."""
+    final |x - x_d| (against the quantized target for a quantized reference); TV(u_v1) per second over the final
+    hold, from the end of the move; `behind`: x_d is faster than v_max (Case 3), so the move ends when the plan
+    arrives."""
     ref = reference or {}
     t, x_d = d["t"], d["x_d"]
     lag = 0.5 * float(ref.get("hold", 0.0))
@@ -131,6 +132,10 @@ def reference_metrics(d, reference=None):
 
     i_stop = last_change(x_d)
     i_const = min(i_stop, last_change(received))
+    # The final hold: from the end of the move; behind an x_d faster than v_max, from when the plan is within
+    # final_max of where it rests.
+    away = np.nonzero(np.abs(d["x_r"] - d["x_r"][-1]) > REFS["final_max"])[0]
+    i_hold = max(i_stop, int(away[-1]) + 1 if len(away) else 0) if behind else i_stop
     target = x_d[-1]
     q = float(ref.get("quant", 0.0))
     if q > 0.0:
@@ -142,7 +147,7 @@ def reference_metrics(d, reference=None):
         "ref_rms": M.rms_of(d["x"][w] - late[w]),
         "ref_over": float(max(0.0, np.max(direction * (d["x_r"][after] - target)))),
         "ref_final": float(abs(d["x"][-1] - target)),
-        "ref_tv": tv_rate(d, "u_v1", float(t[i_stop]), float(t[-1])),
+        "ref_tv": tv_rate(d, "u_v1", float(t[min(i_hold, len(t) - 1)]), float(t[-1])),
     }
 
 
@@ -204,6 +209,7 @@ def run_metrics(d, case, events=(), reference=None):
         m["target_over"] = target_overshoot(d)
     if case == 3:
         m["settle"] = M.settle_time(d, M.X_TARGET, MC_SETTLE_TOL)
+        m.update(reference_metrics(d, reference, behind=True))
     if events:
         m.update(interface_metrics(d, events))
     return m
@@ -926,7 +932,8 @@ def rows_mc(records):
 
 
 def rows_references(records, idx):
-    """Real references: per group, C1 under both masters."""
+    """Real references: per group and case, C1 under both masters (no RMS target where x_d is faster than
+    v_max: Case 3)."""
     rows = []
     for group, case in _groups(records, "references"):
         ms = _masters(records, "references", group)
@@ -945,7 +952,7 @@ def rows_references(records, idx):
             lambda m: m["ref_rms"],
             lambda v: v <= REFS["rms_max"],
         )
-        group_rows = [rms]
+        group_rows = [rms] if case == 1 else []
         group_rows += [
             _per_run_row(
                 idx,
