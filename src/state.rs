@@ -16,8 +16,9 @@ const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// Bumped whenever the layout of any model's state changes (3: one value slot per value reference; 4: the
 /// controller's state split into the shared part and the state of the law in use; 5: the flow law's integral at rest
 /// and overlap estimates, the baseline's measured load; 6: model exchange's event and continuous-time modes, the
-/// scenario's next time event; 7: the controller's reference estimate and the time its inputs are taken at).
-pub const FORMAT_VERSION: u16 = 7;
+/// scenario's next time event; 7: the controller's reference estimate and the time its inputs are taken at; 8: the
+/// reference estimate's count of samples since it left a level).
+pub const FORMAT_VERSION: u16 = 8;
 const CHECK_LEN: usize = 8;
 
 fn checksum(bytes: &[u8]) -> [u8; CHECK_LEN] {
