@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{b77cde39-394b-2e23-26bf-a45f50252c64}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{7dfd01c0-c767-81c0-ae53-30db06f1089c}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ImsController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -80,12 +80,6 @@
     </Unit>
     <Unit name="Pa/s">
       <BaseUnit kg="1" m="-1" s="-3"/>
-    </Unit>
-    <Unit name="1/(m.s)">
-      <BaseUnit m="-1" s="-1"/>
-    </Unit>
-    <Unit name="1/(Pa.s)">
-      <BaseUnit kg="-1" m="1" s="1"/>
     </Unit>
     <Unit name="m/s3">
       <BaseUnit m="1" s="-3"/>
@@ -484,64 +478,73 @@
     <ScalarVariable name="v_stuck" valueReference="127" description="Structure 3: speed below which the piston counts as stuck for the integral at rest" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m/s" min="0" max="1" start="0.0003"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_ov1" valueReference="128" description="Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 = the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/(m.s)" min="0" max="1000000" start="0"/>
+    <ScalarVariable name="gamma_ov" valueReference="128" description="Structure 3: rate of the overlap estimates (share of the stroke per second): a valve that passes less than r_ov of the flow a steady command asks of it (the flow observed from both chamber pressures and the position) raises its estimate, one that passes more than 1/r_ov of it lowers it (0 = the told overlap stays)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0" max="100" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="gamma_ov2" valueReference="129" description="Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/(Pa.s)" min="0" max="0.001" start="0"/>
-    </ScalarVariable>
-    <ScalarVariable name="ov_max" valueReference="130" description="Structure 3: upper bound of the overlap estimates (&gt;= overlap)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ov_max" valueReference="129" description="Structure 3: upper bound of the overlap estimates (&gt;= overlap)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="z_ov" valueReference="131" description="Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0" max="1" start="0.00015"/>
+    <ScalarVariable name="w_ov" valueReference="130" description="Structure 3: corner of the low-passes of the overlap estimate's flow observer (below the spool's bandwidth)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="0.001" max="10000" start="30"/>
     </ScalarVariable>
-    <ScalarVariable name="base_p1" valueReference="132" description="Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="r_ov" valueReference="131" description="Structure 3: share of the asked flow below which a valve counts as swallowing a steady command (above its inverse, as opening beyond it); below what a bulk modulus, volume or gain other than assumed shows" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.001" max="0.999" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="u_ov" valueReference="132" description="Structure 3: smallest low-passed opening asked of a valve that the overlap estimate judges" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.000001" max="1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="s_ov" valueReference="133" description="Structure 3: steadiness of a judged command: |u - u_f| &lt;= s_ov*|u_f| against its low-pass, same sign" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" max="0.999" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="t_ov" valueReference="134" description="Structure 3: how long a command must have been steady before the overlap estimate judges it (longer than a lagging spool's and the observer's transients)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="s" min="0" max="100" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="base_p1" valueReference="135" description="Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="Pa" displayUnit="bar" min="0" max="100000000" start="3500000"/>
     </ScalarVariable>
-    <ScalarVariable name="base_w_load" valueReference="133" description="Mode 4: corner of the low-pass on the measured load" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="base_w_load" valueReference="136" description="Mode 4: corner of the low-pass on the measured load" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" min="0.001" max="10000" start="20"/>
     </ScalarVariable>
-    <ScalarVariable name="enable" valueReference="134" description="The machine's enable: while false both valves are closed, the plan follows the measured position at rest and the estimates and adaptations are frozen; when it turns true the plan starts from the measured position at rest, so the commands change no faster than the planner's limits allow" causality="input" variability="discrete">
+    <ScalarVariable name="enable" valueReference="137" description="The machine's enable: while false both valves are closed, the plan follows the measured position at rest and the estimates and adaptations are frozen; when it turns true the plan starts from the measured position at rest, so the commands change no faster than the planner's limits allow" causality="input" variability="discrete">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="reference_mode" valueReference="135" description="What the x_d input is: 1 = a position reference (m); 2 = a velocity command (m/s, e.g. a joystick) that the planner integrates within v_min..v_max, a_min..a_max and the usable stroke, braking in time for the stroke's ends" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="reference_mode" valueReference="138" description="What the x_d input is: 1 = a position reference (m); 2 = a velocity command (m/s, e.g. a joystick) that the planner integrates within v_min..v_max, a_min..a_max and the usable stroke, braking in time for the stroke's ends" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_w" valueReference="136" description="Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own differences cannot be trusted (held, quantized, noisy references or missed updates)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_w" valueReference="139" description="Bandwidth of the reference's tracking filter (poles at exp(-ref_w*dt)), used where x_d's own differences cannot be trusted (held, quantized, noisy references or missed updates)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="1" max="1000" start="45"/>
     </ScalarVariable>
-    <ScalarVariable name="ref_jerk" valueReference="137" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="ref_jerk" valueReference="140" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s3" min="0" max="1000000" start="50"/>
     </ScalarVariable>
-    <ScalarVariable name="input_time" valueReference="138" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="input_time" valueReference="141" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="7" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="8" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="9" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="10" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="11" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="12" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="13" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="14" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="15" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="16" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="17" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="18" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="19" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="20" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="22" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="23" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="25" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 135"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 135"/>
+      <Unknown index="6" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="8" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="9" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="10" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="11" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="12" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="13" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="14" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="15" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="16" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="17" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="19" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="20" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="23" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="25" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 138"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 138"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="6"/>

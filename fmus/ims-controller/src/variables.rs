@@ -311,15 +311,24 @@ ims_fmu::variables! {
     parameter v_i_max => control.flow.v_i_max: Real = 2e-3, unit "m/s", range 0.0..=1.0;
     /// Structure 3: speed below which the piston counts as stuck for the integral at rest
     parameter v_stuck => control.flow.v_stuck: Real tunable = 0.3e-3, unit "m/s", range 0.0..=1.0;
-    /// Structure 3: adaptation rate of valve 1's overlap estimate from the lag behind the plan in motion (0 =
-    /// the told overlap stays; on, it reads other lags as a dead band too and costs stability margins)
-    parameter gamma_ov1 => control.flow.gamma_ov1: Real tunable = 0.0, unit "1/(m.s)", range 0.0..=1e6;
-    /// Structure 3: adaptation rate of valve 2's overlap estimate from the rod-pressure error in motion
-    parameter gamma_ov2 => control.flow.gamma_ov2: Real tunable = 0.0, unit "1/(Pa.s)", range 0.0..=1e-3;
+    /// Structure 3: rate of the overlap estimates (share of the stroke per second): a valve that passes less
+    /// than r_ov of the flow a steady command asks of it (the flow observed from both chamber pressures and the
+    /// position) raises its estimate, one that passes more than 1/r_ov of it lowers it (0 = the told overlap stays)
+    parameter gamma_ov => control.flow.gamma_ov: Real tunable = 0.2, unit "1/s", range 0.0..=100.0;
     /// Structure 3: upper bound of the overlap estimates (>= overlap)
     parameter ov_max => control.flow.ov_max: Real = 0.1, unit "1", range 0.0..=0.5;
-    /// Structure 3: lag behind the plan below which the overlap estimate of valve 1 does not adapt
-    parameter z_ov => control.flow.z_ov: Real tunable = 0.15e-3, unit "m", range 0.0..=1.0;
+    /// Structure 3: corner of the low-passes of the overlap estimate's flow observer (below the spool's bandwidth)
+    parameter w_ov => control.flow.w_ov: Real tunable = 30.0, unit "rad/s", range 1e-3..=1e4;
+    /// Structure 3: share of the asked flow below which a valve counts as swallowing a steady command (above
+    /// its inverse, as opening beyond it); below what a bulk modulus, volume or gain other than assumed shows
+    parameter r_ov => control.flow.r_ov: Real tunable = 0.15, unit "1", range 1e-3..=0.999;
+    /// Structure 3: smallest low-passed opening asked of a valve that the overlap estimate judges
+    parameter u_ov => control.flow.u_ov: Real tunable = 1e-3, unit "1", range 1e-6..=1.0;
+    /// Structure 3: steadiness of a judged command: |u - u_f| <= s_ov*|u_f| against its low-pass, same sign
+    parameter s_ov => control.flow.s_ov: Real tunable = 0.2, unit "1", range 0.0..=0.999;
+    /// Structure 3: how long a command must have been steady before the overlap estimate judges it (longer
+    /// than a lagging spool's and the observer's transients)
+    parameter t_ov => control.flow.t_ov: Real tunable = 0.1, unit "s", range 0.0..=100.0;
     /// Mode 4: head-side pressure, absolute, that the rod-pressure reference keeps at least, from the load the
     /// pressure sensors show: P2_d = max(base_p2, (base_p1*A1 + P2*A2 - P1*A1)/A2) (0 = base_p2 alone)
     parameter base_p1 => control.baseline.p1: Real tunable = 3.5e6, unit "Pa", display "bar", range 0.0..=1e8;

@@ -1,9 +1,11 @@
 //! Four-quadrant check of the controller on the physics crates: Case 1's trajectory with other loads.
 //!
 //! ```text
-//! cargo run --release -p ims-control --example quadrants -- [--mode4]   constant loads, load steps, a sine load
+//! cargo run --release -p ims-control --example quadrants -- [--mode4] [--overlap 0.05]   constant loads, load
+//!                          steps, a sine load (on a plant with that spool overlap, the controller not told)
 //! ... -- --realism          friction, overlap and leakage, each alone and together (the controller not told)
-//! ... -- --realism-score    the realism targets counted, the overlap told and not told
+//! ... -- --realism-score [--overlap 0.05]   the realism targets counted, the overlap told and not told
+//! ... -- --set name=value   any of the above with a controller parameter set (repeatable)
 //! ... -- --step-evidence    the chamber-1 pressure a sudden pulling load needs before the controller answers
 //! ```
 #[path = "evaluate/harness.rs"]
@@ -39,13 +41,25 @@ fn main() {
     } else {
         Mode::C1
     };
-    let cp = ControllerParams::default().with_mode(mode);
+    let mut cp = ControllerParams::default().with_mode(mode);
+    for w in args.windows(2).filter(|w| w[0] == "--set") {
+        set(&mut cp, &w[1]);
+    }
+    let overlap: Option<f64> = args
+        .windows(2)
+        .find(|w| w[0] == "--overlap")
+        .map(|w| w[1].parse().expect("--overlap <share of the stroke>"));
+    // The loads below on a plant with a spool overlap the controller is not told of.
+    let plant = PlantParams {
+        overlap: overlap.unwrap_or(0.0),
+        ..PlantParams::default()
+    };
     if args.iter().any(|a| a == "--step-evidence") {
         step_evidence();
         return;
     }
     if args.iter().any(|a| a == "--realism-score") {
-        realism_score(&cp);
+        realism_score(&cp, overlap.unwrap_or(0.05));
         return;
     }
     if args.iter().any(|a| a == "--realism") {
@@ -56,7 +70,7 @@ fn main() {
         for f in [-32e3, -16e3, -8e3, 0.0, 8e3, 16e3, 32e3] {
             let pp = PlantParams {
                 P2_0: if f > 0.0 { 14e6 } else { 2e6 },
-                ..PlantParams::default()
+                ..plant
             };
             let r = |t: f64| ims_cases::Reference {
                 f_ext: f,
@@ -77,7 +91,7 @@ fn main() {
                 Case::One,
                 &r,
                 &cp,
-                &PlantParams::default(),
+                &plant,
                 master,
                 &sensing("ideal"),
                 1,
@@ -92,7 +106,7 @@ fn main() {
             Case::One,
             &r,
             &cp,
-            &PlantParams::default(),
+            &plant,
             master,
             &sensing("ideal"),
             1,
@@ -101,7 +115,7 @@ fn main() {
         for f in [-32e3, 0.0, 16e3, 32e3] {
             let pp = PlantParams {
                 P2_0: if f > 0.0 { 14e6 } else { 2e6 },
-                ..PlantParams::default()
+                ..plant
             };
             let r = |t: f64| ims_cases::Reference {
                 f_ext: f,
@@ -248,8 +262,8 @@ pub fn step_evidence() {
 
 /// The realism targets of the four-quadrant work, counted: every set alone and all together, the overlap
 /// told and not told, both masters. Prints each failure and the number of failures.
-pub fn realism_score(cp: &ControllerParams) {
-    let told = ControllerParams { overlap: 0.05, ..*cp };
+pub fn realism_score(cp: &ControllerParams, overlap: f64) {
+    let told = ControllerParams { overlap, ..*cp };
     let plant = |f_c: f64, ov: f64, leak: f64| PlantParams {
         F_c: f_c,
         overlap: ov,
@@ -260,11 +274,11 @@ pub fn realism_score(cp: &ControllerParams) {
         ("none", plant(0.0, 0.0, 0.0), cp),
         ("friction 300 N", plant(300.0, 0.0, 0.0), cp),
         ("friction 1000 N", plant(1000.0, 0.0, 0.0), cp),
-        ("overlap told", plant(0.0, 0.05, 0.0), &told),
-        ("overlap not told", plant(0.0, 0.05, 0.0), cp),
+        ("overlap told", plant(0.0, overlap, 0.0), &told),
+        ("overlap not told", plant(0.0, overlap, 0.0), cp),
         ("leakage", plant(0.0, 0.0, 1e-13), cp),
-        ("all, overlap told", plant(1000.0, 0.05, 1e-13), &told),
-        ("all, overlap not told", plant(1000.0, 0.05, 1e-13), cp),
+        ("all, overlap told", plant(1000.0, overlap, 1e-13), &told),
+        ("all, overlap not told", plant(1000.0, overlap, 1e-13), cp),
     ];
     let mut fails = 0;
     let mut worst = [0.0f64; 4];

@@ -11,6 +11,7 @@
 #![allow(dead_code)]
 
 use ims_cases::Case;
+use ims_control::law::LawState;
 use ims_control::{hold, update, ControllerParams, ControllerState, Measurements, Outputs};
 use ims_hydraulics::{Plant, PlantInputs, PlantParams, PlantState, Tolerance, DEFAULT_TOLERANCE};
 use ims_sensor::{Sensor, SensorParams, Signals, Velocity};
@@ -44,6 +45,8 @@ pub struct Sample {
     pub p1: f64,
     pub p2: f64,
     pub out: Outputs,
+    /// The flow law's overlap estimates of valve 1 and valve 2 after the sample [-] (0 for other laws).
+    pub ov: [f64; 2],
 }
 
 pub struct Run {
@@ -239,6 +242,10 @@ pub fn simulate_scheduled(
             p1: st.P1,
             p2: st.P2,
             out,
+            ov: match cs.law {
+                LawState::Flow(f) => f.ov,
+                _ => [0.0; 2],
+            },
         });
         if k == n {
             break;
@@ -411,4 +418,49 @@ pub fn mc_plant(seed: u64) -> PlantParams {
     }
     p.tau_spool = r.uniform(0.0, sets.mc.tau_spool_max);
     p
+}
+
+/// Sets one controller parameter from `name=value` (the examples' `--set`).
+pub fn set(cp: &mut ControllerParams, kv: &str) {
+    let (k, v) = kv.split_once('=').expect("--set name=value");
+    let x: f64 = v.parse().expect("number");
+    match k {
+        "kx" => cp.flow.kx = x,
+        "lead_ff" => cp.flow.lead_ff = x,
+        "kf" => cp.flow.kf = x,
+        "kp_p2" => cp.flow.kp_p2 = x,
+        "p2_hold" => cp.flow.p2_hold = x,
+        "obs_w" => cp.obs_w = x,
+        "gamma_kv1" => cp.flow.gamma_kv1 = x,
+        "gamma_kv2" => cp.flow.gamma_kv2 = x,
+        "psi_min" => cp.flow.psi_min = x,
+        "psi_max" => cp.flow.psi_max = x,
+        "base_kx" => cp.baseline.kx = x,
+        "base_kp2" => cp.baseline.kp2 = x,
+        "base_p2" => cp.baseline.p2 = x,
+        "meas_delay" => cp.meas_delay = x as u32,
+        "kx_hold" => cp.flow.kx_hold = x,
+        "v_sched" => cp.flow.v_sched = x,
+        "c_load" => cp.flow.c_load = x,
+        "kf_lead" => cp.flow.kf_lead = x,
+        "p2_band" => cp.flow.p2_band = x,
+        "kf_hold" => cp.flow.kf_hold = x,
+        "z1_lp" => cp.flow.z1_lp = x,
+        "dp_meter_out" => cp.flow.dp_meter_out = x,
+        "p2_fall" => cp.flow.p2_fall = x,
+        "ki_hold" => cp.flow.ki_hold = x,
+        "z_i" => cp.flow.z_i = x,
+        "v_i_max" => cp.flow.v_i_max = x,
+        "v_stuck" => cp.flow.v_stuck = x,
+        "gamma_ov" => cp.flow.gamma_ov = x,
+        "ov_max" => cp.flow.ov_max = x,
+        "w_ov" => cp.flow.w_ov = x,
+        "r_ov" => cp.flow.r_ov = x,
+        "u_ov" => cp.flow.u_ov = x,
+        "s_ov" => cp.flow.s_ov = x,
+        "t_ov" => cp.flow.t_ov = x,
+        "overlap" => cp.overlap = x,
+        "P_eps" => cp.P_eps = x,
+        _ => panic!("unknown parameter {k}"),
+    }
 }

@@ -36,47 +36,6 @@ impl Report {
     }
 }
 
-fn set(cp: &mut ControllerParams, kv: &str) {
-    let (k, v) = kv.split_once('=').expect("--set name=value");
-    let x: f64 = v.parse().expect("number");
-    match k {
-        "kx" => cp.flow.kx = x,
-        "lead_ff" => cp.flow.lead_ff = x,
-        "kf" => cp.flow.kf = x,
-        "kp_p2" => cp.flow.kp_p2 = x,
-        "p2_hold" => cp.flow.p2_hold = x,
-        "obs_w" => cp.obs_w = x,
-        "gamma_kv1" => cp.flow.gamma_kv1 = x,
-        "gamma_kv2" => cp.flow.gamma_kv2 = x,
-        "psi_min" => cp.flow.psi_min = x,
-        "psi_max" => cp.flow.psi_max = x,
-        "base_kx" => cp.baseline.kx = x,
-        "base_kp2" => cp.baseline.kp2 = x,
-        "base_p2" => cp.baseline.p2 = x,
-        "meas_delay" => cp.meas_delay = x as u32,
-        "kx_hold" => cp.flow.kx_hold = x,
-        "v_sched" => cp.flow.v_sched = x,
-        "c_load" => cp.flow.c_load = x,
-        "kf_lead" => cp.flow.kf_lead = x,
-        "p2_band" => cp.flow.p2_band = x,
-        "kf_hold" => cp.flow.kf_hold = x,
-        "z1_lp" => cp.flow.z1_lp = x,
-        "dp_meter_out" => cp.flow.dp_meter_out = x,
-        "p2_fall" => cp.flow.p2_fall = x,
-        "ki_hold" => cp.flow.ki_hold = x,
-        "z_i" => cp.flow.z_i = x,
-        "v_i_max" => cp.flow.v_i_max = x,
-        "v_stuck" => cp.flow.v_stuck = x,
-        "gamma_ov1" => cp.flow.gamma_ov1 = x,
-        "gamma_ov2" => cp.flow.gamma_ov2 = x,
-        "ov_max" => cp.flow.ov_max = x,
-        "z_ov" => cp.flow.z_ov = x,
-        "overlap" => cp.overlap = x,
-        "P_eps" => cp.P_eps = x,
-        _ => panic!("unknown parameter {k}"),
-    }
-}
-
 fn with_sensing(cp: &ControllerParams, name: &str) -> ControllerParams {
     let mut c = *cp;
     for (k, &v) in sets().sensing.get(name).map(|s| &s.controller).into_iter().flatten() {
@@ -413,6 +372,9 @@ fn main() {
         let tau = std::env::var("TAU").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
         let kv1 = std::env::var("KV1").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
         let kv2 = std::env::var("KV2").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
+        let ov = std::env::var("OVERLAP").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
+        let f_c = std::env::var("F_C").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
+        let c_leak = std::env::var("C_LEAK").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
         let d = PlantParams::default();
         let pp = PlantParams {
             beta_e: beta,
@@ -420,6 +382,9 @@ fn main() {
             tau_spool: tau,
             kv1: kv1 * d.kv1,
             kv2: kv2 * d.kv2,
+            overlap: ov,
+            F_c: f_c,
+            C_leak: c_leak,
             ..d
         };
         let case = match std::env::var("CASE").as_deref() {
@@ -430,8 +395,8 @@ fn main() {
         let r = simulate(case, &c, &pp, master, &sensing(&sens), 7);
         for s in r.samples.iter().step_by(every) {
             println!(
-                "t {:.3} xd {:.5} e {:+.4} mm z1 {:+.4} mm v {:+.4} p1 {:5.2} p2 {:5.2} u1 {:+.4} u2 {:+.4} fhat {:7.0} p2d {:5.2}",
-                s.t, s.x_d, (s.x - s.x_d) * 1e3, (s.x - s.out.x_r) * 1e3, s.v, s.p1 / 1e6, s.p2 / 1e6, s.out.u_v1, s.out.u_v2, s.out.f_hat, s.out.p2_d / 1e6
+                "t {:.3} xd {:.5} e {:+.4} mm z1 {:+.4} mm v {:+.4} p1 {:5.2} p2 {:5.2} u1 {:+.4} u2 {:+.4} fhat {:7.0} p2d {:5.2} ov {:.4} {:.4}",
+                s.t, s.x_d, (s.x - s.x_d) * 1e3, (s.x - s.out.x_r) * 1e3, s.v, s.p1 / 1e6, s.p2 / 1e6, s.out.u_v1, s.out.u_v2, s.out.f_hat, s.out.p2_d / 1e6, s.ov[0], s.ov[1]
             );
         }
         return;

@@ -11,6 +11,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::overlap::{self, Asked, Chambers, FlowObserver};
 use super::{Law, Report};
 use crate::common::{volumes, Sample};
 use crate::observer::mechanics;
@@ -82,18 +83,27 @@ pub struct FlowGains {
     /// Speed below which the piston counts as stuck [m/s]: the integral at rest builds up only then, so
     /// that it answers a dead band or a leak and never feeds a motion (a lagging spool's oscillation).
     pub v_stuck: f64,
-    /// Adaptation rate of valve 1's overlap estimate [1/(m*s)]: in motion, d ov1/dt =
-    /// gamma_ov1*w*(-z1*sign(u_v1)), a piston lagging the plan in the direction of the command (0 = the
-    /// told `overlap` stays).
-    pub gamma_ov1: f64,
-    /// Adaptation rate of valve 2's overlap estimate [1/(Pa*s)]: d ov2/dt = gamma_ov2*w*(-e_p2*sign(u_v2)),
-    /// a rod pressure left behind its reference in the direction of the command.
-    pub gamma_ov2: f64,
+    /// Rate of the overlap estimates [1/s] (share of the stroke per second): while a steady command passes
+    /// less than r_ov of the flow asked of its valve (a dead band above the estimate), the valve's estimate
+    /// rises at gamma_ov, and at once to the dead band that passes the observed share; while it passes more
+    /// than 1/r_ov of it, it falls likewise ([`super::overlap`]; 0 = the told `overlap` stays).
+    pub gamma_ov: f64,
     /// Upper bound of the overlap estimates [-].
     pub ov_max: f64,
-    /// Position error below which valve 1's overlap estimate does not adapt \[m\]: the tracking error of a
-    /// zero-lapped valve must not read as a dead band.
-    pub z_ov: f64,
+    /// Corner of the low-passes of the flow observer [rad/s]: the observed and the asked flows, and the
+    /// steadiness test of the commands; it must lie below the spool's bandwidth (1/tau_spool).
+    pub w_ov: f64,
+    /// Share of the asked flow [-] below which a valve counts as swallowing a steady command (and above
+    /// whose inverse as opening beyond it); it must lie below the flow a bulk modulus, a volume or a valve
+    /// gain other than assumed lets the observer see.
+    pub r_ov: f64,
+    /// Smallest low-passed opening asked of a valve that is judged [-].
+    pub u_ov: f64,
+    /// Steadiness of a judged command [-]: |u - u_f| <= s_ov*|u_f| against its low-pass u_f, same sign.
+    pub s_ov: f64,
+    /// How long a command must have been steady before it is judged \[s\]: longer than a lagging spool's
+    /// and the observer's transients.
+    pub t_ov: f64,
 }
 
 impl Default for FlowGains {
@@ -121,10 +131,13 @@ impl Default for FlowGains {
             z_i: 20e-6,
             v_i_max: 2e-3,
             v_stuck: 0.3e-3,
-            gamma_ov1: 0.0,
-            gamma_ov2: 0.0,
+            gamma_ov: 0.2,
             ov_max: 0.1,
-            z_ov: 0.15e-3,
+            w_ov: 30.0,
+            r_ov: 0.15,
+            u_ov: 1e-3,
+            s_ov: 0.2,
+            t_ov: 0.1,
         }
     }
 }
@@ -165,9 +178,12 @@ impl FlowGains {
         check(g.z_i >= 0.0, "z_i", g.z_i, "must be >= 0")?;
         check(g.v_i_max >= 0.0, "v_i_max", g.v_i_max, "must be >= 0")?;
         check(g.v_stuck >= 0.0, "v_stuck", g.v_stuck, "must be >= 0")?;
-        check(g.z_ov >= 0.0, "z_ov", g.z_ov, "must be >= 0")?;
-        check(g.gamma_ov1 >= 0.0, "gamma_ov1", g.gamma_ov1, "must be >= 0")?;
-        check(g.gamma_ov2 >= 0.0, "gamma_ov2", g.gamma_ov2, "must be >= 0")?;
+        check(g.gamma_ov >= 0.0, "gamma_ov", g.gamma_ov, "must be >= 0")?;
+        check(g.w_ov > 0.0, "w_ov", g.w_ov, "must be > 0")?;
+        check(g.r_ov > 0.0 && g.r_ov < 1.0, "r_ov", g.r_ov, "must be in (0, 1)")?;
+        check(g.u_ov > 0.0 && g.u_ov <= 1.0, "u_ov", g.u_ov, "must be in (0, 1]")?;
+        check(g.s_ov >= 0.0 && g.s_ov < 1.0, "s_ov", g.s_ov, "must be in [0, 1)")?;
+        check(g.t_ov >= 0.0, "t_ov", g.t_ov, "must be >= 0")?;
         check(
             (p.overlap..=0.5).contains(&g.ov_max),
             "ov_max",
@@ -201,6 +217,8 @@ pub struct FlowState {
     pub v_i: f64,
     /// Overlap estimates of valve 1 and valve 2 [-], within [0, ov_max]; they start at the told `overlap`.
     pub ov: [f64; 2],
+    /// The flow observer behind the overlap estimates; None before the first sample.
+    pub obs: Option<FlowObserver>,
 }
 
 impl FlowState {
@@ -213,6 +231,7 @@ impl FlowState {
             p2_d: None,
             v_i: 0.0,
             ov: [p.overlap; 2],
+            obs: None,
         }
     }
 }
@@ -303,29 +322,32 @@ impl Law for FlowState {
         let u2_open = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
         let u_v1 = valve::through_overlap(u1_open, self.ov[0]);
         let u_v2 = valve::through_overlap(u2_open, self.ov[1]);
-        // A dead band shows, in motion, as a lag behind the plan (valve 1) or a rod pressure behind its
-        // reference (valve 2) in the direction of the command, whatever the command's size.
-        let ov = if estimate {
-            let sign = |u: f64| {
-                if u > 0.0 {
-                    1.0
-                } else if u < 0.0 {
-                    -1.0
+        // The overlap estimates, from the flow each valve passed against the flow asked of it at rest. A
+        // command near supply or tank pressure (within 2*dP_min) is not judged: the valve model's floor of
+        // the pressure drop asks more than the valve can pass there.
+        let (obs, ov) = if estimate && g.gamma_ov > 0.0 {
+            let judged = |u: f64, pc: f64| {
+                let dp = if u > 0.0 { p.Ps - pc } else { pc - p.Pt };
+                if dp > 2.0 * p.dP_min {
+                    u
                 } else {
                     0.0
                 }
             };
-            let lag = -z1 * sign(u1_open);
-            let lag = if libm::fabs(lag) > g.z_ov {
-                lag - libm::copysign(g.z_ov, lag)
-            } else {
-                0.0
+            let (j1, j2) = (judged(u1_open, m.p1), judged(u2_open, m.p2));
+            let asked = Asked {
+                u: [j1, j2],
+                c: [if j1 == 0.0 { 0.0 } else { u_v1 }, if j2 == 0.0 { 0.0 } else { u_v2 }],
+                q: [
+                    valve::inflow(u1_open, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min),
+                    valve::inflow(u2_open, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min),
+                ],
             };
-            let o1 = self.ov[0] + t * g.gamma_ov1 * w * lag;
-            let o2 = self.ov[1] - t * g.gamma_ov2 * w * e_p2 * sign(u2_open);
-            [o1.clamp(0.0, g.ov_max), o2.clamp(0.0, g.ov_max)]
+            let ch = Chambers { v: [v1, v2], beta };
+            let (o, ov) = overlap::step(self.obs, self.ov, p, m, &ch, asked);
+            (Some(o), ov)
         } else {
-            self.ov
+            (self.obs, self.ov)
         };
         let psi = if estimate {
             // Valve 1 short of flow shows as a position error against the planned motion; valve 2 short of
@@ -361,6 +383,7 @@ impl Law for FlowState {
                 p2_d: Some(p2_d),
                 v_i,
                 ov,
+                obs,
             },
             out,
         ))
@@ -372,7 +395,8 @@ impl Law for FlowState {
         let finite = self.theta3_hat.is_finite()
             && self.psi.iter().chain(&self.ov).all(|x| x.is_finite())
             && self.z1_f.is_finite();
-        if !(finite && p2_ok && self.v_i.is_finite()) {
+        let obs_ok = self.obs.as_ref().is_none_or(FlowObserver::is_finite);
+        if !(finite && p2_ok && obs_ok && self.v_i.is_finite()) {
             return Err("the control-law state holds a non-finite value");
         }
         if !(self.theta3_hat >= p.theta_min[2] && self.theta3_hat <= p.theta_max[2]) {

@@ -10,6 +10,7 @@
 pub mod arc;
 pub mod baseline;
 pub mod flow;
+pub mod overlap;
 
 use serde::{Deserialize, Serialize};
 
@@ -107,6 +108,7 @@ impl LawState {
                 z1_f: 0.0,
                 p2_d: None,
                 v_i: 0.0,
+                obs: None,
                 ..s
             }),
             LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
