@@ -87,30 +87,14 @@ fn main() {
                     ..c
                 }
             };
-            let run = simulate_with(
-                Case::One,
-                &r,
-                &cp,
-                &plant,
-                master,
-                &sensing("ideal"),
-                1,
-            );
+            let run = simulate_with(Case::One, &r, &cp, &plant, master, &sensing("ideal"), 1);
             report(&format!("{} step@2s {:+.0} kN", master.name(), f / 1e3), &run, 2.0, 7.0);
         }
         let r = |t: f64| ims_cases::Reference {
             f_ext: 25e3 * (2.0 * std::f64::consts::PI * 0.4 * t).sin(),
             ..Case::One.reference(t)
         };
-        let run = simulate_with(
-            Case::One,
-            &r,
-            &cp,
-            &plant,
-            master,
-            &sensing("ideal"),
-            1,
-        );
+        let run = simulate_with(Case::One, &r, &cp, &plant, master, &sensing("ideal"), 1);
         report(&format!("{} sine 25 kN", master.name()), &run, 0.0, 7.0);
         for f in [-32e3, 0.0, 16e3, 32e3] {
             let pp = PlantParams {

@@ -20,11 +20,13 @@ fn largest_estimate(r: &Run) -> f64 {
     r.samples.iter().flat_map(|s| s.ov).fold(0.0, f64::max)
 }
 
-/// A plant with a dead band of 2, 5 or 8 % on both spools: by the end of each case both estimates lie
-/// within 15 % of the plant's overlap, below it by at most that and above it by at most 5 % (an estimate
-/// above the dead band opens the valve by the excess at every command).
+/// A plant with a dead band of 2, 5 or 8 % on both spools, both masters, Cases 1 and 3: by the end both
+/// estimates lie within gamma_ov/w_ov of the plant's overlap (what the rise at gamma_ov adds while the
+/// observer's low-passes catch up; from below, the commands at rest shrink as the estimate closes in).
 #[test]
 fn the_estimate_finds_the_plants_dead_band() {
+    let g = ControllerParams::default().flow;
+    let tol = g.gamma_ov / g.w_ov;
     for overlap in [0.02, 0.05, 0.08] {
         let pp = PlantParams {
             overlap,
@@ -36,8 +38,8 @@ fn the_estimate_finds_the_plants_dead_band() {
                 let last = r.samples.last().expect("samples");
                 for (i, ov) in last.ov.iter().enumerate() {
                     assert!(
-                        *ov >= 0.85 * overlap && *ov <= 1.05 * overlap,
-                        "{master:?} {case:?} plant overlap {overlap}: valve {} estimate {ov:.4}",
+                        (ov - overlap).abs() <= tol,
+                        "{master:?} {case:?} plant overlap {overlap}: valve {} estimate {ov:.4} (within {tol:.4})",
                         i + 1
                     );
                 }
@@ -73,7 +75,14 @@ fn a_lag_or_a_soft_plant_is_not_a_dead_band() {
         ("tau_spool 10 ms", PlantParams { tau_spool: 0.010, ..d }),
         ("tau_spool 20 ms", PlantParams { tau_spool: 0.020, ..d }),
         ("beta 0.25 GPa", PlantParams { beta_e: 0.25e9, ..d }),
-        ("beta 0.4 GPa, 600 kg", PlantParams { beta_e: 0.4e9, m: 600.0, ..d }),
+        (
+            "beta 0.4 GPa, 600 kg",
+            PlantParams {
+                beta_e: 0.4e9,
+                m: 600.0,
+                ..d
+            },
+        ),
         ("kv1 x0.7", PlantParams { kv1: 0.7 * d.kv1, ..d }),
         ("kv2 x0.5", PlantParams { kv2: 0.5 * d.kv2, ..d }),
     ];

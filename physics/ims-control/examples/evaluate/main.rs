@@ -372,7 +372,10 @@ fn main() {
         let tau = std::env::var("TAU").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
         let kv1 = std::env::var("KV1").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
         let kv2 = std::env::var("KV2").ok().and_then(|s| s.parse().ok()).unwrap_or(1.0);
-        let ov = std::env::var("OVERLAP").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
+        let ov = std::env::var("OVERLAP")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(0.0);
         let f_c = std::env::var("F_C").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
         let c_leak = std::env::var("C_LEAK").ok().and_then(|s| s.parse().ok()).unwrap_or(0.0);
         let d = PlantParams::default();

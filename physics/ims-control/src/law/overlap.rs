@@ -192,7 +192,11 @@ mod tests {
             };
             // The plant over one sample: the spool follows the command with its lag, the valve passes its
             // opening's flow, the piston takes it all.
-            s = if tau > 0.0 { c + (s - c) * libm::exp(-p.T_s / tau) } else { c };
+            s = if tau > 0.0 {
+                c + (s - c) * libm::exp(-p.T_s / tau)
+            } else {
+                c
+            };
             let opening = s.signum() * ((s.abs() - overlap).max(0.0) / (1.0 - overlap));
             let q = k * valve::inflow(opening, p1, p.Ps, p.Pt, kv, p.dP_min);
             x += q / p.A1 * p.T_s;
@@ -200,12 +204,20 @@ mod tests {
         ov[0]
     }
 
+    /// A held opening u finds the dead band from below to within what the valve passes before rho reaches
+    /// r_ov, (1 - r_ov)*u, and from above to within what the rise at gamma_ov adds while the low-passes
+    /// (corner w_ov) catch up, gamma_ov/w_ov.
     #[test]
     fn a_held_command_that_passes_nothing_finds_the_dead_band() {
+        let g = FlowGains::default();
         for overlap in [0.02, 0.05, 0.08] {
             for u in [0.005, 0.02] {
                 let ov = held(u, overlap, 0.0, 1.0);
-                assert!((ov - overlap).abs() <= 0.05 * overlap, "overlap {overlap}, u {u}: estimate {ov}");
+                let (lo, hi) = (overlap - (1.0 - g.r_ov) * u, overlap + g.gamma_ov / g.w_ov);
+                assert!(
+                    ov >= lo && ov <= hi,
+                    "overlap {overlap}, u {u}: estimate {ov} outside [{lo}, {hi}]"
+                );
             }
         }
     }
