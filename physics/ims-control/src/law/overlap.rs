@@ -35,11 +35,15 @@ pub struct FlowObserver {
     pub q_f: [f64; 2],
     /// Low-passed spool commands sent to valve 1 and valve 2 [-] (after the overlap inverse).
     pub c_f: [f64; 2],
-    /// What the previous sample asked (it has acted since).
-    pub asked: Asked,
+    /// What the last samples asked, the newest first ([`HISTORY`] of them).
+    pub asked: [Asked; HISTORY],
     /// How long the command of valve 1 and of valve 2 has been steady \[s\].
     pub t_steady: [f64; 2],
 }
+
+/// Samples of asked commands kept: the measurements that show a command's flow are one sample (Gauss-Seidel)
+/// or two (a Jacobi master) after it, plus `meas_delay`.
+pub const HISTORY: usize = 2 + crate::params::MAX_MEAS_DELAY;
 
 /// What a sample asks of the two valves.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -80,7 +84,7 @@ pub fn step(
             u_f: [0.0; 2],
             q_f: [0.0; 2],
             c_f: [0.0; 2],
-            asked,
+            asked: [asked; HISTORY],
             t_steady: [0.0; 2],
         };
         return (start, ov);
@@ -91,9 +95,12 @@ pub fn step(
     let lp = |f: f64, s: f64| a * f + (1.0 - a) * s;
     let p_f = [lp(o.p_f[0], m.p1), lp(o.p_f[1], m.p2)];
     let x_f = lp(o.x_f, m.x);
-    let u_f = [lp(o.u_f[0], o.asked.u[0]), lp(o.u_f[1], o.asked.u[1])];
-    let q_f = [lp(o.q_f[0], o.asked.q[0]), lp(o.q_f[1], o.asked.q[1])];
-    let c_f = [lp(o.c_f[0], o.asked.c[0]), lp(o.c_f[1], o.asked.c[1])];
+    // The commands are compared with the flows they can have caused by now, at the latest master (Jacobi):
+    // a command not yet acting would read as one swallowed, and the fit below would chase its own output.
+    let acted = &o.asked[(1 + p.meas_delay as usize).min(HISTORY - 1)];
+    let u_f = [lp(o.u_f[0], acted.u[0]), lp(o.u_f[1], acted.u[1])];
+    let q_f = [lp(o.q_f[0], acted.q[0]), lp(o.q_f[1], acted.q[1])];
+    let c_f = [lp(o.c_f[0], acted.c[0]), lp(o.c_f[1], acted.c[1])];
     let x_dot_f = (x_f - o.x_f) / t;
     let dp_f = [(p_f[0] - o.p_f[0]) / t, (p_f[1] - o.p_f[1]) / t];
     let q_obs = [
@@ -103,7 +110,7 @@ pub fn step(
     let mut next = ov;
     let mut t_steady = [0.0; 2];
     for i in 0..2 {
-        let (u, uf) = (o.asked.u[i], u_f[i]);
+        let (u, uf) = (acted.u[i], u_f[i]);
         let steady = u * uf > 0.0 && libm::fabs(uf) >= g.u_ov && libm::fabs(u - uf) <= g.s_ov * libm::fabs(uf);
         t_steady[i] = if steady { (o.t_steady[i] + t).min(g.t_ov) } else { 0.0 };
         if !(t_steady[i] >= g.t_ov && q_f[i] != 0.0) {
@@ -131,7 +138,11 @@ pub fn step(
         u_f,
         q_f,
         c_f,
-        asked,
+        asked: {
+            let mut a = [asked; HISTORY];
+            a[1..].copy_from_slice(&o.asked[..HISTORY - 1]);
+            a
+        },
         t_steady,
     };
     (obs, next)
@@ -145,11 +156,13 @@ impl FlowObserver {
             .chain(&self.u_f)
             .chain(&self.q_f)
             .chain(&self.c_f)
-            .chain(&self.asked.u)
-            .chain(&self.asked.q)
-            .chain(&self.asked.c)
             .chain(&self.t_steady)
             .all(|v| v.is_finite())
+            && self
+                .asked
+                .iter()
+                .flat_map(|a| a.u.iter().chain(&a.q).chain(&a.c))
+                .all(|v| v.is_finite())
             && self.x_f.is_finite()
     }
 }
