@@ -313,8 +313,9 @@ ims_fmu::variables! {
     parameter v_stuck => control.flow.v_stuck: Real tunable = 0.3e-3, unit "m/s", range 0.0..=1.0;
     /// Structure 3: rate of the overlap estimates (share of the stroke per second): a valve that passes less
     /// than r_ov of the flow a steady command asks of it (the flow observed from both chamber pressures and the
-    /// position) raises its estimate at this rate, and at once to the dead band that passes the observed share;
-    /// one that passes more than 1/r_ov of it lowers it likewise (0 = the told overlap stays)
+    /// position) moves its estimate at once to the dead band that passes the observed share, and raises it at
+    /// this rate while less than r_ov/2 passes; one that passes more than 1/r_ov of it lowers it likewise (0 =
+    /// the told overlap stays)
     parameter gamma_ov => control.flow.gamma_ov: Real tunable = 0.2, unit "1/s", range 0.0..=100.0;
     /// Structure 3: upper bound of the overlap estimates (>= overlap)
     parameter ov_max => control.flow.ov_max: Real = 0.1, unit "1", range 0.0..=0.5;

@@ -85,8 +85,9 @@ pub struct FlowGains {
     pub v_stuck: f64,
     /// Rate of the overlap estimates [1/s] (share of the stroke per second): while a steady command passes
     /// less than r_ov of the flow asked of its valve (a dead band above the estimate), the valve's estimate
-    /// rises at gamma_ov, and at once to the dead band that passes the observed share; while it passes more
-    /// than 1/r_ov of it, it falls likewise ([`super::overlap`]; 0 = the told `overlap` stays).
+    /// moves at once to the dead band that passes the observed share, and rises at gamma_ov while less
+    /// than r_ov/2 passes; while more than 1/r_ov of it passes, it falls likewise ([`super::overlap`]; 0 =
+    /// the told `overlap` stays).
     pub gamma_ov: f64,
     /// Upper bound of the overlap estimates [-].
     pub ov_max: f64,

@@ -46,6 +46,9 @@ impl Kind {
 }
 
 /// The state of the law in use.
+// The flow law's variant is the largest (its overlap estimate keeps the last commands); a box is not an
+// option without a heap, and the state is copied once per sample.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum LawState {
     Arc(arc::ArcState),

@@ -10,11 +10,12 @@
 //! - a bulk modulus, a volume or a valve gain other than assumed scales the flow, never cancels it.
 //!
 //! The estimate therefore moves only while a command has been asked of the valve steadily for `t_ov`, and
-//! only while the valve passes less than `r_ov` of it (a dead band above the estimate: the estimate rises at
-//! `gamma_ov`) or more than 1/r_ov of it (an estimate above the dead band opens the valve by the excess at
-//! any command: it falls at `gamma_ov`). It moves at once at least as far as the dead band that passes
-//! just the observed share of the command sent: exact where some flow passes, a lower bound where none
-//! does. Commands that swing (a limit cycle, a ramp, a lag's transient) are not judged.
+//! only while the valve passes less than `r_ov` of it (a dead band above the estimate) or more than 1/r_ov
+//! of it (an estimate above the dead band opens the valve by the excess at any command). It then moves at
+//! once at least as far as the dead band that passes just the observed share of the command sent: exact
+//! where some flow passes, a lower bound where none does; where (almost) nothing passes (less than half of
+//! `r_ov`) it also rises at `gamma_ov`, and where too much passes it falls at `gamma_ov`. Commands that
+//! swing (a limit cycle, a ramp, a lag's transient) are not judged.
 
 use serde::{Deserialize, Serialize};
 
@@ -126,7 +127,10 @@ pub fn step(
         };
         let step = t * g.gamma_ov;
         if rho < g.r_ov {
-            next[i] = (next[i] + step).max(fit(rho.max(0.0)));
+            // The steady rise only while (almost) nothing passes; once some flow passes the fit is exact, and
+            // a rise on top of it would overshoot by what the low-passes lag.
+            let rise = if rho < 0.5 * g.r_ov { step } else { 0.0 };
+            next[i] = (next[i] + rise).max(fit(rho.max(0.0)));
         } else if rho * g.r_ov > 1.0 {
             next[i] = (next[i] - step).min(fit(rho));
         }
