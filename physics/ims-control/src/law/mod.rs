@@ -10,6 +10,7 @@
 pub mod arc;
 pub mod baseline;
 pub mod flow;
+pub mod overlap;
 
 use serde::{Deserialize, Serialize};
 
@@ -45,6 +46,9 @@ impl Kind {
 }
 
 /// The state of the law in use.
+// The flow law's variant is the largest (its overlap estimate keeps the last commands); a box is not an
+// option without a heap, and the state is copied once per sample.
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub enum LawState {
     Arc(arc::ArcState),
@@ -107,6 +111,7 @@ impl LawState {
                 z1_f: 0.0,
                 p2_d: None,
                 v_i: 0.0,
+                obs: None,
                 ..s
             }),
             LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
