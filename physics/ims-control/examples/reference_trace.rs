@@ -53,14 +53,7 @@ fn main() {
         w: c.ref_w,
         jerk: c.ref_jerk,
     };
-    let lim = Limits {
-        t_s,
-        v_min: c.v_min,
-        v_max: c.v_max,
-        a_min: c.a_min,
-        a_max: c.a_max,
-        ff_guard: c.ff_guard,
-    };
+    let lim = Limits { t_s, ..c.limits() };
     let mut xr = Vector2::new(seen(0), 0.0);
     for k in 0..1400 {
         let t = k as f64 * t_s;

@@ -68,17 +68,6 @@ pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
     (v1, v2)
 }
 
-fn limits(p: &ControllerParams) -> planner::Limits {
-    planner::Limits {
-        t_s: p.T_s,
-        v_min: p.v_min,
-        v_max: p.v_max,
-        a_min: p.a_min,
-        a_max: p.a_max,
-        ff_guard: p.ff_guard,
-    }
-}
-
 /// The planned position `d` samples before the newest entry of `hist` (newest first), interpolated
 /// between samples and limited to the history's length \[m\].
 fn planned_at(hist: &[f64; MAX_MEAS_DELAY + 1], d: f64) -> f64 {
@@ -139,13 +128,13 @@ impl Common {
         // Planned trajectory (C1, C2, mode 4), the raw reference (C3) or the integrated velocity command.
         let (x_r, xr_dot, xr_ddot, x_r_next) = if p.reference_mode == ReferenceMode::Velocity {
             let xr = planner::into_stroke(&p.stroke(), self.x_r);
-            let st = planner::step_velocity(&limits(p), &p.stroke(), xr, m.x_d)?;
+            let st = planner::step_velocity(&p.limits(), &p.stroke(), xr, m.x_d)?;
             (xr[0], xr[1], st.xr_ddot, st.next)
         } else if p.mode.plans() {
             let xr = planner::into_stroke(&p.stroke(), self.x_r);
             let x_ref = p.stroke().clamp(r.x);
             let st = planner::step_in_stroke(
-                &limits(p),
+                &p.limits(),
                 &p.stroke(),
                 xr,
                 x_ref,

@@ -267,6 +267,18 @@ impl ControllerParams {
         }
     }
 
+    /// The planner's bounds and sample time (eq. (6)).
+    pub fn limits(&self) -> crate::planner::Limits {
+        crate::planner::Limits {
+            t_s: self.T_s,
+            v_min: self.v_min,
+            v_max: self.v_max,
+            a_min: self.a_min,
+            a_max: self.a_max,
+            ff_guard: self.ff_guard,
+        }
+    }
+
     /// The same parameters with another comparative mode.
     pub fn with_mode(self, mode: Mode) -> Self {
         ControllerParams { mode, ..self }

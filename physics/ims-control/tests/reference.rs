@@ -2,7 +2,7 @@
 //! differences bit for bit; a held one is followed half a hold late; a noisy one at rest holds still; a
 //! repeated timestamp brings nothing new.
 
-use ims_control::planner::{self, Limits};
+use ims_control::planner;
 use ims_control::reference::{RefParams, RefState};
 use nalgebra::Vector2;
 
@@ -151,19 +151,12 @@ fn a_quantized_reference_leaving_a_level_moves_at_once_from_its_edge() {
     }
 }
 
-/// The plan on `x_d` as received (`seen`), from the sample at `t0` \[s\] to `t1`: how far x_r passes
+/// The plan on `x_d` as received (`seen`), from t = 0 to `t1` \[s\], at the default T_s: how far x_r passes
 /// `target` \[m\] (moving towards it in direction `dir`) once the received value is `target`, and the
 /// plan's last state.
 fn plan_past(seen: impl Fn(f64) -> f64, t1: f64, target: f64, dir: f64) -> (f64, Vector2<f64>) {
     let c = ims_control::ControllerParams::default();
-    let l = Limits {
-        t_s: T,
-        v_min: c.v_min,
-        v_max: c.v_max,
-        a_min: c.a_min,
-        a_max: c.a_max,
-        ff_guard: c.ff_guard,
-    };
+    let l = c.limits();
     let a_span = c.a_max - c.a_min;
     let mut s = RefState::new(seen(0.0));
     let mut xr = Vector2::new(seen(0.0), 0.0);
