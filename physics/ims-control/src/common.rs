@@ -110,6 +110,8 @@ impl Common {
     /// The shared part of one sample with finite measurements `m` (x_d inside the usable stroke in
     /// position mode) whose inputs are `age` \[s\] old (set at a communication point that long before the
     /// sample instant): the next shared state and what the law reads. `None` if a value is not finite.
+    // Inlined into `update`: its result is then built in the next state, not copied there.
+    #[inline(always)]
     pub fn step(&self, p: &ControllerParams, m: &Measurements, age: f64) -> Option<(Common, Sample)> {
         let t = p.T_s;
         let age = if age.is_finite() { age } else { 0.0 };

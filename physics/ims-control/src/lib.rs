@@ -157,14 +157,20 @@ pub fn update_aged(
         },
         ..*m
     };
-    let stepped = s.common.step(p, m, age).and_then(|(common, sample)| {
-        // `mode` may change while running: the law it selects takes over at this sample.
-        let (law, out) = s.law.switched(p).step(p, &sample)?;
-        Some((ControllerState { common, law }, out))
-    });
+    let failed = || (*s, Outputs::safe(p, s, Fault::NonFiniteInternal));
+    let Some((common, sample)) = s.common.step(p, m, age) else {
+        return failed();
+    };
+    // `mode` may change while running: the law it selects takes over at this sample. The law in use
+    // steps from its state as it is (the state is mostly copied, not computed: no copy it need not).
+    let stepped = if s.law.kind() == law::Kind::of(p) {
+        s.law.step(p, &sample)
+    } else {
+        s.law.switched(p).step(p, &sample)
+    };
     match stepped {
-        Some(r) => r,
-        None => (*s, Outputs::safe(p, s, Fault::NonFiniteInternal)),
+        Some((law, out)) => (ControllerState { common, law }, out),
+        None => failed(),
     }
 }
 

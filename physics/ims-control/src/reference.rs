@@ -245,6 +245,8 @@ impl RefState {
 
     /// The sample at instant `t` \[s\] (time since the first sample) whose value x_d was taken at
     /// `t - age`: the next state and the reference the planner follows.
+    // Inlined into `update`: its result is then built in the next state, not copied there.
+    #[inline(always)]
     pub fn step(&self, p: &RefParams, t: f64, age: f64, x_d: f64) -> (RefState, RefSample) {
         let tau = t - age;
         let mut s = *self;

@@ -239,6 +239,8 @@ impl FlowState {
 
 impl Law for FlowState {
     /// One sample. C2 has no load estimate (theta3_hat stays) and no flow-gain adaptation.
+    // Inlined into `update`: its result is then built in the next state, not copied there.
+    #[inline(always)]
     fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
         let estimate = p.mode.adapts();
         let g = &p.flow;
@@ -345,7 +347,7 @@ impl Law for FlowState {
                 ],
             };
             let ch = Chambers { v: [v1, v2], beta };
-            let (o, ov) = overlap::step(self.obs, self.ov, p, m, &ch, asked);
+            let (o, ov) = overlap::step(self.obs.as_ref(), self.ov, p, m, &ch, asked);
             (Some(o), ov)
         } else {
             (self.obs, self.ov)
@@ -399,6 +401,9 @@ impl Law for FlowState {
         let obs_ok = self.obs.as_ref().is_none_or(FlowObserver::is_finite);
         if !(finite && p2_ok && obs_ok && self.v_i.is_finite()) {
             return Err("the control-law state holds a non-finite value");
+        }
+        if !self.obs.as_ref().is_none_or(FlowObserver::is_consistent) {
+            return Err("the flow observer's history index lies outside its history");
         }
         if !(self.theta3_hat >= p.theta_min[2] && self.theta3_hat <= p.theta_max[2]) {
             return Err("an estimate lies outside its bounds [theta_min, theta_max]");

@@ -76,6 +76,8 @@ impl LawState {
     }
 
     /// One sample of the law this state belongs to.
+    // Inlined into `update`: its result is then built in the next state, not copied there.
+    #[inline(always)]
     pub fn step(&self, p: &ControllerParams, c: &Sample) -> Option<(Self, Outputs)> {
         match self {
             LawState::Arc(s) => s.step(p, c).map(|(s, o)| (LawState::Arc(s), o)),

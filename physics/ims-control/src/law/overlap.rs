@@ -36,8 +36,10 @@ pub struct FlowObserver {
     pub q_f: [f64; 2],
     /// Low-passed spool commands sent to valve 1 and valve 2 [-] (after the overlap inverse).
     pub c_f: [f64; 2],
-    /// What the last samples asked, the newest first ([`HISTORY`] of them).
+    /// What the last samples asked ([`HISTORY`] of them), a ring whose newest entry is at `newest`.
     pub asked: [Asked; HISTORY],
+    /// Index of the newest entry of `asked`.
+    pub newest: u8,
     /// How long the command of valve 1 and of valve 2 has been steady \[s\].
     pub t_steady: [f64; 2],
 }
@@ -68,8 +70,10 @@ pub struct Chambers {
 
 /// One sample of the estimate: the observer's next state and the overlap estimates of valve 1 and valve 2
 /// [-] within [0, ov_max]. `obs` is None at the first sample (the filters start at the measurements).
+// Inlined into `update`: its result is then built in the next state, not copied there.
+#[inline(always)]
 pub fn step(
-    obs: Option<FlowObserver>,
+    obs: Option<&FlowObserver>,
     ov: [f64; 2],
     p: &ControllerParams,
     m: &Measurements,
@@ -86,6 +90,7 @@ pub fn step(
             q_f: [0.0; 2],
             c_f: [0.0; 2],
             asked: [asked; HISTORY],
+            newest: 0,
             t_steady: [0.0; 2],
         };
         return (start, ov);
@@ -98,7 +103,7 @@ pub fn step(
     let x_f = lp(o.x_f, m.x);
     // The commands are compared with the flows they can have caused by now, at the latest master (Jacobi):
     // a command not yet acting would read as one swallowed, and the fit below would chase its own output.
-    let acted = &o.asked[(1 + p.meas_delay as usize).min(HISTORY - 1)];
+    let acted = o.before((1 + p.meas_delay as usize).min(HISTORY - 1));
     let u_f = [lp(o.u_f[0], acted.u[0]), lp(o.u_f[1], acted.u[1])];
     let q_f = [lp(o.q_f[0], acted.q[0]), lp(o.q_f[1], acted.q[1])];
     let c_f = [lp(o.c_f[0], acted.c[0]), lp(o.c_f[1], acted.c[1])];
@@ -136,23 +141,35 @@ pub fn step(
         }
         next[i] = next[i].clamp(0.0, g.ov_max);
     }
+    // The ring is written in place of a shift: the history is most of the controller's state, and the
+    // update is dominated by copying it.
+    let newest = (o.newest as usize + 1) % HISTORY;
+    let mut ring = o.asked;
+    ring[newest] = asked;
     let obs = FlowObserver {
         p_f,
         x_f,
         u_f,
         q_f,
         c_f,
-        asked: {
-            let mut a = [asked; HISTORY];
-            a[1..].copy_from_slice(&o.asked[..HISTORY - 1]);
-            a
-        },
+        asked: ring,
+        newest: newest as u8,
         t_steady,
     };
     (obs, next)
 }
 
 impl FlowObserver {
+    /// What the sample `j` samples before the newest asked (0: the newest), j < [`HISTORY`].
+    fn before(&self, j: usize) -> &Asked {
+        &self.asked[(self.newest as usize + HISTORY - j % HISTORY) % HISTORY]
+    }
+
+    /// Whether the ring's index is inside it (a restored state is checked).
+    pub fn is_consistent(&self) -> bool {
+        (self.newest as usize) < HISTORY
+    }
+
     /// Whether every value is finite.
     pub fn is_finite(&self) -> bool {
         self.p_f
@@ -204,7 +221,7 @@ mod tests {
                 beta: p.theta_hat_0[3],
             };
             (obs, ov) = {
-                let (o, e) = step(obs, ov, &p, &m, &ch, asked);
+                let (o, e) = step(obs.as_ref(), ov, &p, &m, &ch, asked);
                 (Some(o), e)
             };
             // The plant over one sample: the spool follows the command with its lag, the valve passes its
@@ -236,6 +253,36 @@ mod tests {
                     "overlap {overlap}, u {u}: estimate {ov} outside [{lo}, {hi}]"
                 );
             }
+        }
+    }
+
+    /// The ring gives back what the samples asked, newest first, across its wrap.
+    #[test]
+    fn the_history_ring_returns_the_samples_newest_first() {
+        let p = ControllerParams::default();
+        let m = Measurements {
+            x: 0.2,
+            x_dot: 0.0,
+            p1: 3e6,
+            p2: 3e6,
+            x_d: 0.2,
+        };
+        let ch = Chambers {
+            v: [p.V01, p.V02],
+            beta: p.theta_hat_0[3],
+        };
+        let asked = |k: usize| Asked {
+            u: [k as f64, 0.0],
+            ..Asked::default()
+        };
+        let mut obs: Option<FlowObserver> = None;
+        for k in 0..3 * HISTORY + 1 {
+            let (o, _) = step(obs.as_ref(), [0.0; 2], &p, &m, &ch, asked(k));
+            for j in 0..HISTORY {
+                let expected = k.saturating_sub(j) as f64;
+                assert_eq!(o.before(j).u[0], expected, "sample {k}, {j} back");
+            }
+            obs = Some(o);
         }
     }
 
