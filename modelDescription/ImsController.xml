@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{11739573-cc39-0330-d9eb-906621cdd03a}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{488c8c59-a4a1-1428-8db8-bbcb5b77510f}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ImsController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -519,6 +519,9 @@
     </ScalarVariable>
     <ScalarVariable name="input_time" valueReference="141" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_p2" valueReference="142" description="Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, used only with a delayed measurement (meas_delay &gt;= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic mode alone (0 = none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

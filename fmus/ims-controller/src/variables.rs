@@ -355,4 +355,8 @@ ims_fmu::variables! {
     /// end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is
     /// compensated as a known delay
     parameter input_time => input_time: Integer = 1, range 1..=2;
+    /// Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, used only with a delayed
+    /// measurement (meas_delay >= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic
+    /// mode alone (0 = none)
+    parameter w_p2 => control.flow.w_p2: Real tunable = 100.0, unit "rad/s", range 0.0..=1e4;
 }

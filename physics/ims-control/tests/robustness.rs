@@ -81,6 +81,51 @@ fn no_limit_cycle_with_realistic_sensing() {
     }
 }
 
+/// Cases 2 and 3 end their moves at other positions, loads and pressures than Case 1 (Case 3 at 0.5 m,
+/// where the hydraulic mode is slowest); with a delayed measurement (told) their holds, too, come to rest
+/// without a limit cycle and without cavitation, with and without friction, for several noise seeds.
+#[test]
+fn realistic_sensing_holds_every_case() {
+    for s in ["S1", "S2", "S3"] {
+        let sp = sensing(s);
+        let cp = ControllerParams {
+            velocity_source: if s == "S1" {
+                VelocitySource::Estimated
+            } else {
+                VelocitySource::Input
+            },
+            meas_delay: sp.delay as u32,
+            ..ControllerParams::default()
+        };
+        for f_c in [0.0, 1000.0] {
+            let pp = PlantParams {
+                F_c: f_c,
+                ..PlantParams::default()
+            };
+            for m in MASTERS {
+                for case in [Case::Two, Case::Three] {
+                    for seed in [1, 5, 7] {
+                        let r = simulate(case, &cp, &pp, m, &sp, seed);
+                        assert!(
+                            r.complete() && r.faults == 0,
+                            "{s} {m:?} {case:?}: faults or incomplete"
+                        );
+                        let (lo, _) = r.pressure_range();
+                        let at = format!("{s} {m:?} {case:?} friction {f_c} N seed {seed}");
+                        assert!(
+                            r.hold_p2p() < 20e-6 && r.hold_tv_u1() < 0.2,
+                            "{at}: hold p2p {:.1} um, TV(u_v1) {:.3} 1/s",
+                            r.hold_p2p() * 1e6,
+                            r.hold_tv_u1()
+                        );
+                        assert!(lo >= 0.3e6, "{at}: lowest pressure {lo} Pa");
+                    }
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn valve_dynamics_keep_pressures_in_range() {
     for tau in [0.01, 0.02] {

@@ -461,6 +461,7 @@ pub fn set(cp: &mut ControllerParams, kv: &str) {
         "t_ov" => cp.flow.t_ov = x,
         "overlap" => cp.overlap = x,
         "P_eps" => cp.P_eps = x,
+        "w_p2" => cp.flow.w_p2 = x,
         _ => panic!("unknown parameter {k}"),
     }
 }

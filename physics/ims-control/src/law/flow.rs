@@ -105,6 +105,11 @@ pub struct FlowGains {
     /// How long a command must have been steady before it is judged \[s\]: longer than a lagging spool's
     /// and the observer's transients.
     pub t_ov: f64,
+    /// Corner of a first-order low-pass on the rod-pressure error P2 - P2d [rad/s], used only with a
+    /// delayed measurement (`meas_delay` >= 1; 0 = none). The rod-pressure loop is slow (kp_p2); at the
+    /// lightly damped hydraulic mode (150-320 rad/s) a measurement that much older turns its feedback into
+    /// negative damping, and Case 3's hold at 0.5 m grew into a limit cycle.
+    pub w_p2: f64,
 }
 
 impl Default for FlowGains {
@@ -139,6 +144,7 @@ impl Default for FlowGains {
             u_ov: 1e-3,
             s_ov: 0.2,
             t_ov: 0.1,
+            w_p2: 100.0,
         }
     }
 }
@@ -185,6 +191,7 @@ impl FlowGains {
         check(g.u_ov > 0.0 && g.u_ov <= 1.0, "u_ov", g.u_ov, "must be in (0, 1]")?;
         check(g.s_ov >= 0.0 && g.s_ov < 1.0, "s_ov", g.s_ov, "must be in [0, 1)")?;
         check(g.t_ov >= 0.0, "t_ov", g.t_ov, "must be >= 0")?;
+        check(g.w_p2 >= 0.0, "w_p2", g.w_p2, "must be >= 0")?;
         check(
             (p.overlap..=0.5).contains(&g.ov_max),
             "ov_max",
@@ -220,6 +227,9 @@ pub struct FlowState {
     pub ov: [f64; 2],
     /// The flow observer behind the overlap estimates; None before the first sample.
     pub obs: Option<FlowObserver>,
+    /// Rod-pressure error P2 - P2d as the rod-pressure loop uses it \[Pa\] (low-passed at `w_p2` with a
+    /// delayed measurement).
+    pub e_p2_f: f64,
 }
 
 impl FlowState {
@@ -233,6 +243,7 @@ impl FlowState {
             v_i: 0.0,
             ov: [p.overlap; 2],
             obs: None,
+            e_p2_f: 0.0,
         }
     }
 }
@@ -319,8 +330,17 @@ impl Law for FlowState {
             p2_d
         };
         let e_p2 = m.p2 - p2_d;
-        let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2) / g.p2_band);
-        let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2;
+        // With a delayed measurement the rod-pressure loop leaves the hydraulic mode alone (`w_p2`); the
+        // filter starts at the error of the first sample.
+        let e_p2_f = if g.w_p2 > 0.0 && p.meas_delay > 0 {
+            let a = libm::exp(-g.w_p2 * t);
+            let prev = if self.p2_d.is_some() { self.e_p2_f } else { e_p2 };
+            a * prev + (1.0 - a) * e_p2
+        } else {
+            e_p2
+        };
+        let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2_f) / g.p2_band);
+        let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2_f;
         let u1_open = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
         let u2_open = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
         let u_v1 = valve::through_overlap(u1_open, self.ov[0]);
@@ -362,7 +382,7 @@ impl Law for FlowState {
             self.psi
         };
         let z2 = m.x_dot - (r.xr_dot - g.kx * z1);
-        if !(psi.iter().all(|x| x.is_finite()) && z1_f.is_finite()) {
+        if !(psi.iter().all(|x| x.is_finite()) && z1_f.is_finite() && e_p2_f.is_finite()) {
             return None;
         }
         let out = Report {
@@ -387,6 +407,7 @@ impl Law for FlowState {
                 v_i,
                 ov,
                 obs,
+                e_p2_f,
             },
             out,
         ))
@@ -397,7 +418,8 @@ impl Law for FlowState {
         let p2_ok = self.p2_d.is_none_or(f64::is_finite);
         let finite = self.theta3_hat.is_finite()
             && self.psi.iter().chain(&self.ov).all(|x| x.is_finite())
-            && self.z1_f.is_finite();
+            && self.z1_f.is_finite()
+            && self.e_p2_f.is_finite();
         let obs_ok = self.obs.as_ref().is_none_or(FlowObserver::is_finite);
         if !(finite && p2_ok && obs_ok && self.v_i.is_finite()) {
             return Err("the control-law state holds a non-finite value");

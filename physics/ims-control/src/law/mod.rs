@@ -114,6 +114,7 @@ impl LawState {
                 p2_d: None,
                 v_i: 0.0,
                 obs: None,
+                e_p2_f: 0.0,
                 ..s
             }),
             LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
