@@ -18,7 +18,7 @@ const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// and overlap estimates, the baseline's measured load; 6: model exchange's event and continuous-time modes, the
 /// scenario's next time event; 7: the controller's reference estimate and the time its inputs are taken at; 8: the
 /// reference estimate's count of samples since it left a level, the flow law's overlap observer).
-pub const FORMAT_VERSION: u16 = 10;
+pub const FORMAT_VERSION: u16 = 11;
 const CHECK_LEN: usize = 8;
 
 fn checksum(bytes: &[u8]) -> [u8; CHECK_LEN] {

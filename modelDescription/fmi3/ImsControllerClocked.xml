@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="ImsControllerClocked" instantiationToken="{f7cf54f8-03af-721b-6519-eba9b751d8f4}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat">
+<fmiModelDescription fmiVersion="3.0" modelName="ImsControllerClocked" instantiationToken="{7421287c-7fe9-537d-1dff-3488d48ae6fa}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat">
   <ScheduledExecution modelIdentifier="ImsControllerClocked" needsExecutionTool="false" canBeInstantiatedOnlyOncePerProcess="false" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="false" providesAdjointDerivatives="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -237,6 +237,7 @@
     <Float64 name="ref_jerk" valueReference="140" description="Largest jerk of the differenced x_d that is still trusted; beyond it the tracking filter's estimate replaces the differences" causality="parameter" variability="fixed" initial="exact" declaredType="m/s3" min="0" max="1000000" start="50"/>
     <Int32 name="input_time" valueReference="141" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact" min="1" max="2" start="1"/>
     <Float64 name="w_p2" valueReference="142" description="Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, used only with a delayed measurement (meas_delay &gt;= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic mode alone (0 = none)" causality="parameter" variability="tunable" initial="exact" declaredType="rad/s" min="0" max="10000" start="100"/>
+    <Float64 name="w_stuck" valueReference="143" description="Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)" causality="parameter" variability="tunable" initial="exact" declaredType="rad/s" min="0" max="10000" start="10"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="5" dependencies="0 1 2 3 4 137 1000001"/>

@@ -359,4 +359,7 @@ ims_fmu::variables! {
     /// measurement (meas_delay >= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic
     /// mode alone (0 = none)
     parameter w_p2 => control.flow.w_p2: Real tunable = 100.0, unit "rad/s", range 0.0..=1e4;
+    /// Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads
+    /// (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)
+    parameter w_stuck => control.flow.w_stuck: Real tunable = 10.0, unit "rad/s", range 0.0..=1e4;
 }

@@ -126,6 +126,51 @@ fn realistic_sensing_holds_every_case() {
     }
 }
 
+/// Realism "all, not told" (1000 N of friction, a 5 % overlap on both valves, leakage) with realistic
+/// sensing, Case 1: the integral at rest and the overlap estimate of valve 1 must act against friction before
+/// the first move although the measured (S2) or estimated (S1) velocity is noisy. Targets of the realism set:
+/// RMS(x - x_d) over [2, 7] s <= 0.3 mm, |x - x_d| at the end <= 50 um, pressures within [0.3 MPa, 0.9 Ps].
+#[test]
+fn realistic_sensing_on_a_real_cylinder() {
+    let pp = PlantParams {
+        F_c: 1000.0,
+        overlap: 0.05,
+        C_leak: 1e-13,
+        ..PlantParams::default()
+    };
+    for s in ["S1", "S2", "S3"] {
+        let sp = sensing(s);
+        let cp = ControllerParams {
+            velocity_source: if s == "S1" {
+                VelocitySource::Estimated
+            } else {
+                VelocitySource::Input
+            },
+            meas_delay: sp.delay as u32,
+            ..ControllerParams::default()
+        };
+        for m in MASTERS {
+            for seed in [1, 5, 7] {
+                let r = simulate(Case::One, &cp, &pp, m, &sp, seed);
+                let at = format!("{s} {m:?} seed {seed}");
+                assert!(r.complete() && r.faults == 0, "{at}: faults or incomplete");
+                let end = r.samples.last().map_or(f64::INFINITY, |x| (x.x - x.x_d).abs());
+                let (lo, hi) = r.pressure_range();
+                eprintln!(
+                    "{at}: RMS {:.3} mm, end {:.1} um, p {:.2}..{:.2} MPa",
+                    r.rms_e(2.0, 7.0) * 1e3,
+                    end * 1e6,
+                    lo / 1e6,
+                    hi / 1e6
+                );
+                assert!(r.rms_e(2.0, 7.0) <= 0.3e-3, "{at}: RMS {}", r.rms_e(2.0, 7.0));
+                assert!(end <= 50e-6, "{at}: |x - x_d| at the end {end}");
+                assert!(lo >= 0.3e6 && hi <= 0.9 * pp.Ps, "{at}: pressures {lo}..{hi} Pa");
+            }
+        }
+    }
+}
+
 #[test]
 fn valve_dynamics_keep_pressures_in_range() {
     for tau in [0.01, 0.02] {

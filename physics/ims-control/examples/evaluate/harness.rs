@@ -462,6 +462,7 @@ pub fn set(cp: &mut ControllerParams, kv: &str) {
         "overlap" => cp.overlap = x,
         "P_eps" => cp.P_eps = x,
         "w_p2" => cp.flow.w_p2 = x,
+        "w_stuck" => cp.flow.w_stuck = x,
         _ => panic!("unknown parameter {k}"),
     }
 }

@@ -110,6 +110,10 @@ pub struct FlowGains {
     /// lightly damped hydraulic mode (150-320 rad/s) a measurement that much older turns its feedback into
     /// negative damping, and Case 3's hold at 0.5 m grew into a limit cycle.
     pub w_p2: f64,
+    /// Corner of the low-pass on the velocity that the stuck test (`v_stuck`) reads [rad/s] (0 = the
+    /// velocity as it comes): a noisy or estimated velocity is rarely below v_stuck at rest, which kept the
+    /// integral at rest, and with it the overlap estimate of valve 1, from ever acting against friction.
+    pub w_stuck: f64,
 }
 
 impl Default for FlowGains {
@@ -145,6 +149,7 @@ impl Default for FlowGains {
             s_ov: 0.2,
             t_ov: 0.1,
             w_p2: 100.0,
+            w_stuck: 10.0,
         }
     }
 }
@@ -192,6 +197,7 @@ impl FlowGains {
         check(g.s_ov >= 0.0 && g.s_ov < 1.0, "s_ov", g.s_ov, "must be in [0, 1)")?;
         check(g.t_ov >= 0.0, "t_ov", g.t_ov, "must be >= 0")?;
         check(g.w_p2 >= 0.0, "w_p2", g.w_p2, "must be >= 0")?;
+        check(g.w_stuck >= 0.0, "w_stuck", g.w_stuck, "must be >= 0")?;
         check(
             (p.overlap..=0.5).contains(&g.ov_max),
             "ov_max",
@@ -230,6 +236,8 @@ pub struct FlowState {
     /// Rod-pressure error P2 - P2d as the rod-pressure loop uses it \[Pa\] (low-passed at `w_p2` with a
     /// delayed measurement).
     pub e_p2_f: f64,
+    /// Low-passed velocity of the stuck test [m/s] (`w_stuck`).
+    pub v_f: f64,
 }
 
 impl FlowState {
@@ -244,6 +252,7 @@ impl FlowState {
             ov: [p.overlap; 2],
             obs: None,
             e_p2_f: 0.0,
+            v_f: 0.0,
         }
     }
 }
@@ -289,7 +298,14 @@ impl Law for FlowState {
         // Integral action at rest only: in motion the position loop has the plan's feedforward, and an
         // offset learned at rest (a dead band's edge, a leak) would be wrong for the other direction.
         let rest = 1.0 - w;
-        let stuck = libm::fabs(m.x_dot) < g.v_stuck;
+        // The stuck test reads the velocity low-passed at w_stuck (noise averages out, a motion does not).
+        let v_f = if g.w_stuck > 0.0 {
+            let a = libm::exp(-g.w_stuck * t);
+            a * self.v_f + (1.0 - a) * m.x_dot
+        } else {
+            m.x_dot
+        };
+        let stuck = libm::fabs(v_f) < g.v_stuck;
         let z_out = if stuck && libm::fabs(z1_f) > g.z_i { z1_f } else { 0.0 };
         // The integral restarts from zero when the error changes sign: through a dead band or against
         // friction, what it built up to break the piston loose would otherwise carry it past the target.
@@ -382,7 +398,7 @@ impl Law for FlowState {
             self.psi
         };
         let z2 = m.x_dot - (r.xr_dot - g.kx * z1);
-        if !(psi.iter().all(|x| x.is_finite()) && z1_f.is_finite() && e_p2_f.is_finite()) {
+        if !(psi.iter().all(|x| x.is_finite()) && z1_f.is_finite() && e_p2_f.is_finite() && v_f.is_finite()) {
             return None;
         }
         let out = Report {
@@ -408,6 +424,7 @@ impl Law for FlowState {
                 ov,
                 obs,
                 e_p2_f,
+                v_f,
             },
             out,
         ))
@@ -419,7 +436,8 @@ impl Law for FlowState {
         let finite = self.theta3_hat.is_finite()
             && self.psi.iter().chain(&self.ov).all(|x| x.is_finite())
             && self.z1_f.is_finite()
-            && self.e_p2_f.is_finite();
+            && self.e_p2_f.is_finite()
+            && self.v_f.is_finite();
         let obs_ok = self.obs.as_ref().is_none_or(FlowObserver::is_finite);
         if !(finite && p2_ok && obs_ok && self.v_i.is_finite()) {
             return Err("the control-law state holds a non-finite value");

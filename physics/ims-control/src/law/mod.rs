@@ -115,6 +115,7 @@ impl LawState {
                 v_i: 0.0,
                 obs: None,
                 e_p2_f: 0.0,
+                v_f: 0.0,
                 ..s
             }),
             LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
