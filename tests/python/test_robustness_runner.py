@@ -82,7 +82,7 @@ def test_noisy_sensing_has_the_same_statistics_in_both_runners(controller_fmu, n
     (cfg,) = [
         c
         for c in R.campaign(quick=True)
-        if (c["set"], c["group"], c["mode"], c["master"]) == ("sensing", name, 1, "gauss-seidel")
+        if (c["set"], c["group"], c["case"], c["mode"], c["master"]) == ("sensing", name, 1, 1, "gauss-seidel")
     ]
     fmu_dir = controller_fmu.parent
     runs = {r: R.simulate(cfg, fmu_dir, runner=r) for r in ("native", "fmpy")}

@@ -55,6 +55,7 @@ MC_TAU_MAX = SETS["mc"]["tau_spool_max"]
 MC_PLANTS, MC_PLANTS_QUICK = SETS["mc"]["plants"], SETS["mc"]["plants_quick"]
 MC_CASES = tuple(SETS["mc"]["cases"])
 SENSING = SETS["sensing"]
+SENSING_CASES = SETS["sensing_cases"]
 REFERENCES = SETS["references"]
 STEPS = SETS["master_steps"]
 VALVE_TAUS = tuple(SETS["valve"]["tau_spool"])
@@ -132,37 +133,39 @@ def campaign(quick=False, seed=1, n_plants=None):
             out.append(config("nominal", "ideal", 1, mode, master))
     # The sensing cases: the sensor's extra delay is a known property of the loop, so the controller is told
     # it (meas_delay), as an integrator commissioning the machine would set it.
-    for i, (name, s) in enumerate(SENSING.items(), start=1):
-        for master in MASTERS:
-            for mode in MODES:
-                out.append(
-                    config(
-                        "sensing",
-                        name,
-                        1,
-                        mode,
-                        master,
-                        controller={**s["controller"], "meas_delay": s["sensor"]["delay"]},
-                        sensor=s["sensor"],
-                        seed=seed * 100 + i,
+    for case in SENSING_CASES:
+        for i, (name, s) in enumerate(SENSING.items(), start=1):
+            for master in MASTERS:
+                for mode in MODES:
+                    out.append(
+                        config(
+                            "sensing",
+                            name,
+                            case,
+                            mode,
+                            master,
+                            controller={**s["controller"], "meas_delay": s["sensor"]["delay"]},
+                            sensor=s["sensor"],
+                            seed=seed * 100 + i,
+                        )
                     )
-                )
     # Reported only: the same sensing cases with the delay not told to the controller (meas_delay = 0).
-    for i, (name, s) in enumerate(SENSING.items(), start=1):
-        for master in MASTERS:
-            for mode in MODES:
-                out.append(
-                    config(
-                        "sens_d0",
-                        name,
-                        1,
-                        mode,
-                        master,
-                        controller=s["controller"],
-                        sensor=s["sensor"],
-                        seed=seed * 100 + i,
+    for case in SENSING_CASES:
+        for i, (name, s) in enumerate(SENSING.items(), start=1):
+            for master in MASTERS:
+                for mode in MODES:
+                    out.append(
+                        config(
+                            "sens_d0",
+                            name,
+                            case,
+                            mode,
+                            master,
+                            controller=s["controller"],
+                            sensor=s["sensor"],
+                            seed=seed * 100 + i,
+                        )
                     )
-                )
     for tau in VALVE_TAUS:
         for case in VALVE_CASES:
             for master in MASTERS:

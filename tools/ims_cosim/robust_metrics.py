@@ -396,6 +396,25 @@ def rows_sensing(records, idx, set_="sensing", judged=True):
         ms = _masters(records, set_, group)
         hold = _hold_rows(idx, set_, group, case, ms)
         rows += hold if judged else [reported_only(r) for r in hold]
+        if case != 1:
+            # Cases 2 and 3 (`sensing_cases`): the hold, and no chamber near cavitation; their tracking is the
+            # planner's (their references violate the limits on purpose), their load constant.
+            rows.append(
+                _per_run_row(
+                    idx,
+                    set_,
+                    group,
+                    case,
+                    ms,
+                    "P_min",
+                    "min(P1, P2)",
+                    "MPa",
+                    tgt(f">= {QUAD_P_LOW / 1e6:g} MPa"),
+                    lambda m: m["P_min"],
+                    t(lambda v: v >= QUAD_P_LOW),
+                )
+            )
+            continue
         rows.append(
             _per_run_row(
                 idx,
