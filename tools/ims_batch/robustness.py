@@ -132,40 +132,26 @@ def campaign(quick=False, seed=1, n_plants=None):
         for mode in MODES:
             out.append(config("nominal", "ideal", 1, mode, master))
     # The sensing cases: the sensor's extra delay is a known property of the loop, so the controller is told
-    # it (meas_delay), as an integrator commissioning the machine would set it.
-    for case in SENSING_CASES:
-        for i, (name, s) in enumerate(SENSING.items(), start=1):
-            for master in MASTERS:
-                for mode in MODES:
-                    out.append(
-                        config(
-                            "sensing",
-                            name,
-                            case,
-                            mode,
-                            master,
-                            controller={**s["controller"], "meas_delay": s["sensor"]["delay"]},
-                            sensor=s["sensor"],
-                            seed=seed * 100 + i,
+    # it (meas_delay), as an integrator commissioning the machine would set it; reported only, set "sens_d0":
+    # the same with the delay not told (meas_delay = 0).
+    for set_, told in (("sensing", True), ("sens_d0", False)):
+        for case in SENSING_CASES:
+            for i, (name, s) in enumerate(SENSING.items(), start=1):
+                controller = {**s["controller"], "meas_delay": s["sensor"]["delay"]} if told else s["controller"]
+                for master in MASTERS:
+                    for mode in MODES:
+                        out.append(
+                            config(
+                                set_,
+                                name,
+                                case,
+                                mode,
+                                master,
+                                controller=controller,
+                                sensor=s["sensor"],
+                                seed=seed * 100 + i,
+                            )
                         )
-                    )
-    # Reported only: the same sensing cases with the delay not told to the controller (meas_delay = 0).
-    for case in SENSING_CASES:
-        for i, (name, s) in enumerate(SENSING.items(), start=1):
-            for master in MASTERS:
-                for mode in MODES:
-                    out.append(
-                        config(
-                            "sens_d0",
-                            name,
-                            case,
-                            mode,
-                            master,
-                            controller=s["controller"],
-                            sensor=s["sensor"],
-                            seed=seed * 100 + i,
-                        )
-                    )
     for tau in VALVE_TAUS:
         for case in VALVE_CASES:
             for master in MASTERS:

@@ -2,16 +2,12 @@
 //! operating point in motion (planner active, adaptation active).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use ims_control::{update, ControllerParams, ControllerState, Measurements, Mode, Structure, VelocitySource};
+use ims_control::{update, ControllerParams, Mode, Structure, VelocitySource};
+
+#[path = "support/operating_point.rs"]
+mod operating_point;
 
 fn bench(c: &mut Criterion) {
-    let m0 = Measurements {
-        x: 0.3,
-        x_dot: 0.2,
-        p1: 6e6,
-        p2: 1.6e6,
-        x_d: 0.3,
-    };
     for (name, p) in [
         ("flow_c1", ControllerParams::default()),
         (
@@ -39,16 +35,7 @@ fn bench(c: &mut Criterion) {
             .with_mode(Mode::C3),
         ),
     ] {
-        // Warm the state up so the planner is mid-move and the differences are non-trivial.
-        let mut s = ControllerState::new(&p, &m0);
-        for k in 0..50 {
-            let m = Measurements {
-                x_d: 0.3 + 0.002 * k as f64,
-                ..m0
-            };
-            s = update(&p, &s, &m).0;
-        }
-        let m = Measurements { x_d: 0.41, ..m0 };
+        let (s, m) = operating_point::warmed(&p);
         c.bench_function(&format!("update/{name}"), |b| {
             b.iter(|| update(black_box(&p), black_box(&s), black_box(&m)))
         });

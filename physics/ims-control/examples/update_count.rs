@@ -8,29 +8,16 @@
 //! ```
 //! The difference of the two `I refs` over 10,000 is the instructions per update.
 
-use ims_control::{update, ControllerParams, ControllerState, Measurements};
+use ims_control::{update, ControllerParams};
 use std::hint::black_box;
+
+#[path = "../benches/support/operating_point.rs"]
+mod operating_point;
 
 fn main() {
     let n: usize = std::env::args().nth(1).and_then(|a| a.parse().ok()).unwrap_or(100_000);
     let p = ControllerParams::default();
-    let m0 = Measurements {
-        x: 0.3,
-        x_dot: 0.2,
-        p1: 6e6,
-        p2: 1.6e6,
-        x_d: 0.3,
-    };
-    // Warmed up as the benchmark is: the planner mid-move.
-    let mut s = ControllerState::new(&p, &m0);
-    for k in 0..50 {
-        let m = Measurements {
-            x_d: 0.3 + 0.002 * k as f64,
-            ..m0
-        };
-        s = update(&p, &s, &m).0;
-    }
-    let m = Measurements { x_d: 0.41, ..m0 };
+    let (s, m) = operating_point::warmed(&p);
     let mut sum = 0.0;
     for _ in 0..n {
         sum += black_box(update(black_box(&p), black_box(&s), black_box(&m))).1.u_v1;

@@ -21,6 +21,20 @@ fn run(case: Case, cp: &ControllerParams, pp: &PlantParams, m: Master, sp: &Sens
     r
 }
 
+/// The controller as an integrator sets it up for sensing case `s`: no velocity sensor in S1 (the observer's
+/// estimate), the sensor's delay told.
+fn told(s: &str, sp: &SensorParams) -> ControllerParams {
+    ControllerParams {
+        velocity_source: if s == "S1" {
+            VelocitySource::Estimated
+        } else {
+            VelocitySource::Input
+        },
+        meas_delay: sp.delay as u32,
+        ..ControllerParams::default()
+    }
+}
+
 #[test]
 fn nominal_accuracy_and_load_estimate() {
     for m in MASTERS {
@@ -47,15 +61,7 @@ fn nominal_accuracy_and_load_estimate() {
 fn no_limit_cycle_with_realistic_sensing() {
     for s in ["S1", "S2", "S3"] {
         let sp = sensing(s);
-        let cp = ControllerParams {
-            velocity_source: if s == "S1" {
-                VelocitySource::Estimated
-            } else {
-                VelocitySource::Input
-            },
-            meas_delay: sp.delay as u32,
-            ..ControllerParams::default()
-        };
+        let cp = told(s, &sp);
         for m in MASTERS {
             let r = run(Case::One, &cp, &PlantParams::default(), m, &sp);
             eprintln!(
@@ -88,15 +94,7 @@ fn no_limit_cycle_with_realistic_sensing() {
 fn realistic_sensing_holds_every_case() {
     for s in ["S1", "S2", "S3"] {
         let sp = sensing(s);
-        let cp = ControllerParams {
-            velocity_source: if s == "S1" {
-                VelocitySource::Estimated
-            } else {
-                VelocitySource::Input
-            },
-            meas_delay: sp.delay as u32,
-            ..ControllerParams::default()
-        };
+        let cp = told(s, &sp);
         for f_c in [0.0, 1000.0] {
             let pp = PlantParams {
                 F_c: f_c,
@@ -140,15 +138,7 @@ fn realistic_sensing_on_a_real_cylinder() {
     };
     for s in ["S1", "S2", "S3"] {
         let sp = sensing(s);
-        let cp = ControllerParams {
-            velocity_source: if s == "S1" {
-                VelocitySource::Estimated
-            } else {
-                VelocitySource::Input
-            },
-            meas_delay: sp.delay as u32,
-            ..ControllerParams::default()
-        };
+        let cp = told(s, &sp);
         for m in MASTERS {
             for seed in [1, 5, 7] {
                 let r = simulate(Case::One, &cp, &pp, m, &sp, seed);
