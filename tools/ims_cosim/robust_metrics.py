@@ -399,21 +399,8 @@ def rows_sensing(records, idx, set_="sensing", judged=True):
         if case != 1:
             # Cases 2 and 3 (`sensing_cases`): the hold, and no chamber near cavitation; their tracking is the
             # planner's (their references violate the limits on purpose), their load constant.
-            rows.append(
-                _per_run_row(
-                    idx,
-                    set_,
-                    group,
-                    case,
-                    ms,
-                    "P_min",
-                    "min(P1, P2)",
-                    "MPa",
-                    tgt(f">= {QUAD_P_LOW / 1e6:g} MPa"),
-                    lambda m: m["P_min"],
-                    t(lambda v: v >= QUAD_P_LOW),
-                )
-            )
+            p_min = _p_min_row(idx, set_, group, case, ms)
+            rows.append(p_min if judged else reported_only(p_min))
             continue
         rows.append(
             _per_run_row(
@@ -591,21 +578,26 @@ def rows_margins(records, idx):
     return rows
 
 
+def _p_min_row(idx, set_, group, case, ms):
+    """Both chamber pressures at or above QUAD_P_LOW at every sample (no cavitation)."""
+    return _per_run_row(
+        idx,
+        set_,
+        group,
+        case,
+        ms,
+        "P_min",
+        "min(P1, P2)",
+        "MPa",
+        f">= {QUAD_P_LOW / 1e6:g} MPa",
+        lambda m: m["P_min"],
+        lambda v: v >= QUAD_P_LOW,
+    )
+
+
 def _pressure_rows(idx, set_, group, case, ms):
     return [
-        _per_run_row(
-            idx,
-            set_,
-            group,
-            case,
-            ms,
-            "P_min",
-            "min(P1, P2)",
-            "MPa",
-            f">= {QUAD_P_LOW / 1e6:g} MPa",
-            lambda m: m["P_min"],
-            lambda v: v >= QUAD_P_LOW,
-        ),
+        _p_min_row(idx, set_, group, case, ms),
         _per_run_row(
             idx,
             set_,
