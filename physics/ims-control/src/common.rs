@@ -68,6 +68,18 @@ pub fn volumes(p: &ControllerParams, x1: f64) -> (f64, f64) {
     (v1, v2)
 }
 
+/// One sample `t` \[s\] of a first-order low-pass with corner `w` [rad/s] from `prev` towards the input `x`,
+/// exactly discretized (pole exp(-w*t)); `w` = 0 is no filter and returns `x`.
+#[inline]
+pub fn low_pass(prev: f64, x: f64, w: f64, t: f64) -> f64 {
+    if w > 0.0 {
+        let a = libm::exp(-w * t);
+        a * prev + (1.0 - a) * x
+    } else {
+        x
+    }
+}
+
 /// The planned position `d` samples before the newest entry of `hist` (newest first), interpolated
 /// between samples and limited to the history's length \[m\].
 fn planned_at(hist: &[f64; MAX_MEAS_DELAY + 1], d: f64) -> f64 {

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::{Law, Report};
-use crate::common::{volumes, Sample};
+use crate::common::{low_pass, volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
 use crate::{valve, Outputs};
@@ -113,8 +113,7 @@ impl Law for BaselineState {
         // The load as the two pressure sensors show it (at rest or steady speed; no model), through a
         // first-order low-pass of base_w_load: the rod-pressure loop must not chase the hydraulic mode.
         let f_now = m.p2 * p.A2 - m.p1 * p.A1;
-        let a = libm::exp(-g.w_load * p.T_s);
-        let f_m = self.f_m.map_or(f_now, |f| a * f + (1.0 - a) * f_now);
+        let f_m = self.f_m.map_or(f_now, |f| low_pass(f, f_now, g.w_load, p.T_s));
         let p2_load = if g.p1 > 0.0 { (g.p1 * p.A1 + f_m) / p.A2 } else { 0.0 };
         let p2_d = g.p2.max(p2_load).min(p.Ps - p.dP_min);
         let e_p2 = m.p2 - p2_d;

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use super::overlap::{self, Asked, Chambers, FlowObserver};
 use super::{Law, Report};
-use crate::common::{volumes, Sample};
+use crate::common::{low_pass, volumes, Sample};
 use crate::observer::mechanics;
 use crate::params::{check, ControllerParams, ParamError};
 use crate::{valve, Outputs};
@@ -289,22 +289,12 @@ impl Law for FlowState {
         let f_ld = mass * r.xr_ddot + b * r.xr_dot - f_hat;
         let z3 = f_l - f_ld;
         // Optional low-pass of the fed-back position error (exact discretization of a first-order lag).
-        let z1_f = if g.z1_lp > 0.0 {
-            let a = libm::exp(-g.z1_lp * t);
-            a * self.z1_f + (1.0 - a) * z1
-        } else {
-            z1
-        };
+        let z1_f = low_pass(self.z1_f, z1, g.z1_lp, t);
         // Integral action at rest only: in motion the position loop has the plan's feedforward, and an
         // offset learned at rest (a dead band's edge, a leak) would be wrong for the other direction.
         let rest = 1.0 - w;
         // The stuck test reads the velocity low-passed at w_stuck (noise averages out, a motion does not).
-        let v_f = if g.w_stuck > 0.0 {
-            let a = libm::exp(-g.w_stuck * t);
-            a * self.v_f + (1.0 - a) * m.x_dot
-        } else {
-            m.x_dot
-        };
+        let v_f = low_pass(self.v_f, m.x_dot, g.w_stuck, t);
         let stuck = libm::fabs(v_f) < g.v_stuck;
         let z_out = if stuck && libm::fabs(z1_f) > g.z_i { z1_f } else { 0.0 };
         // The integral restarts from zero when the error changes sign: through a dead band or against
@@ -348,10 +338,9 @@ impl Law for FlowState {
         let e_p2 = m.p2 - p2_d;
         // With a delayed measurement the rod-pressure loop leaves the hydraulic mode alone (`w_p2`); the
         // filter starts at the error of the first sample.
-        let e_p2_f = if g.w_p2 > 0.0 && p.meas_delay > 0 {
-            let a = libm::exp(-g.w_p2 * t);
+        let e_p2_f = if p.meas_delay > 0 {
             let prev = if self.p2_d.is_some() { self.e_p2_f } else { e_p2 };
-            a * prev + (1.0 - a) * e_p2
+            low_pass(prev, e_p2, g.w_p2, t)
         } else {
             e_p2
         };
