@@ -17,7 +17,8 @@ const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// controller's state split into the shared part and the state of the law in use; 5: the flow law's integral at rest
 /// and overlap estimates, the baseline's measured load; 6: model exchange's event and continuous-time modes, the
 /// scenario's next time event; 7: the controller's reference estimate and the time its inputs are taken at; 8: the
-/// reference estimate's count of samples since it left a level, the flow law's overlap observer).
+/// reference estimate's count of samples since it left a level, the flow law's overlap observer; 9: that observer's
+/// history as a ring; 10: the flow law's filtered rod-pressure error; 11: its filtered velocity of the stuck test).
 pub const FORMAT_VERSION: u16 = 11;
 const CHECK_LEN: usize = 8;
 
