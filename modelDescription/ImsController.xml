@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{c0e9bf26-5071-bc13-938e-de756acbe4c4}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{cabe91b4-c1dd-f28c-4923-d788432f8c00}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ImsController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -524,6 +524,9 @@
       <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="w_stuck" valueReference="143" description="Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="0" max="10000" start="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="w_db" valueReference="144" description="Structure 3: corner of the low-pass that steadies each valve's command while it lies inside its dead band (overlap, told or estimated), where the spool passes no flow, so that measurement noise at rest does not move the spool through the dead band's inverse (0 = none)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="10"/>
     </ScalarVariable>
   </ModelVariables>

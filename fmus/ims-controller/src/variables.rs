@@ -362,4 +362,8 @@ ims_fmu::variables! {
     /// Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads
     /// (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)
     parameter w_stuck => control.flow.w_stuck: Real tunable = 10.0, unit "rad/s", range 0.0..=1e4;
+    /// Structure 3: corner of the low-pass that steadies each valve's command while it lies inside its dead
+    /// band (overlap, told or estimated), where the spool passes no flow, so that measurement noise at rest
+    /// does not move the spool through the dead band's inverse (0 = none)
+    parameter w_db => control.flow.w_db: Real tunable = 10.0, unit "rad/s", range 0.0..=1e4;
 }

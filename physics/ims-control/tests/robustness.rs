@@ -161,6 +161,43 @@ fn realistic_sensing_on_a_real_cylinder() {
     }
 }
 
+/// A 5 % spool overlap, told or not, with realistic sensing (S1-S3), Case 1: at rest the commands carry
+/// the measurements' noise, and the dead band's inverse, whose blend through u = 0 has a slope of about 50,
+/// would put it on the spool (TV(u_v1) 0.4-0.7 1/s in the final hold, the realism target 0.2). Inside the
+/// dead band the commands are steadied (`w_db`), where the spool passes no flow.
+#[test]
+fn measurement_noise_does_not_move_an_overlapped_spool_at_rest() {
+    let pp = PlantParams {
+        overlap: 0.05,
+        ..PlantParams::default()
+    };
+    for s in ["S1", "S2", "S3"] {
+        let sp = sensing(s);
+        for overlap in [0.05, 0.0] {
+            let cp = ControllerParams {
+                overlap,
+                ..told(s, &sp)
+            };
+            for m in MASTERS {
+                for seed in [1, 7] {
+                    let r = simulate(Case::One, &cp, &pp, m, &sp, seed);
+                    let at = format!("{s} overlap told {overlap} {m:?} seed {seed}");
+                    assert!(r.complete() && r.faults == 0, "{at}: faults or incomplete");
+                    let end = r.samples.last().map_or(f64::INFINITY, |x| (x.x - x.x_d).abs());
+                    eprintln!(
+                        "{at}: hold TV(u_v1) {:.3} 1/s, p2p {:.1} um, end {:.1} um",
+                        r.hold_tv_u1(),
+                        r.hold_p2p() * 1e6,
+                        end * 1e6
+                    );
+                    assert!(r.hold_tv_u1() < 0.2, "{at}: TV(u_v1) {}", r.hold_tv_u1());
+                    assert!(end <= 50e-6, "{at}: |x - x_d| at the end {end}");
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn valve_dynamics_keep_pressures_in_range() {
     for tau in [0.01, 0.02] {

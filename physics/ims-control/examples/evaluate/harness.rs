@@ -463,6 +463,7 @@ pub fn set(cp: &mut ControllerParams, kv: &str) {
         "P_eps" => cp.P_eps = x,
         "w_p2" => cp.flow.w_p2 = x,
         "w_stuck" => cp.flow.w_stuck = x,
+        "w_db" => cp.flow.w_db = x,
         _ => panic!("unknown parameter {k}"),
     }
 }

@@ -114,6 +114,11 @@ pub struct FlowGains {
     /// velocity as it comes): a noisy or estimated velocity is rarely below v_stuck at rest, which kept the
     /// integral at rest, and with it the overlap estimate of valve 1, from ever acting against friction.
     pub w_stuck: f64,
+    /// Corner of the low-pass that steadies each valve's command while it lies inside
+    /// [`crate::valve::STEADY_INSIDE`] of its dead band (the overlap told or estimated) [rad/s] (0 = none;
+    /// [`crate::valve::through_overlap_steadied`]): there the spool passes no flow, and the dead band's
+    /// inverse would pass the commands' measurement noise at rest onto the spool about 50 times over.
+    pub w_db: f64,
 }
 
 impl Default for FlowGains {
@@ -150,6 +155,7 @@ impl Default for FlowGains {
             t_ov: 0.1,
             w_p2: 100.0,
             w_stuck: 10.0,
+            w_db: 10.0,
         }
     }
 }
@@ -198,6 +204,7 @@ impl FlowGains {
         check(g.t_ov >= 0.0, "t_ov", g.t_ov, "must be >= 0")?;
         check(g.w_p2 >= 0.0, "w_p2", g.w_p2, "must be >= 0")?;
         check(g.w_stuck >= 0.0, "w_stuck", g.w_stuck, "must be >= 0")?;
+        check(g.w_db >= 0.0, "w_db", g.w_db, "must be >= 0")?;
         check(
             (p.overlap..=0.5).contains(&g.ov_max),
             "ov_max",
@@ -238,6 +245,8 @@ pub struct FlowState {
     pub e_p2_f: f64,
     /// Low-passed velocity of the stuck test [m/s] (`w_stuck`).
     pub v_f: f64,
+    /// The spool commands [u_v1, u_v2] sent at the previous sample [-] (`w_db`).
+    pub u_sent: [f64; 2],
 }
 
 impl FlowState {
@@ -253,6 +262,7 @@ impl FlowState {
             obs: None,
             e_p2_f: 0.0,
             v_f: 0.0,
+            u_sent: [0.0; 2],
         }
     }
 }
@@ -348,8 +358,9 @@ impl Law for FlowState {
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2_f;
         let u1_open = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
         let u2_open = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
-        let u_v1 = valve::through_overlap(u1_open, self.ov[0]);
-        let u_v2 = valve::through_overlap(u2_open, self.ov[1]);
+        let k_db = 1.0 - low_pass(1.0, 0.0, g.w_db, t);
+        let u_v1 = valve::through_overlap_steadied(u1_open, self.ov[0], self.u_sent[0], k_db);
+        let u_v2 = valve::through_overlap_steadied(u2_open, self.ov[1], self.u_sent[1], k_db);
         // The overlap estimates, from the flow each valve passed against the flow asked of it at rest. A
         // command near supply or tank pressure (within 2*dP_min) is not judged: the valve model's floor of
         // the pressure drop asks more than the valve can pass there.
@@ -414,6 +425,7 @@ impl Law for FlowState {
                 obs,
                 e_p2_f,
                 v_f,
+                u_sent: [u_v1, u_v2],
             },
             out,
         ))
@@ -426,10 +438,11 @@ impl Law for FlowState {
             && self.psi.iter().chain(&self.ov).all(|x| x.is_finite())
             && self.z1_f.is_finite()
             && self.e_p2_f.is_finite()
-            && self.v_f.is_finite();
+            && self.v_f.is_finite()
+            && self.u_sent.iter().all(|u| (-1.0..=1.0).contains(u));
         let obs_ok = self.obs.as_ref().is_none_or(FlowObserver::is_finite);
         if !(finite && p2_ok && obs_ok && self.v_i.is_finite()) {
-            return Err("the control-law state holds a non-finite value");
+            return Err("the control-law state holds a non-finite value or a command outside [-1, 1]");
         }
         if !self.obs.as_ref().is_none_or(FlowObserver::is_consistent) {
             return Err("the flow observer's history index lies outside its history");

@@ -116,6 +116,7 @@ impl LawState {
                 obs: None,
                 e_p2_f: 0.0,
                 v_f: 0.0,
+                u_sent: [0.0; 2],
                 ..s
             }),
             LawState::Baseline(s) => LawState::Baseline(baseline::BaselineState { f_m: None, ..s }),
