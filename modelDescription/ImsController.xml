@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{030789d2-0d50-3b51-8198-d3818ea8b950}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="ImsController" guid="{cabe91b4-c1dd-f28c-4923-d788432f8c00}" description="Constrained adaptive robust motion controller of a hydraulic independent metering system (two 3/3 valves)" author="The ims-fmu authors" version="0.2.0" copyright="Copyright (c) 2026 The ims-fmu authors" license="MIT" generationTool="ims-fmu fmu-build 0.2.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="ImsController" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="ImsController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -520,8 +520,8 @@
     <ScalarVariable name="input_time" valueReference="141" description="When the inputs set before a communication step were taken, for steps other than T_s: 1 = at the step's start (FMI's meaning: a Jacobi master, or Gauss-Seidel stepping the controller first); 2 = at its end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is compensated as a known delay" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="w_p2" valueReference="142" description="Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, divided by 1 + meas_delay, so that the slow rod-pressure loop leaves the lightly damped hydraulic mode alone even with a loop delay it is not told of (0 = none)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" min="0" max="10000" start="200"/>
+    <ScalarVariable name="w_p2" valueReference="142" description="Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, used only with a delayed measurement (meas_delay &gt;= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic mode alone (0 = none)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="0" max="10000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="w_stuck" valueReference="143" description="Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad/s" min="0" max="10000" start="10"/>

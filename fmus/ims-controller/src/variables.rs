@@ -355,10 +355,10 @@ ims_fmu::variables! {
     /// end (Gauss-Seidel stepping the plant first, then passing its new outputs). Their age inside the step is
     /// compensated as a known delay
     parameter input_time => input_time: Integer = 1, range 1..=2;
-    /// Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, divided by 1 + meas_delay, so
-    /// that the slow rod-pressure loop leaves the lightly damped hydraulic mode alone even with a loop delay
-    /// it is not told of (0 = none)
-    parameter w_p2 => control.flow.w_p2: Real tunable = 200.0, unit "rad/s", range 0.0..=1e4;
+    /// Structure 3: corner of a low-pass on the rod-pressure error P2 - P2_d, used only with a delayed
+    /// measurement (meas_delay >= 1), so that the slow rod-pressure loop leaves the lightly damped hydraulic
+    /// mode alone (0 = none)
+    parameter w_p2 => control.flow.w_p2: Real tunable = 100.0, unit "rad/s", range 0.0..=1e4;
     /// Structure 3: corner of the low-pass on the velocity that the stuck test of the integral at rest reads
     /// (v_stuck), so that velocity noise does not keep the integral from acting against friction (0 = none)
     parameter w_stuck => control.flow.w_stuck: Real tunable = 10.0, unit "rad/s", range 0.0..=1e4;

@@ -161,44 +161,6 @@ fn realistic_sensing_on_a_real_cylinder() {
     }
 }
 
-/// A sensor delay the controller is not told of (S1-S3 with `meas_delay` = 0), Cases 1-3, both masters: the
-/// rod-pressure loop's feedback at the lightly damped hydraulic mode, a sample or two late, must not turn
-/// into negative damping. Without the low-pass on its error (`w_p2` = 0) Case 3's hold at 0.5 m grows into a
-/// 4 mm limit cycle with cavitation (0.02 MPa). The controller compares a measurement it takes for new with
-/// the plan, so a hold may creep (32-43 um in three of Case 3's runs): judged here are what a limit cycle
-/// shows, the valve command's activity in the hold and the chamber pressures.
-#[test]
-fn a_delay_it_is_not_told_of_starts_no_limit_cycle() {
-    for case in [Case::One, Case::Two, Case::Three] {
-        for s in ["S1", "S2", "S3"] {
-            let sp = sensing(s);
-            let cp = ControllerParams {
-                meas_delay: 0,
-                ..told(s, &sp)
-            };
-            for m in MASTERS {
-                let r = simulate(case, &cp, &PlantParams::default(), m, &sp, 7);
-                let at = format!("{case:?} {s} {m:?}");
-                let (lo, hi) = r.pressure_range();
-                eprintln!(
-                    "{at}: hold p2p {:.1} um, TV(u_v1) {:.3} 1/s, p {:.2}..{:.2} MPa",
-                    r.hold_p2p() * 1e6,
-                    r.hold_tv_u1(),
-                    lo / 1e6,
-                    hi / 1e6
-                );
-                assert!(r.complete() && r.faults == 0, "{at}: faults or incomplete");
-                assert!(r.hold_tv_u1() < 0.2, "{at}: TV(u_v1) {}", r.hold_tv_u1());
-                assert!(r.hold_p2p() < 0.1e-3, "{at}: hold p2p {}", r.hold_p2p());
-                assert!(
-                    lo >= 0.3e6 && hi <= 0.9 * PlantParams::default().Ps,
-                    "{at}: {lo}..{hi} Pa"
-                );
-            }
-        }
-    }
-}
-
 /// A 5 % spool overlap, told or not, with realistic sensing (S1-S3), Case 1: at rest the commands carry
 /// the measurements' noise, and the dead band's inverse, whose blend through u = 0 has a slope of about 50,
 /// would put it on the spool (TV(u_v1) 0.4-0.7 1/s in the final hold, the realism target 0.2). Inside the

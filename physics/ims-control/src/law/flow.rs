@@ -105,11 +105,10 @@ pub struct FlowGains {
     /// How long a command must have been steady before it is judged \[s\]: longer than a lagging spool's
     /// and the observer's transients.
     pub t_ov: f64,
-    /// Corner of a first-order low-pass on the rod-pressure error P2 - P2d [rad/s], divided by
-    /// 1 + `meas_delay` (0 = none). The rod-pressure loop is slow (kp_p2); at the lightly damped hydraulic
-    /// mode (150-320 rad/s) each sample of loop delay turns more of its feedback into negative damping, and
-    /// Case 3's hold at 0.5 m grew into a 4 mm limit cycle with cavitation: with a delay told (meas_delay),
-    /// and with one the controller cannot know (a sensor's delay not told, a Jacobi master's extra sample).
+    /// Corner of a first-order low-pass on the rod-pressure error P2 - P2d [rad/s], used only with a
+    /// delayed measurement (`meas_delay` >= 1; 0 = none). The rod-pressure loop is slow (kp_p2); at the
+    /// lightly damped hydraulic mode (150-320 rad/s) a measurement that much older turns its feedback into
+    /// negative damping, and Case 3's hold at 0.5 m grew into a limit cycle.
     pub w_p2: f64,
     /// Corner of the low-pass on the velocity that the stuck test (`v_stuck`) reads [rad/s] (0 = the
     /// velocity as it comes): a noisy or estimated velocity is rarely below v_stuck at rest, which kept the
@@ -154,7 +153,7 @@ impl Default for FlowGains {
             u_ov: 1e-3,
             s_ov: 0.2,
             t_ov: 0.1,
-            w_p2: 200.0,
+            w_p2: 100.0,
             w_stuck: 10.0,
             w_db: 10.0,
         }
@@ -347,10 +346,14 @@ impl Law for FlowState {
             p2_d
         };
         let e_p2 = m.p2 - p2_d;
-        // The rod-pressure loop leaves the hydraulic mode alone (`w_p2`), the more so the older the
-        // measurement; the filter starts at the error of the first sample.
-        let prev = if self.p2_d.is_some() { self.e_p2_f } else { e_p2 };
-        let e_p2_f = low_pass(prev, e_p2, g.w_p2 / (1.0 + f64::from(p.meas_delay)), t);
+        // With a delayed measurement the rod-pressure loop leaves the hydraulic mode alone (`w_p2`); the
+        // filter starts at the error of the first sample.
+        let e_p2_f = if p.meas_delay > 0 {
+            let prev = if self.p2_d.is_some() { self.e_p2_f } else { e_p2 };
+            low_pass(prev, e_p2, g.w_p2, t)
+        } else {
+            e_p2
+        };
         let kp2 = g.kp_p2 * (1.0 + libm::fabs(e_p2_f) / g.p2_band);
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2_f;
         let u1_open = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
