@@ -82,6 +82,7 @@ pub fn low_pass(prev: f64, x: f64, w: f64, t: f64) -> f64 {
 
 /// The planned position `d` samples before the newest entry of `hist` (newest first), interpolated
 /// between samples and limited to the history's length \[m\].
+#[inline]
 fn planned_at(hist: &[f64; MAX_MEAS_DELAY + 1], d: f64) -> f64 {
     let d = d.clamp(0.0, MAX_MEAS_DELAY as f64);
     let i = libm::floor(d) as usize;

@@ -45,6 +45,7 @@ pub const OVERLAP_BLEND: f64 = 1e-3;
 /// The spool command that opens a valve whose spool overlaps by `overlap` (a dead band, as a share of the
 /// stroke) as far as `u` opens one without: sign(u)*(overlap + (1 - overlap)*|u|), blended linearly to 0
 /// within [`OVERLAP_BLEND`] of u = 0. `overlap = 0` returns `u`.
+#[inline]
 pub fn through_overlap(u: f64, overlap: f64) -> f64 {
     if overlap <= 0.0 {
         return u;
@@ -66,15 +67,17 @@ pub const STEADY_INSIDE: f64 = 0.95;
 
 /// [`through_overlap`], steadied inside the dead band: while the previous command `prev` and the new one
 /// both lie within [`STEADY_INSIDE`] of the dead band, the command moves from `prev` towards the new one
-/// by the share `k` in (0, 1] of the way (a first-order low-pass); elsewhere the inverse is exact at once.
+/// as a first-order low-pass of corner `w` [rad/s] over the sample time `t` \[s\] does (a share
+/// 1 - exp(-w*t) of the way); elsewhere the inverse is exact at once.
 /// A spool there passes no flow, so holding it steadier costs the hydraulics nothing; without it the
 /// inverse's blend through u = 0 (slope about overlap / [`OVERLAP_BLEND`], 50 for a 5 % overlap) puts a
-/// command's measurement noise at rest onto the spool fifty times over. `k` = 1 is [`through_overlap`].
-pub fn through_overlap_steadied(u: f64, overlap: f64, prev: f64, k: f64) -> f64 {
+/// command's measurement noise at rest onto the spool fifty times over. `w` = 0 is [`through_overlap`].
+#[inline]
+pub fn through_overlap_steadied(u: f64, overlap: f64, prev: f64, w: f64, t: f64) -> f64 {
     let c = through_overlap(u, overlap);
     let inside = STEADY_INSIDE * overlap;
     if libm::fabs(c) <= inside && libm::fabs(prev) <= inside {
-        prev + k * (c - prev)
+        crate::common::low_pass(prev, c, w, t)
     } else {
         c
     }
@@ -111,23 +114,25 @@ mod tests {
 
     #[test]
     fn a_steadied_command_moves_slowly_only_where_the_spool_passes_no_flow() {
-        let (ov, k) = (0.05, 0.1);
+        let (ov, t) = (0.05, 5e-3);
+        let w = -libm::log(0.9) / t; // a tenth of the way per sample
+        let k = 0.1;
         // Inside the dead band: a tenth of the way from the previous command.
         let u = 0.2 * OVERLAP_BLEND;
         let c = through_overlap(u, ov);
         assert!(c.abs() < STEADY_INSIDE * ov);
-        let s = through_overlap_steadied(u, ov, -c, k);
-        assert!((s - (-c + k * 2.0 * c)).abs() < 1e-15, "{s}");
+        let s = through_overlap_steadied(u, ov, -c, w, t);
+        assert!((s - (-c + k * 2.0 * c)).abs() < 1e-12, "{s}");
         assert_eq!(opening(ov, s), 0.0);
         // Leaving it, or coming from outside it: the exact inverse at once.
         for (u, prev) in [(0.3, 0.0), (-0.01, 0.0), (u, 0.4), (0.99 * OVERLAP_BLEND, 0.0)] {
             let c = through_overlap(u, ov);
             if c.abs() > STEADY_INSIDE * ov || prev > STEADY_INSIDE * ov {
-                assert_eq!(through_overlap_steadied(u, ov, prev, k), c, "u {u}, prev {prev}");
+                assert_eq!(through_overlap_steadied(u, ov, prev, w, t), c, "u {u}, prev {prev}");
             }
         }
-        // No overlap, or k = 1: the plain inverse.
-        assert_eq!(through_overlap_steadied(1e-4, 0.0, 0.3, k), 1e-4);
-        assert_eq!(through_overlap_steadied(u, ov, -c, 1.0), c);
+        // No overlap, or w = 0: the plain inverse.
+        assert_eq!(through_overlap_steadied(1e-4, 0.0, 0.3, w, t), 1e-4);
+        assert_eq!(through_overlap_steadied(u, ov, -c, 0.0, t), c);
     }
 }

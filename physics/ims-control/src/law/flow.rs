@@ -358,9 +358,8 @@ impl Law for FlowState {
         let q2_out = p.A2 * v_ff + kp2 * v2 / beta * e_p2_f;
         let u1_open = valve::u_v1(q1, m.p1, p.Ps, p.Pt, p.kv1 / self.psi[0], p.dP_min);
         let u2_open = valve::u_v2(q2_out, m.p2, p.Ps, p.Pt, p.kv2 / self.psi[1], p.dP_min);
-        let k_db = 1.0 - low_pass(1.0, 0.0, g.w_db, t);
-        let u_v1 = valve::through_overlap_steadied(u1_open, self.ov[0], self.u_sent[0], k_db);
-        let u_v2 = valve::through_overlap_steadied(u2_open, self.ov[1], self.u_sent[1], k_db);
+        let u_v1 = valve::through_overlap_steadied(u1_open, self.ov[0], self.u_sent[0], g.w_db, t);
+        let u_v2 = valve::through_overlap_steadied(u2_open, self.ov[1], self.u_sent[1], g.w_db, t);
         // The overlap estimates, from the flow each valve passed against the flow asked of it at rest. A
         // command near supply or tank pressure (within 2*dP_min) is not judged: the valve model's floor of
         // the pressure drop asks more than the valve can pass there.
