@@ -7,6 +7,8 @@
 //! ... -- --realism-score [--overlap 0.05]   the realism targets counted, the overlap told and not told
 //! ... -- --set name=value   any of the above with a controller parameter set (repeatable)
 //! ... -- --step-evidence    the chamber-1 pressure a sudden pulling load needs before the controller answers
+//! ... -- --step-evidence --csv FILE   the same on a 1 kN grid, and the rod pressure that retracting against
+//!                          +32 kN needs, as CSV (for tools/evidence_figure.py)
 //! ```
 #[path = "evaluate/harness.rs"]
 mod harness;
@@ -55,7 +57,10 @@ fn main() {
         ..PlantParams::default()
     };
     if args.iter().any(|a| a == "--step-evidence") {
-        step_evidence();
+        match args.windows(2).find(|w| w[0] == "--csv") {
+            Some(w) => evidence_csv(&w[1]),
+            None => step_evidence(),
+        }
         return;
     }
     if args.iter().any(|a| a == "--realism-score") {
@@ -198,16 +203,14 @@ pub fn realism(cp: &ControllerParams) {
     }
 }
 
-/// What a sudden pulling load asks of the pressure level: the plant at rest at Case 1's start (x = 0.1 m, no
-/// load, P2*A2 = P1*A1), both valves closed for the `window` before the controller can answer (one sample
-/// under Gauss-Seidel, two under Jacobi), the load stepping to `f` at t = 0. For each step, the lowest
-/// chamber-1 pressure at rest that keeps P1 >= 0.3 MPa through the window, and the rod pressure that holds it.
-pub fn step_evidence() {
+/// The lowest chamber-1 pressure at Case 1's start (x = 0.1 m, at rest, no load, P2*A2 = P1*A1), on a
+/// 0.05 MPa grid up to 20 MPa, that keeps P1 >= 0.3 MPa while the load steps to `f` [N] with both valves
+/// closed for `window` [s]; None if none does.
+fn rest_p1_needed(pp: &PlantParams, f: f64, window: f64) -> Option<f64> {
     use ims_hydraulics::{Plant, PlantInputs, PlantState, Tolerance, DEFAULT_TOLERANCE};
-    let pp = PlantParams::default();
-    let tol = Tolerance::scaled(DEFAULT_TOLERANCE, &pp);
-    let lowest = |p1_0: f64, f: f64, window: f64| {
-        let st = PlantState::at_rest(&pp, 0.1, p1_0 * pp.A1 / pp.A2);
+    let tol = Tolerance::scaled(DEFAULT_TOLERANCE, pp);
+    let lowest = |p1_0: f64| {
+        let st = PlantState::at_rest(pp, 0.1, p1_0 * pp.A1 / pp.A2);
         let mut plant = Plant::new(PlantState { P1: p1_0, ..st });
         let u = PlantInputs {
             u_v1: 0.0,
@@ -216,21 +219,49 @@ pub fn step_evidence() {
         };
         let (h, mut lo) = (1e-4, p1_0);
         for _ in 0..(window / h).round() as usize {
-            plant.advance(&pp, &u, h, &tol).expect("plant");
+            plant.advance(pp, &u, h, &tol).expect("plant");
             lo = lo.min(plant.state.P1);
         }
         lo
     };
+    (1..=400).map(|k| k as f64 * 0.05e6).find(|&p1| lowest(p1) >= 0.3e6)
+}
+
+/// What the valves can deliver against what is needed, as CSV in `path`: for pulling steps of 1-32 kN the
+/// chamber-1 pressure at rest that rides out one and two samples (5 and 10 ms) with the valves as they were
+/// (`rest_p1_needed`), and for retracting against +32 kN and +16 kN at 0-0.5 m/s the rod pressure needed
+/// with valve 1 fully open: P1 = Pt + (A1*v/kv1)^2, P2 = (P1*A1 + F + b*v)/A2.
+pub fn evidence_csv(path: &str) {
+    let pp = PlantParams::default();
+    let mut out = String::from("kind,x,y5ms,y10ms\n");
+    for k in 1..=32 {
+        let f = f64::from(k) * 1e3;
+        let need = |w: f64| rest_p1_needed(&pp, f, w).map_or(f64::NAN, |p| p / 1e6);
+        out += &format!("step_p1_rest_MPa,{},{},{}\n", f / 1e3, need(0.005), need(0.010));
+    }
+    for k in 0..=50 {
+        let v = f64::from(k) * 0.01;
+        let p1 = pp.Pt + (pp.A1 * v / pp.kv1).powi(2);
+        let p2 = |f: f64| (p1 * pp.A1 + f + pp.b * v) / pp.A2 / 1e6;
+        out += &format!("retract_p2_MPa,{v},{},{}\n", p2(32e3), p2(16e3));
+    }
+    std::fs::write(path, out).expect("write the CSV");
+    println!("wrote {path}");
+}
+
+/// What a sudden pulling load asks of the pressure level: the plant at rest at Case 1's start (x = 0.1 m, no
+/// load, P2*A2 = P1*A1), both valves closed for the `window` before the controller can answer (one sample
+/// under Gauss-Seidel, two under Jacobi), the load stepping to `f` at t = 0. For each step, the lowest
+/// chamber-1 pressure at rest that keeps P1 >= 0.3 MPa through the window, and the rod pressure that holds it.
+pub fn step_evidence() {
+    let pp = PlantParams::default();
     println!(
         "pulling step | window | lowest P1 at rest for P1 >= 0.3 MPa | its P2 at rest (0.9 Ps = {:.1} MPa)",
         0.9 * pp.Ps / 1e6
     );
     for window in [0.005, 0.010] {
         for f in [8e3, 16e3, 24e3, 32e3] {
-            let need = (1..=400)
-                .map(|k| k as f64 * 0.05e6)
-                .find(|&p1| lowest(p1, f, window) >= 0.3e6);
-            match need {
+            match rest_p1_needed(&pp, f, window) {
                 Some(p1) => println!(
                     "{:+.0} kN | {:.0} ms | {:.2} MPa | {:.2} MPa",
                     f / 1e3,
