@@ -127,9 +127,8 @@ mod tests {
         // Leaving it, or coming from outside it: the exact inverse at once.
         for (u, prev) in [(0.3, 0.0), (-0.01, 0.0), (u, 0.4), (0.99 * OVERLAP_BLEND, 0.0)] {
             let c = through_overlap(u, ov);
-            if c.abs() > STEADY_INSIDE * ov || prev > STEADY_INSIDE * ov {
-                assert_eq!(through_overlap_steadied(u, ov, prev, w, t), c, "u {u}, prev {prev}");
-            }
+            assert!(c.abs() > STEADY_INSIDE * ov || prev > STEADY_INSIDE * ov);
+            assert_eq!(through_overlap_steadied(u, ov, prev, w, t), c, "u {u}, prev {prev}");
         }
         // No overlap, or w = 0: the plain inverse.
         assert_eq!(through_overlap_steadied(1e-4, 0.0, 0.3, w, t), 1e-4);
