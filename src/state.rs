@@ -18,8 +18,8 @@ const MAGIC: &[u8; 8] = b"IMSFMU2S";
 /// and overlap estimates, the baseline's measured load; 6: model exchange's event and continuous-time modes, the
 /// scenario's next time event; 7: the controller's reference estimate and the time its inputs are taken at; 8: the
 /// reference estimate's count of samples since it left a level, the flow law's overlap observer; 9: that observer's
-/// history as a ring; 10: the flow law's filtered rod-pressure error; 11: its filtered velocity of the stuck test; 12: the commands it sent, for
-/// steadying them inside a dead band).
+/// history as a ring; 10: the flow law's filtered rod-pressure error; 11: its filtered velocity of the stuck test;
+/// 12: the commands it sent, for steadying them inside a dead band).
 pub const FORMAT_VERSION: u16 = 12;
 const CHECK_LEN: usize = 8;
 

@@ -23,15 +23,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from ims_cosim.figures import compact_copy  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-PS = 20.0  # supply [MPa], the plant's default
-A1, A2 = 6.361725123519331e-3, 0.0030638068194869107  # the plant's areas [m^2]
-P_EPS = 1.5  # the controller's chamber-1 floor at rest [MPa] (ControllerParams::P_eps)
 STEPS = (8, 16, 32)  # the campaign's pulling steps [kN]
-V_MAX = 0.5  # the planner's speed limit [m/s]
 
 
 def evidence(path):
@@ -40,30 +35,33 @@ def evidence(path):
          "--step-evidence", "--csv", str(path)],
         cwd=ROOT, check=True,
     )  # fmt: skip
-    rows = {"step_p1_rest_MPa": [], "retract_p2_MPa": []}
+    rows = {}
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
-            rows[r["kind"]].append((float(r["x"]), float(r["y5ms"]), float(r["y10ms"])))
+            rows.setdefault(r["kind"], []).append((float(r["x"]), float(r["a"]), float(r["b"])))
     return rows
 
 
 def plot(rows, out):
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    f, gs, j = zip(*rows["step_p1_rest_MPa"])
+    level = {k: rows[k][0] for k in ("held_at_rest", "rest_ceiling", "p2_ceiling")}
+    f, gs, j = zip(*rows["step_p1_rest"])
     a.plot(f, gs, label="needed, one sample blind (Gauss-Seidel, 5 ms)")
     a.plot(f, j, label="needed, two samples blind (Jacobi, 10 ms)")
-    a.axhline(P_EPS, color="k", ls="--", lw=1, label=f"held at rest by default (P_eps = {P_EPS} MPa)")
-    a.axhline(0.9 * PS * A2 / A1, color="r", ls=":", lw=1, label="most at rest with P2 <= 0.9 Ps")
+    p_eps = level["held_at_rest"][1]
+    a.axhline(p_eps, color="k", ls="--", lw=1, label=f"held at rest by default (P_eps = {p_eps:g} MPa)")
+    a.axhline(level["rest_ceiling"][1], color="r", ls=":", lw=1, label="most at rest with P2 <= 0.9 Ps")
     for s in STEPS:
         a.axvline(s, color="0.8", lw=0.8, zorder=0)
     a.set(xlabel="load suddenly pulling the rod [kN]", ylabel="chamber-1 pressure at rest [MPa]",
           title="a pulling step: P1 >= 0.3 MPa until the controller answers")  # fmt: skip
     a.legend(fontsize=8)
-    v, p32, p16 = zip(*rows["retract_p2_MPa"])
+    v, p32, p16 = zip(*rows["retract_p2"])
     b.plot(v, p32, label="needed against +32 kN")
     b.plot(v, p16, label="needed against +16 kN")
-    b.axhline(0.9 * PS, color="r", ls=":", lw=1, label="0.9 Ps")
-    b.axvline(V_MAX, color="0.8", lw=0.8, zorder=0)
+    v_max, p2_ceiling, _ = level["p2_ceiling"]
+    b.axhline(p2_ceiling, color="r", ls=":", lw=1, label="0.9 Ps")
+    b.axvline(v_max, color="0.8", lw=0.8, zorder=0)
     b.set(xlabel="retraction speed [m/s]", ylabel="rod pressure P2 [MPa]",
           title="retracting: valve 1 fully open, P2*A2 = P1*A1 + F + b*v")  # fmt: skip
     b.legend(fontsize=8)

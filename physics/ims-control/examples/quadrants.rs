@@ -227,23 +227,31 @@ fn rest_p1_needed(pp: &PlantParams, f: f64, window: f64) -> Option<f64> {
     (1..=400).map(|k| k as f64 * 0.05e6).find(|&p1| lowest(p1) >= 0.3e6)
 }
 
-/// What the valves can deliver against what is needed, as CSV in `path`: for pulling steps of 1-32 kN the
-/// chamber-1 pressure at rest that rides out one and two samples (5 and 10 ms) with the valves as they were
-/// (`rest_p1_needed`), and for retracting against +32 kN and +16 kN at 0-0.5 m/s the rod pressure needed
-/// with valve 1 fully open: P1 = Pt + (A1*v/kv1)^2, P2 = (P1*A1 + F + b*v)/A2.
+/// What the valves can deliver against what is needed, as CSV in `path` (columns kind, x, a, b; pressures in
+/// MPa): `step_p1_rest` rows, for pulling steps x of 1-32 kN, the chamber-1 pressure at rest that rides out
+/// a = one and b = two samples (5 and 10 ms) with the valves as they were (`rest_p1_needed`);
+/// `retract_p2` rows, for retraction speeds x of 0-0.5 m/s, the rod pressure needed with valve 1 fully open
+/// against a = +32 kN and b = +16 kN, P1 = Pt + (A1*v/kv1)^2, P2 = (P1*A1 + F + b*v)/A2; and the levels
+/// they are set against (a = b): `held_at_rest` (the controller's P_eps), `rest_ceiling` (the chamber-1
+/// pressure at rest whose rod pressure is 0.9 Ps), `p2_ceiling` (0.9 Ps, x the planner's v_max).
 pub fn evidence_csv(path: &str) {
     let pp = PlantParams::default();
-    let mut out = String::from("kind,x,y5ms,y10ms\n");
+    let cp = ControllerParams::default();
+    let mut out = String::from("kind,x,a,b\n");
+    let mut level = |kind: &str, x: f64, p: f64| out += &format!("{kind},{x},{},{}\n", p / 1e6, p / 1e6);
+    level("held_at_rest", 0.0, cp.P_eps);
+    level("rest_ceiling", 0.0, 0.9 * pp.Ps * pp.A2 / pp.A1);
+    level("p2_ceiling", cp.v_max, 0.9 * pp.Ps);
     for k in 1..=32 {
         let f = f64::from(k) * 1e3;
         let need = |w: f64| rest_p1_needed(&pp, f, w).map_or(f64::NAN, |p| p / 1e6);
-        out += &format!("step_p1_rest_MPa,{},{},{}\n", f / 1e3, need(0.005), need(0.010));
+        out += &format!("step_p1_rest,{},{},{}\n", f / 1e3, need(0.005), need(0.010));
     }
     for k in 0..=50 {
         let v = f64::from(k) * 0.01;
         let p1 = pp.Pt + (pp.A1 * v / pp.kv1).powi(2);
         let p2 = |f: f64| (p1 * pp.A1 + f + pp.b * v) / pp.A2 / 1e6;
-        out += &format!("retract_p2_MPa,{v},{},{}\n", p2(32e3), p2(16e3));
+        out += &format!("retract_p2,{v},{},{}\n", p2(32e3), p2(16e3));
     }
     std::fs::write(path, out).expect("write the CSV");
     println!("wrote {path}");

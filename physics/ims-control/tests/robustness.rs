@@ -163,7 +163,7 @@ fn realistic_sensing_on_a_real_cylinder() {
 
 /// A 5 % spool overlap, told or not, with realistic sensing (S1-S3), Case 1: at rest the commands carry
 /// the measurements' noise, and the dead band's inverse, whose blend through u = 0 has a slope of about 50,
-/// would put it on the spool (TV(u_v1) 0.4-0.7 1/s in the final hold, the realism target 0.2). Inside the
+/// would put it on the spool (TV(u_v1) 0.43-0.64 1/s in the final hold under S1, the realism target 0.2). Inside the
 /// dead band the commands are steadied (`w_db`), where the spool passes no flow.
 #[test]
 fn measurement_noise_does_not_move_an_overlapped_spool_at_rest() {
